@@ -1,0 +1,58 @@
+#pragma once
+/// @file CovarianceEnergy.h
+/// The covariance energy E^λ = Σ_i λ_i, λ_i the smallest eigenvalue of the normal covariance matrix
+/// A_i = Σ_{ijk ∈ St(i)} θ_i^jk N_ijk N_ijkᵀ (paper eq. 3–4), with the gradient of eq. 10.
+
+#include "developability/Energy.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace developability
+{
+
+/// Smallest eigenvalue and a unit eigenvector of a symmetric 3×3 matrix, computed with Eigen's
+/// iterative (QR) self-adjoint solver, which stays accurate for nearly repeated eigenvalues — the
+/// hinge case (§4.3 asks for an accurate solver; the closed form loses digits there).
+void smallestEigenpair(const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector);
+
+/// Per-vertex normal covariance analysis.
+struct NormalCovariance
+{
+  Eigen::VectorXd smallestEigenvalue; ///< λ_i (0 where the vertex has no term)
+  Eigen::MatrixX3d rulingDirection;   ///< unit eigenvector of λ_i; (0,0,0) where no term
+};
+
+/// λ_i and its eigenvector (the ruling direction at hinge vertices) for every vertex that has an
+/// energy term (see hasEnergyTerm()); zeros elsewhere.
+NormalCovariance computeNormalCovariance(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const VertexStars& stars);
+
+/// E^λ with analytic gradient (eq. 10). Per evaluation: O(#F) work in three parallel passes
+/// (faces → vertex eigenproblems → per-face-corner gradient blocks → gather per vertex), with all
+/// buffers allocated once; the gather makes the result independent of the thread count.
+class CovarianceEnergy final : public DevelopabilityEnergy
+{
+public:
+  CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars);
+  EnergyType type() const override { return EnergyType::Covariance; }
+  double evaluate(const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient,
+    Eigen::VectorXd* vertexTerms) override;
+
+private:
+  const Eigen::MatrixX3i& faces_;
+  const VertexStars& stars_;
+  std::vector<char> hasTerm_;
+  // Scratch, sized once.
+  Eigen::MatrixX3d normals_;
+  Eigen::VectorXd areas_;
+  Eigen::MatrixX3d angles_;
+  Eigen::VectorXd lambda_;
+  Eigen::MatrixX3d eigenvectors_;
+  /// For face f, owner corner c (the vertex whose term is differentiated) and target corner t:
+  /// the 3-vector ∂λ_owner/∂f_target contributed by this face, at index ((9f + 3c + t) * 3).
+  std::vector<double> cornerGradients_;
+};
+
+} // namespace developability

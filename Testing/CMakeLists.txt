@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_subdirectory(Core)
+add_subdirectory(Filters)
+add_subdirectory(Python)

@@ -1,0 +1,12 @@
+# Core tests: GoogleTest + Eigen only (no VTK).
+add_executable(DevelopabilityCoreTests
+  TestCovarianceEnergy.cpp
+  TestDevelopabilityFlow.cpp
+  TestHalfedgeMesh.cpp
+  TestMeshGeometry.cpp
+  TestOptimizer.cpp
+  TestProceduralMeshes.cpp
+  TestTriangleMesh.cpp)
+target_link_libraries(DevelopabilityCoreTests PRIVATE Developability::Core GTest::gtest_main)
+target_compile_options(DevelopabilityCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+gtest_discover_tests(DevelopabilityCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)
