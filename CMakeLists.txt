@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.16)
-project(Developability VERSION 0.1.0 LANGUAGES CXX)
+project(Developability VERSION 0.1.0 LANGUAGES C CXX)
 
 # ---------------------------------------------------------------------------
 # Options
@@ -9,6 +9,7 @@ option(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN
   ON)
 option(DEVELOPABILITY_BUILD_TESTING "Build the GoogleTest and pvpython tests" ON)
 option(DEVELOPABILITY_USE_OPENMP "Parallelize the Core with OpenMP" ON)
+option(BUILD_SHARED_LIBS "Build the VTK module and the plugin as shared libraries" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -46,7 +47,7 @@ add_subdirectory(Core)
 # ---------------------------------------------------------------------------
 set(DEVELOPABILITY_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral
-  IOGeometry IOPLY IOXML IOLegacy)
+  IOGeometry IOPLY IOXML IOLegacy FiltersSources)
 
 if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
   find_package(ParaView REQUIRED)
@@ -81,6 +82,7 @@ endif()
 # Command-line program and tests
 # ---------------------------------------------------------------------------
 add_subdirectory(Examples)
+add_subdirectory(Data)
 if(DEVELOPABILITY_BUILD_TESTING)
   add_subdirectory(Testing)
 endif()

@@ -1,0 +1,486 @@
+// developability — command-line front end of the Developability filters (SPEC §5).
+//
+//   developability flow INPUT [-o OUTPUT] [--energy-type NAME] [--maximum-iterations N]
+//                             [--gradient-tolerance T] [--[no-]merge-coincident-points] [--quiet]
+//
+// Reads .obj .ply .stl .vtp .vtk, writes .vtp .obj .ply. Errors go to stderr with exit code 1
+// (2 for usage errors).
+
+#include "vtkDevelopabilityArrayNames.h"
+#include "vtkDevelopabilityFlowFilter.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkOBJWriter.h"
+#include "vtkPLYReader.h"
+#include "vtkPLYWriter.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSTLReader.h"
+#include "vtkSmartPointer.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+/// Thrown for command-line mistakes (exit code 2).
+struct UsageError
+{
+  std::string message;
+};
+/// Thrown for failures while running (exit code 1).
+struct RunError
+{
+  std::string message;
+};
+
+const char* const kUsage = R"(usage: developability <command> INPUT [options]
+
+Commands:
+  flow        evolve the mesh toward a piecewise developable surface (Developability Flow)
+
+INPUT: a surface mesh (.obj .ply .stl .vtp .vtk). Coincident points split by the reader (e.g. at
+OBJ texture seams) are merged unless --no-merge-coincident-points is given.
+
+Options of `flow` (defaults equal those of the Developability Flow filter):
+  -o, --output FILE               write the result (.vtp .obj .ply); without it only the summary
+                                  is printed
+  --energy-type NAME              energy to minimize: Covariance (default)
+  --maximum-iterations N          accepted descent steps, 0 = evaluate only (default 200)
+  --gradient-tolerance T          stop when |gradient| <= T * |initial gradient| (default 0.001)
+  --merge-coincident-points       merge points with identical coordinates (default)
+  --no-merge-coincident-points    keep coincident points apart
+  -q, --quiet                     no progress bar, no summary
+  -h, --help                      show this help
+
+The output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and field
+data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). OMP_NUM_THREADS sets the number
+of threads; results do not depend on it.
+
+Exit status: 0 on success, 1 when reading, validating, flowing or writing fails, 2 on usage errors.
+)";
+
+std::string lowerExtension(const std::string& path)
+{
+  const size_t dot = path.find_last_of('.');
+  const size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && slash > dot))
+  {
+    return "";
+  }
+  std::string extension = path.substr(dot);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+/// Collects the text of VTK error (and optionally warning) events instead of printing them.
+class MessageCollector
+{
+public:
+  void observe(vtkObject* object, bool warnings)
+  {
+    vtkNew<vtkCallbackCommand> callback;
+    callback->SetClientData(this);
+    callback->SetCallback(&MessageCollector::onMessage);
+    object->AddObserver(vtkCommand::ErrorEvent, callback);
+    if (warnings)
+    {
+      object->AddObserver(vtkCommand::WarningEvent, callback);
+    }
+  }
+  const std::vector<std::string>& errors() const { return errors_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+private:
+  static std::string strip(const char* text)
+  {
+    // VTK messages look like "ERROR: In file, line N\nvtkClass (0x...): message".
+    std::string message = text ? text : "";
+    const size_t marker = message.find("): ");
+    if (marker != std::string::npos)
+    {
+      message = message.substr(marker + 3);
+    }
+    while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+    {
+      message.pop_back();
+    }
+    return message;
+  }
+  static void onMessage(vtkObject*, unsigned long event, void* clientData, void* callData)
+  {
+    auto* self = static_cast<MessageCollector*>(clientData);
+    const std::string text = strip(static_cast<const char*>(callData));
+    (event == vtkCommand::ErrorEvent ? self->errors_ : self->warnings_).push_back(text);
+  }
+  std::vector<std::string> errors_;
+  std::vector<std::string> warnings_;
+};
+
+/// A progress bar on stderr, drawn only when stderr is a terminal.
+class ProgressBar
+{
+public:
+  ProgressBar(vtkAlgorithm* algorithm, const std::string& label, bool enabled)
+    : label_(label)
+    , enabled_(enabled && isatty(STDERR_FILENO))
+  {
+    if (enabled_)
+    {
+      vtkNew<vtkCallbackCommand> callback;
+      callback->SetClientData(this);
+      callback->SetCallback(&ProgressBar::onProgress);
+      algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
+    }
+  }
+  ~ProgressBar()
+  {
+    if (enabled_ && drawn_)
+    {
+      std::fprintf(stderr, "\n");
+    }
+  }
+
+private:
+  static void onProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressBar*>(clientData);
+    const double fraction = *static_cast<double*>(callData);
+    const int percent = static_cast<int>(100.0 * fraction);
+    if (percent == self->lastPercent_)
+    {
+      return;
+    }
+    self->lastPercent_ = percent;
+    const int width = 40;
+    const int filled = width * percent / 100;
+    std::fprintf(stderr, "\r%s [%s%s] %3d%%", self->label_.c_str(), std::string(filled, '#').c_str(),
+      std::string(width - filled, ' ').c_str(), percent);
+    std::fflush(stderr);
+    self->drawn_ = true;
+  }
+  std::string label_;
+  bool enabled_;
+  bool drawn_ = false;
+  int lastPercent_ = -1;
+};
+
+vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
+{
+  if (!std::ifstream(path).good())
+  {
+    throw RunError{ "cannot open input file '" + path + "'" };
+  }
+  const std::string extension = lowerExtension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (extension == ".obj")
+  {
+    auto r = vtkSmartPointer<vtkOBJReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (extension == ".ply")
+  {
+    auto r = vtkSmartPointer<vtkPLYReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (extension == ".stl")
+  {
+    auto r = vtkSmartPointer<vtkSTLReader>::New();
+    r->SetFileName(path.c_str());
+    r->MergingOff(); // the filter merges coincident points itself (stable order)
+    reader = r;
+  }
+  else if (extension == ".vtp")
+  {
+    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else if (extension == ".vtk")
+  {
+    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
+    r->SetFileName(path.c_str());
+    reader = r;
+  }
+  else
+  {
+    throw RunError{ "unsupported input format '" + extension + "' of '" + path +
+      "' (supported: .obj .ply .stl .vtp .vtk)" };
+  }
+  MessageCollector messages;
+  messages.observe(reader, false);
+  reader->Update();
+  if (!messages.errors().empty())
+  {
+    throw RunError{ "cannot read '" + path + "': " + messages.errors().front() };
+  }
+  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!surface || surface->GetNumberOfPoints() == 0)
+  {
+    throw RunError{ "'" + path + "' contains no surface mesh" };
+  }
+  return surface;
+}
+
+/// Runs @p writer (a vtkWriter or vtkXMLWriter) and turns failures into RunError.
+template <class Writer>
+void runWriter(Writer* writer, vtkPolyData* surface, const std::string& path)
+{
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(surface);
+  MessageCollector messages;
+  messages.observe(writer, false);
+  const int ok = writer->Write();
+  if (!ok || !messages.errors().empty())
+  {
+    throw RunError{ "cannot write '" + path + "'" +
+      (messages.errors().empty() ? std::string() : ": " + messages.errors().front()) };
+  }
+}
+
+void writeSurface(vtkPolyData* surface, const std::string& path)
+{
+  const std::string extension = lowerExtension(path);
+  if (extension == ".vtp")
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    runWriter(writer.Get(), surface, path);
+  }
+  else if (extension == ".obj")
+  {
+    vtkNew<vtkOBJWriter> writer;
+    runWriter(writer.Get(), surface, path);
+  }
+  else if (extension == ".ply")
+  {
+    vtkNew<vtkPLYWriter> writer;
+    writer->SetFileTypeToBinary();
+    runWriter(writer.Get(), surface, path);
+  }
+  else
+  {
+    throw RunError{ "unsupported output format '" + extension + "' of '" + path +
+      "' (supported: .vtp .obj .ply)" };
+  }
+}
+
+int parseInteger(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < 0 || value > 100000)
+  {
+    throw UsageError{ option + " expects an integer in [0, 100000], got '" + text + "'" };
+  }
+  return static_cast<int>(value);
+}
+
+double parseNonNegative(const std::string& option, const std::string& text)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(value >= 0.0 && value <= 1.0))
+  {
+    throw UsageError{ option + " expects a number in [0, 1], got '" + text + "'" };
+  }
+  return value;
+}
+
+double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array && tuple < array->GetNumberOfTuples() ? array->GetComponent(tuple, 0) : 0.0;
+}
+
+int runFlow(const std::vector<std::string>& arguments)
+{
+  std::string input;
+  std::string output;
+  bool quiet = false;
+  vtkNew<vtkDevelopabilityFlowFilter> flow;
+  for (size_t k = 0; k < arguments.size(); ++k)
+  {
+    const std::string& a = arguments[k];
+    auto value = [&]() -> std::string {
+      if (k + 1 >= arguments.size())
+      {
+        throw UsageError{ a + " needs a value" };
+      }
+      return arguments[++k];
+    };
+    if (a == "-h" || a == "--help")
+    {
+      std::cout << kUsage;
+      return 0;
+    }
+    else if (a == "-o" || a == "--output")
+    {
+      output = value();
+    }
+    else if (a == "--energy-type")
+    {
+      const std::string name = value();
+      const int type = vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(name.c_str());
+      if (type < 0)
+      {
+        throw UsageError{ "unknown or unavailable --energy-type '" + name + "' (available: Covariance)" };
+      }
+      flow->SetEnergyType(type);
+    }
+    else if (a == "--maximum-iterations")
+    {
+      flow->SetMaximumIterations(parseInteger(a, value()));
+    }
+    else if (a == "--gradient-tolerance")
+    {
+      flow->SetGradientTolerance(parseNonNegative(a, value()));
+    }
+    else if (a == "--merge-coincident-points")
+    {
+      flow->MergeCoincidentPointsOn();
+    }
+    else if (a == "--no-merge-coincident-points")
+    {
+      flow->MergeCoincidentPointsOff();
+    }
+    else if (a == "-q" || a == "--quiet")
+    {
+      quiet = true;
+    }
+    else if (!a.empty() && a[0] == '-')
+    {
+      throw UsageError{ "unknown option '" + a + "' for flow" };
+    }
+    else if (input.empty())
+    {
+      input = a;
+    }
+    else
+    {
+      throw UsageError{ "unexpected argument '" + a + "' (one INPUT only)" };
+    }
+  }
+  if (input.empty())
+  {
+    throw UsageError{ "flow needs an INPUT mesh" };
+  }
+  if (!output.empty())
+  {
+    const std::string extension = lowerExtension(output);
+    if (extension != ".vtp" && extension != ".obj" && extension != ".ply")
+    {
+      throw UsageError{ "unsupported output format '" + extension + "' (supported: .vtp .obj .ply)" };
+    }
+  }
+
+  vtkSmartPointer<vtkPolyData> surface = readSurface(input);
+  flow->SetInputData(surface);
+  MessageCollector messages;
+  messages.observe(flow, true);
+  const auto start = std::chrono::steady_clock::now();
+  {
+    ProgressBar bar(flow, "flow", !quiet);
+    flow->Update();
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const std::string& warning : messages.warnings())
+  {
+    std::cerr << "developability: warning: " << warning << "\n";
+  }
+  if (!messages.errors().empty())
+  {
+    throw RunError{ messages.errors().front() };
+  }
+  vtkPolyData* result = flow->GetOutput();
+  if (!output.empty())
+  {
+    writeSurface(result, output);
+  }
+  if (!quiet)
+  {
+    const double initial = fieldValue(result, vtkDevelopabilityArrayNames::EnergyHistory, 0);
+    const double final = fieldValue(result, vtkDevelopabilityArrayNames::TotalEnergy, 0);
+    const int iterations =
+      static_cast<int>(fieldValue(result, vtkDevelopabilityArrayNames::Iterations, 0));
+    std::ostringstream summary;
+    summary.precision(6);
+    summary << "flow: " << result->GetNumberOfPoints() << " vertices, " << result->GetNumberOfPolys()
+            << " triangles, energy " << vtkDevelopabilityFlowFilter::GetEnergyTypeName(flow->GetEnergyType())
+            << ": " << initial << " -> " << final;
+    if (initial > 0.0)
+    {
+      summary.precision(3);
+      summary << " (" << std::fixed << 100.0 * (final - initial) / initial << " %)";
+    }
+    summary.unsetf(std::ios::fixed);
+    summary.precision(3);
+    summary << ", " << iterations << " iterations, " << seconds << " s";
+    if (!output.empty())
+    {
+      summary << ", wrote " << output;
+    }
+    std::cout << summary.str() << std::endl;
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  std::vector<std::string> arguments(argv + 1, argv + argc);
+  try
+  {
+    if (arguments.empty() || arguments[0] == "-h" || arguments[0] == "--help" ||
+      arguments[0] == "help")
+    {
+      std::cout << kUsage;
+      return arguments.empty() ? 2 : 0;
+    }
+    const std::string command = arguments[0];
+    arguments.erase(arguments.begin());
+    if (command == "flow")
+    {
+      return runFlow(arguments);
+    }
+    throw UsageError{ "unknown command '" + command + "' (available: flow)" };
+  }
+  catch (const UsageError& error)
+  {
+    std::cerr << "developability: " << error.message << "\n(see developability --help)\n";
+    return 2;
+  }
+  catch (const RunError& error)
+  {
+    std::cerr << "developability: error: " << error.message << "\n";
+    return 1;
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "developability: error: " << error.what() << "\n";
+    return 1;
+  }
+}

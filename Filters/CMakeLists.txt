@@ -1,0 +1,12 @@
+# One VTK module, no ParaView calls: it builds against ParaView's VTK 9.2 and Debian's VTK 9.1.
+set(classes
+  vtkDevelopabilityFlowFilter)
+
+vtk_module_add_module(Developability::Filters
+  CLASSES ${classes}
+  NOWRAP_HEADERS vtkDevelopabilityArrayNames.h
+  PRIVATE_HEADERS vtkDevelopabilityMeshConversion.h
+  SOURCES vtkDevelopabilityMeshConversion.cxx)
+vtk_module_link(Developability::Filters PRIVATE Developability::Core)
+vtk_module_compile_options(Developability::Filters PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -1,0 +1,111 @@
+/**
+ * @class   vtkDevelopabilityFlowFilter
+ * @brief   Evolves a triangle mesh toward a piecewise developable surface.
+ *
+ * Minimizes a developability energy of Stein, Grinspun and Crane, "Developability of Triangle
+ * Meshes" (SIGGRAPH 2018), over the vertex positions. Currently: the covariance energy
+ * E^λ = Σ λ_i, λ_i the smallest eigenvalue of A_i = Σ θ_i^jk N_ijk N_ijkᵀ (eq. 3–4), minimized by
+ * gradient descent with Armijo backtracking on coordinates normalized to a unit bounding-box
+ * diagonal (mapped back on output).
+ *
+ * Input: vtkPolyData. Polygons and strips are triangulated; lines and vertices are ignored with a
+ * warning; coincident points are merged when MergeCoincidentPoints is on. The mesh must be
+ * manifold, consistently oriented, finite and without zero-area triangles, otherwise the filter
+ * reports the problem and its count and fails. The input is never modified.
+ *
+ * Output: the flowed mesh (same connectivity) with point data DevelopabilityEnergy (per-vertex
+ * term; zero at boundary vertices and vertices with fewer than four faces), GaussianCurvature
+ * (angle defect 2π − Σθ, zero on the boundary) and RulingDirection (unit eigenvector of the
+ * smallest eigenvalue of A_i, sign arbitrary; zero where no term), and field data TotalEnergy,
+ * EnergyHistory (initial energy, then one value per accepted iteration) and Iterations.
+ * Input point data is passed (through the merge map) except normals; cell data is passed.
+ *
+ * MaximumIterations = 0 evaluates only: the output geometry is the (triangulated, merged) input;
+ * for a clean manifold triangle mesh the output points are the input points in the same order.
+ *
+ * Progress is reported every iteration; the abort flag (SetAbortExecute) is checked every
+ * iteration and the best mesh reached so far is returned with valid arrays.
+ */
+#ifndef vtkDevelopabilityFlowFilter_h
+#define vtkDevelopabilityFlowFilter_h
+
+#include "DevelopabilityFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilityFlowFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkDevelopabilityFlowFilter* New();
+  vtkTypeMacro(vtkDevelopabilityFlowFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /// Values of EnergyType (SPEC §3). Only COVARIANCE is available in this version.
+  enum EnergyTypes
+  {
+    COVARIANCE = 0
+  };
+
+  ///@{
+  /**
+   * The energy to minimize. Default COVARIANCE (0); range [0, 0] in this version.
+   */
+  vtkSetClampMacro(EnergyType, int, COVARIANCE, COVARIANCE);
+  vtkGetMacro(EnergyType, int);
+  void SetEnergyTypeToCovariance() { this->SetEnergyType(COVARIANCE); }
+  ///@}
+
+  /**
+   * The enumeration text of an EnergyType value ("Covariance", ...), as in the plugin XML and the
+   * CLI; "Unknown" outside the enumeration.
+   */
+  static const char* GetEnergyTypeName(int energyType);
+  /**
+   * The EnergyType value of an enumeration text available in this version, or -1.
+   */
+  static int GetEnergyTypeFromName(const char* name);
+
+  ///@{
+  /**
+   * Number of accepted descent steps. 0 evaluates only (no change to the geometry).
+   * Default 200; range [0, 100000].
+   */
+  vtkSetClampMacro(MaximumIterations, int, 0, 100000);
+  vtkGetMacro(MaximumIterations, int);
+  ///@}
+
+  ///@{
+  /**
+   * Stop when the gradient norm falls below this fraction of its initial value.
+   * Default 1e-3; range [0, 1].
+   */
+  vtkSetClampMacro(GradientTolerance, double, 0.0, 1.0);
+  vtkGetMacro(GradientTolerance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Merge points with identical coordinates before building connectivity (readers such as OBJ
+   * split points at texture seams). Default on.
+   */
+  vtkSetMacro(MergeCoincidentPoints, bool);
+  vtkGetMacro(MergeCoincidentPoints, bool);
+  vtkBooleanMacro(MergeCoincidentPoints, bool);
+  ///@}
+
+protected:
+  vtkDevelopabilityFlowFilter();
+  ~vtkDevelopabilityFlowFilter() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int EnergyType = COVARIANCE;
+  int MaximumIterations = 200;
+  double GradientTolerance = 1e-3;
+  bool MergeCoincidentPoints = true;
+
+private:
+  vtkDevelopabilityFlowFilter(const vtkDevelopabilityFlowFilter&) = delete;
+  void operator=(const vtkDevelopabilityFlowFilter&) = delete;
+};
+
+#endif

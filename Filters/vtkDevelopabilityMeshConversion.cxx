@@ -1,0 +1,227 @@
+#include "vtkDevelopabilityMeshConversion.h"
+
+#include "developability/Errors.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+
+namespace vtkDevelopabilityMeshConversion
+{
+
+namespace
+{
+bool allPolygonsAreTriangles(vtkPolyData* input)
+{
+  vtkCellArray* polys = input->GetPolys();
+  if (input->GetNumberOfStrips() > 0)
+  {
+    return false;
+  }
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    if (count != 3)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+TriangleMeshInput extractTriangleMesh(vtkPolyData* input, bool mergeCoincidentPoints)
+{
+  TriangleMeshInput result;
+  result.ignoredVertexCells = input->GetNumberOfVerts();
+  result.ignoredLineCells = input->GetNumberOfLines();
+
+  // Triangles only: polygons and strips triangulated, vertex and line cells left out.
+  vtkNew<vtkPolyData> surface;
+  surface->SetPoints(input->GetPoints());
+  surface->GetPointData()->PassData(input->GetPointData());
+  if (allPolygonsAreTriangles(input))
+  {
+    surface->SetPolys(input->GetPolys());
+    // Cell data of a vtkPolyData are ordered verts, lines, polys, strips: take the polys' block.
+    vtkCellData* inCD = input->GetCellData();
+    vtkCellData* outCD = surface->GetCellData();
+    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
+    const vtkIdType nPolys = input->GetNumberOfPolys();
+    outCD->CopyAllocate(inCD, nPolys);
+    for (vtkIdType c = 0; c < nPolys; ++c)
+    {
+      outCD->CopyData(inCD, first + c, c);
+    }
+    result.triangles = surface;
+  }
+  else
+  {
+    vtkNew<vtkPolyData> shallow;
+    shallow->ShallowCopy(input);
+    vtkNew<vtkTriangleFilter> triangulate;
+    triangulate->SetInputData(shallow);
+    triangulate->PassVertsOff();
+    triangulate->PassLinesOff();
+    triangulate->Update();
+    result.triangles = triangulate->GetOutput();
+  }
+
+  vtkPolyData* triangles = result.triangles;
+  const vtkIdType nPoints = triangles->GetNumberOfPoints();
+  const vtkIdType nTriangles = triangles->GetNumberOfPolys();
+  developability::TriangleMesh mesh;
+  mesh.vertices.resize(nPoints, 3);
+  for (vtkIdType p = 0; p < nPoints; ++p)
+  {
+    double x[3];
+    triangles->GetPoint(p, x);
+    mesh.vertices.row(p) << x[0], x[1], x[2];
+  }
+  mesh.faces.resize(nTriangles, 3);
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  vtkIdType f = 0;
+  vtkCellArray* polys = triangles->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids); ++f)
+  {
+    if (count != 3)
+    {
+      throw developability::InvalidInputError("triangulation left a cell with " +
+        std::to_string(count) + " points");
+    }
+    mesh.faces.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]);
+  }
+
+  if (mergeCoincidentPoints)
+  {
+    developability::VertexMergeResult merged = developability::mergeCoincidentVertices(mesh);
+    result.mesh = std::move(merged.mesh);
+    result.meshToInputPoint.assign(merged.outputToInput.begin(), merged.outputToInput.end());
+    result.mergedPoints = merged.mergedVertices;
+  }
+  else
+  {
+    result.mesh = std::move(mesh);
+    result.meshToInputPoint.resize(static_cast<size_t>(nPoints));
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      result.meshToInputPoint[p] = p;
+    }
+  }
+  return result;
+}
+
+vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, vtkPolyData* input)
+{
+  auto output = vtkSmartPointer<vtkPolyData>::New();
+  const vtkIdType nV = vertices.rows();
+  const vtkIdType nF = faces.rows();
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(nV);
+  for (vtkIdType v = 0; v < nV; ++v)
+  {
+    points->SetPoint(v, vertices(v, 0), vertices(v, 1), vertices(v, 2));
+  }
+  output->SetPoints(points);
+
+  vtkNew<vtkCellArray> polys;
+  polys->AllocateExact(nF, 3 * nF);
+  for (vtkIdType f = 0; f < nF; ++f)
+  {
+    const vtkIdType ids[3] = { faces(f, 0), faces(f, 1), faces(f, 2) };
+    polys->InsertNextCell(3, ids);
+  }
+  output->SetPolys(polys);
+
+  vtkPointData* inPD = source.triangles->GetPointData();
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyNormalsOff();
+  outPD->CopyAllocate(inPD, nV);
+  for (vtkIdType v = 0; v < nV; ++v)
+  {
+    outPD->CopyData(inPD, source.meshToInputPoint[v], v);
+  }
+
+  vtkCellData* inCD = source.triangles->GetCellData();
+  vtkCellData* outCD = output->GetCellData();
+  outCD->CopyNormalsOff();
+  if (source.triangles->GetNumberOfPolys() == nF)
+  {
+    outCD->CopyAllocate(inCD, nF);
+    for (vtkIdType f = 0; f < nF; ++f)
+    {
+      outCD->CopyData(inCD, f, f);
+    }
+  }
+  if (input && input->GetFieldData())
+  {
+    output->GetFieldData()->PassData(input->GetFieldData());
+  }
+  return output;
+}
+
+void setPointArray(vtkPolyData* output, const char* name, const Eigen::VectorXd& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(1);
+  array->SetNumberOfTuples(values.size());
+  for (vtkIdType v = 0; v < values.size(); ++v)
+  {
+    array->SetValue(v, values[v]);
+  }
+  output->GetPointData()->RemoveArray(name);
+  output->GetPointData()->AddArray(array);
+}
+
+void setPointArray(vtkPolyData* output, const char* name, const Eigen::MatrixX3d& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(values.rows());
+  for (vtkIdType v = 0; v < values.rows(); ++v)
+  {
+    const double tuple[3] = { values(v, 0), values(v, 1), values(v, 2) };
+    array->SetTypedTuple(v, tuple);
+  }
+  output->GetPointData()->RemoveArray(name);
+  output->GetPointData()->AddArray(array);
+}
+
+void setFieldArray(vtkPolyData* output, const char* name, const std::vector<double>& values)
+{
+  vtkNew<vtkDoubleArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  for (size_t k = 0; k < values.size(); ++k)
+  {
+    array->SetValue(static_cast<vtkIdType>(k), values[k]);
+  }
+  output->GetFieldData()->RemoveArray(name);
+  output->GetFieldData()->AddArray(array);
+}
+
+void setFieldArray(vtkPolyData* output, const char* name, int value)
+{
+  vtkNew<vtkIntArray> array;
+  array->SetName(name);
+  array->SetNumberOfTuples(1);
+  array->SetValue(0, value);
+  output->GetFieldData()->RemoveArray(name);
+  output->GetFieldData()->AddArray(array);
+}
+
+} // namespace vtkDevelopabilityMeshConversion

@@ -1,0 +1,60 @@
+/**
+ * @file vtkDevelopabilityMeshConversion.h
+ * Private conversion between vtkPolyData and developability::TriangleMesh, shared by every
+ * Developability filter: triangulation, coincident-point merge, and output construction with the
+ * attribute policy (point data mapped through the merge, cell data passed, stale normals dropped).
+ */
+#ifndef vtkDevelopabilityMeshConversion_h
+#define vtkDevelopabilityMeshConversion_h
+
+#include "developability/TriangleMesh.h"
+
+#include "vtkSmartPointer.h"
+#include "vtkType.h"
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace vtkDevelopabilityMeshConversion
+{
+
+/// A vtkPolyData's surface as a TriangleMesh, with what is needed to map attributes back.
+struct TriangleMeshInput
+{
+  /// The triangles (points shared with the input, point data = input point data, cell data = one
+  /// tuple per triangle).
+  vtkSmartPointer<vtkPolyData> triangles;
+  developability::TriangleMesh mesh;
+  /// For each mesh vertex, the input point it represents.
+  std::vector<vtkIdType> meshToInputPoint;
+  vtkIdType ignoredVertexCells = 0;
+  vtkIdType ignoredLineCells = 0;
+  vtkIdType mergedPoints = 0;
+};
+
+/// Triangulates polygons and strips of @p input (vtkTriangleFilter), ignores vertex and line cells
+/// (counted), copies the points in double precision and, if @p mergeCoincidentPoints, merges
+/// points with identical coordinates (stable: a clean mesh keeps its point order).
+/// Never modifies @p input. Throws developability::InvalidInputError on unconvertible input.
+TriangleMeshInput extractTriangleMesh(vtkPolyData* input, bool mergeCoincidentPoints);
+
+/// A new vtkPolyData with points @p vertices and triangles @p faces whose point data are those of
+/// @p source mapped through source.meshToInputPoint (normals dropped: the geometry changed) and
+/// whose cell data are those of source.triangles (same triangle order; cell normals dropped).
+/// The input's field data are passed.
+vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, vtkPolyData* input);
+
+/// Adds (replacing any array of the same name) a point-data array of 1 or 3 components.
+void setPointArray(vtkPolyData* output, const char* name, const Eigen::VectorXd& values);
+void setPointArray(vtkPolyData* output, const char* name, const Eigen::MatrixX3d& values);
+
+/// Adds (replacing) field-data arrays.
+void setFieldArray(vtkPolyData* output, const char* name, const std::vector<double>& values);
+void setFieldArray(vtkPolyData* output, const char* name, int value);
+
+} // namespace vtkDevelopabilityMeshConversion
+
+#endif

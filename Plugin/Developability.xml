@@ -1,0 +1,67 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="DevelopabilityFlow" class="vtkDevelopabilityFlowFilter" label="Developability Flow">
+      <Documentation
+        short_help="Evolve a triangle mesh toward a piecewise developable surface."
+        long_help="Minimizes a developability energy (Stein, Grinspun, Crane: Developability of Triangle Meshes, SIGGRAPH 2018) over the vertex positions, so that the mesh becomes made of flattenable pieces joined along seams.">
+        Developability Flow minimizes the covariance energy E = sum of lambda_i, where lambda_i is the
+        smallest eigenvalue of the normal covariance matrix A_i = sum of theta N N^T over the faces
+        around vertex i (paper eq. 3-4), by gradient descent with Armijo backtracking on coordinates
+        normalized to a unit bounding-box diagonal. Polygons and strips are triangulated; lines and
+        vertices are ignored with a warning. The mesh must be manifold, consistently oriented,
+        finite and free of zero-area triangles; otherwise the filter reports the problem and its
+        count. Output point data: DevelopabilityEnergy (per-vertex term lambda_i; zero at boundary
+        vertices and at vertices with fewer than four faces, the paper's triple points),
+        GaussianCurvature (angle defect 2 pi minus the angle sum, radians; zero on the boundary),
+        RulingDirection (unit eigenvector of the smallest eigenvalue of A_i, sign arbitrary; the
+        ruling line at hinge vertices). Field data: TotalEnergy, EnergyHistory (initial energy,
+        then one value per accepted iteration), Iterations. The input is never modified;
+        interrupting the filter returns the best mesh reached so far.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A surface mesh (vtkPolyData with triangles, polygons or strips).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="EnergyType" command="SetEnergyType" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Covariance"/>
+        </EnumerationDomain>
+        <Documentation>
+          The developability energy to minimize. Covariance: sum of the smallest eigenvalues
+          lambda_i of the angle-weighted normal covariance matrices (paper eq. 3-4), gradient of
+          eq. 10. Default Covariance.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>
+          Number of accepted descent steps. 0 evaluates only: the output points are the input
+          points (triangulated and merged), with the energy arrays computed. Default 200.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="GradientTolerance" command="SetGradientTolerance" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Stop when the norm of the energy gradient falls below this fraction of its value at the
+          start. Default 0.001.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Merge points with identical coordinates before building the connectivity (readers such
+          as OBJ split points at texture seams, which would leave cracks). Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Developability"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

@@ -1,0 +1,435 @@
+// Unit tests of vtkDevelopabilityFlowFilter in VTK's unit-test pattern: print, no input, empty input,
+// one triangle, quads, non-manifold input, input unmodified, array names and types.
+
+#include "vtkDevelopabilityArrayNames.h"
+#include "vtkDevelopabilityFlowFilter.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkCommand.h"
+#include "vtkDoubleArray.h"
+#include "vtkExecutive.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSphereSource.h"
+
+#include <array>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace
+{
+
+/// Records the error and warning messages of a VTK object (so they are not printed).
+class MessageObserver
+{
+public:
+  explicit MessageObserver(vtkObject* object)
+  {
+    this->Callback->SetClientData(this);
+    this->Callback->SetCallback(&MessageObserver::Record);
+    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
+    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
+  }
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+  bool ErrorContains(const std::string& text) const
+  {
+    for (const auto& e : this->Errors)
+    {
+      if (e.find(text) != std::string::npos)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+private:
+  static void Record(vtkObject*, unsigned long event, void* clientData, void* callData)
+  {
+    auto* self = static_cast<MessageObserver*>(clientData);
+    (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)
+      .emplace_back(static_cast<const char*>(callData));
+  }
+  vtkNew<vtkCallbackCommand> Callback;
+};
+
+vtkSmartPointer<vtkPolyData> MakeSphere(int resolution = 12)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(resolution);
+  sphere->SetPhiResolution(resolution);
+  sphere->Update();
+  vtkSmartPointer<vtkPolyData> mesh = sphere->GetOutput();
+  // Drop the source's normals from the picture? Keep them: the filter must not pass stale normals.
+  return mesh;
+}
+
+vtkSmartPointer<vtkPolyData> MakePolyData(
+  const std::vector<std::array<double, 3>>& points, const std::vector<std::vector<vtkIdType>>& cells)
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> p;
+  for (const auto& x : points)
+  {
+    p->InsertNextPoint(x.data());
+  }
+  vtkNew<vtkCellArray> polys;
+  for (const auto& c : cells)
+  {
+    polys->InsertNextCell(static_cast<vtkIdType>(c.size()), c.data());
+  }
+  mesh->SetPoints(p);
+  mesh->SetPolys(polys);
+  return mesh;
+}
+
+vtkDataArray* PointArray(vtkPolyData* data, const char* name)
+{
+  return data->GetPointData()->GetArray(name);
+}
+
+} // namespace
+
+TEST(DevelopabilityFlowFilter, PrintSelfMentionsEveryParameter)
+{
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  std::ostringstream out;
+  filter->Print(out);
+  for (const char* name : { "EnergyType", "MaximumIterations", "GradientTolerance", "MergeCoincidentPoints" })
+  {
+    EXPECT_NE(out.str().find(name), std::string::npos) << name;
+  }
+}
+
+TEST(DevelopabilityFlowFilter, DefaultsAreTheDocumentedOnes)
+{
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  EXPECT_EQ(filter->GetEnergyType(), vtkDevelopabilityFlowFilter::COVARIANCE);
+  EXPECT_EQ(filter->GetMaximumIterations(), 200);
+  EXPECT_DOUBLE_EQ(filter->GetGradientTolerance(), 1e-3);
+  EXPECT_TRUE(filter->GetMergeCoincidentPoints());
+  filter->SetMaximumIterations(-5);
+  EXPECT_EQ(filter->GetMaximumIterations(), 0);
+  filter->SetGradientTolerance(7.0);
+  EXPECT_DOUBLE_EQ(filter->GetGradientTolerance(), 1.0);
+  filter->SetEnergyType(3);
+  EXPECT_EQ(filter->GetEnergyType(), 0); // only Covariance in this version
+  EXPECT_STREQ(vtkDevelopabilityFlowFilter::GetEnergyTypeName(0), "Covariance");
+  EXPECT_EQ(vtkDevelopabilityFlowFilter::GetEnergyTypeFromName("Covariance"), 0);
+  EXPECT_EQ(vtkDevelopabilityFlowFilter::GetEnergyTypeFromName("Bogus"), -1);
+}
+
+TEST(DevelopabilityFlowFilter, NoInputIsAnErrorNotACrash)
+{
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  MessageObserver executiveMessages(filter->GetExecutive());
+  filter->Update();
+  EXPECT_FALSE(messages.Errors.empty() && executiveMessages.Errors.empty());
+}
+
+TEST(DevelopabilityFlowFilter, EmptyInputGivesEmptyOutput)
+{
+  vtkNew<vtkPolyData> empty;
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputData(empty);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty());
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfCells(), 0);
+}
+
+TEST(DevelopabilityFlowFilter, OneTriangle)
+{
+  auto triangle = MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } }, { { 0, 1, 2 } });
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputData(triangle);
+  filter->Update();
+  ASSERT_TRUE(messages.Errors.empty());
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPoints(), 3);
+  EXPECT_EQ(out->GetNumberOfPolys(), 1);
+  // Every vertex is a boundary vertex: no energy term, nothing moves.
+  vtkDataArray* energy = PointArray(out, vtkDevelopabilityArrayNames::DevelopabilityEnergy);
+  ASSERT_NE(energy, nullptr);
+  for (vtkIdType v = 0; v < 3; ++v)
+  {
+    EXPECT_EQ(energy->GetComponent(v, 0), 0.0);
+    double a[3], b[3];
+    out->GetPoint(v, a);
+    triangle->GetPoint(v, b);
+    EXPECT_EQ(a[0], b[0]);
+    EXPECT_EQ(a[1], b[1]);
+    EXPECT_EQ(a[2], b[2]);
+  }
+  EXPECT_EQ(out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::Iterations)->GetComponent(0, 0), 0);
+}
+
+TEST(DevelopabilityFlowFilter, QuadsAreTriangulated)
+{
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(4, 3);
+  plane->Update();
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputConnection(plane->GetOutputPort());
+  filter->SetMaximumIterations(5);
+  filter->Update();
+  ASSERT_TRUE(messages.Errors.empty());
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPoints(), 20);
+  EXPECT_EQ(out->GetNumberOfPolys(), 24);
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = out->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    EXPECT_EQ(count, 3);
+  }
+  // A flat sheet is developable: zero energy, zero curvature.
+  vtkDataArray* energy = PointArray(out, vtkDevelopabilityArrayNames::DevelopabilityEnergy);
+  ASSERT_NE(energy, nullptr);
+  EXPECT_LT(energy->GetRange()[1], 1e-20);
+}
+
+TEST(DevelopabilityFlowFilter, NonManifoldInputIsAnError)
+{
+  // Three triangles on edge (0, 1).
+  auto fin = MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 } },
+    { { 0, 1, 2 }, { 1, 0, 3 }, { 0, 1, 4 } });
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputData(fin);
+  filter->Update();
+  EXPECT_TRUE(messages.ErrorContains("1 non-manifold edge")) << (messages.Errors.empty() ? "" : messages.Errors[0]);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+TEST(DevelopabilityFlowFilter, NonFiniteCoordinatesAreAnError)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(8);
+  sphere->GetPoints()->SetPoint(3, std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputData(sphere);
+  filter->Update();
+  EXPECT_TRUE(messages.ErrorContains("1 vertex with NaN/Inf coordinates"));
+}
+
+TEST(DevelopabilityFlowFilter, InputIsNotModified)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(12);
+  vtkNew<vtkPolyData> copy;
+  copy->DeepCopy(sphere);
+  const vtkMTimeType mtime = sphere->GetMTime();
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(10);
+  filter->Update();
+  EXPECT_EQ(sphere->GetMTime(), mtime);
+  ASSERT_EQ(sphere->GetNumberOfPoints(), copy->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    sphere->GetPoint(p, a);
+    copy->GetPoint(p, b);
+    EXPECT_EQ(a[0], b[0]);
+    EXPECT_EQ(a[1], b[1]);
+    EXPECT_EQ(a[2], b[2]);
+  }
+  EXPECT_EQ(sphere->GetPointData()->GetNumberOfArrays(), copy->GetPointData()->GetNumberOfArrays());
+  EXPECT_EQ(sphere->GetFieldData()->GetNumberOfArrays(), 0);
+}
+
+TEST(DevelopabilityFlowFilter, ArraysHaveTheSpecifiedNamesAndTypes)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(12);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(20);
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  const vtkIdType n = out->GetNumberOfPoints();
+  for (const char* name : { vtkDevelopabilityArrayNames::DevelopabilityEnergy,
+         vtkDevelopabilityArrayNames::GaussianCurvature })
+  {
+    vtkDoubleArray* a = vtkDoubleArray::SafeDownCast(PointArray(out, name));
+    ASSERT_NE(a, nullptr) << name;
+    EXPECT_EQ(a->GetNumberOfComponents(), 1);
+    EXPECT_EQ(a->GetNumberOfTuples(), n);
+  }
+  vtkDoubleArray* ruling =
+    vtkDoubleArray::SafeDownCast(PointArray(out, vtkDevelopabilityArrayNames::RulingDirection));
+  ASSERT_NE(ruling, nullptr);
+  EXPECT_EQ(ruling->GetNumberOfComponents(), 3);
+  EXPECT_EQ(ruling->GetNumberOfTuples(), n);
+
+  vtkFieldData* fd = out->GetFieldData();
+  vtkDoubleArray* total = vtkDoubleArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::TotalEnergy));
+  vtkDoubleArray* history = vtkDoubleArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::EnergyHistory));
+  vtkIntArray* iterations = vtkIntArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::Iterations));
+  ASSERT_NE(total, nullptr);
+  ASSERT_NE(history, nullptr);
+  ASSERT_NE(iterations, nullptr);
+  EXPECT_EQ(total->GetNumberOfTuples(), 1);
+  EXPECT_GT(iterations->GetValue(0), 0);
+  EXPECT_EQ(history->GetNumberOfTuples(), iterations->GetValue(0) + 1);
+  EXPECT_LT(total->GetValue(0), history->GetValue(0)); // the flow lowers the energy
+  EXPECT_EQ(history->GetValue(history->GetNumberOfTuples() - 1), total->GetValue(0));
+  // Stale normals are not passed; the sphere's other arrays are none.
+  EXPECT_EQ(out->GetPointData()->GetNormals(), nullptr);
+}
+
+TEST(DevelopabilityFlowFilter, ZeroIterationsKeepsThePointsInOrder)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(10);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(0);
+  filter->Update();
+  vtkPolyData* out = filter->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    out->GetPoint(p, a);
+    sphere->GetPoint(p, b);
+    EXPECT_EQ(a[0], b[0]);
+    EXPECT_EQ(a[1], b[1]);
+    EXPECT_EQ(a[2], b[2]);
+  }
+  EXPECT_EQ(out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::Iterations)->GetComponent(0, 0), 0);
+  // Gauss–Bonnet on the closed sphere: Σ Ω = 4π.
+  vtkDataArray* curvature = PointArray(out, vtkDevelopabilityArrayNames::GaussianCurvature);
+  double sum = 0.0;
+  for (vtkIdType p = 0; p < curvature->GetNumberOfTuples(); ++p)
+  {
+    sum += curvature->GetComponent(p, 0);
+  }
+  EXPECT_NEAR(sum, 4.0 * M_PI, 1e-6);
+}
+
+TEST(DevelopabilityFlowFilter, MergesCoincidentPointsAndMapsPointData)
+{
+  // Square split into two triangles with point 2 duplicated as point 4 (as OBJ readers do).
+  auto split = MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 }, { 1, 1, 0 } },
+    { { 0, 1, 2 }, { 0, 4, 3 } });
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetName("Label");
+  for (int k = 0; k < 5; ++k)
+  {
+    scalars->InsertNextValue(10.0f * k);
+  }
+  split->GetPointData()->AddArray(scalars);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  filter->SetInputData(split);
+  filter->SetMaximumIterations(0);
+  filter->Update();
+  vtkPolyData* merged = filter->GetOutput();
+  EXPECT_EQ(merged->GetNumberOfPoints(), 4);
+  vtkDataArray* label = merged->GetPointData()->GetArray("Label");
+  ASSERT_NE(label, nullptr);
+  EXPECT_EQ(label->GetComponent(2, 0), 20.0);
+  EXPECT_EQ(label->GetComponent(3, 0), 30.0);
+
+  // Without merging, the two triangles touch at vertex 0 only: a non-manifold vertex.
+  filter->MergeCoincidentPointsOff();
+  MessageObserver messages(filter);
+  filter->Update();
+  EXPECT_TRUE(messages.ErrorContains("1 non-manifold vertex (MergeCoincidentPoints is off)"));
+}
+
+TEST(DevelopabilityFlowFilter, LinesAndVerticesAreIgnoredWithAWarning)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(8);
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType line[2] = { 0, 1 };
+  lines->InsertNextCell(2, line);
+  sphere->SetLines(lines);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(0);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty());
+  EXPECT_EQ(messages.Warnings.size(), 1u);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfLines(), 0);
+  EXPECT_EQ(filter->GetOutput()->GetNumberOfPolys(), sphere->GetNumberOfPolys());
+}
+
+TEST(DevelopabilityFlowFilter, AbortReturnsTheBestMeshSoFar)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(16);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(5000);
+  filter->SetGradientTolerance(0.0);
+  int events = 0;
+  vtkNew<vtkCallbackCommand> abortAfterThree;
+  abortAfterThree->SetClientData(&events);
+  abortAfterThree->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void*) {
+    int* count = static_cast<int*>(clientData);
+    if (++*count == 4)
+    {
+      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+    }
+  });
+  filter->AddObserver(vtkCommand::ProgressEvent, abortAfterThree);
+  MessageObserver messages(filter);
+  filter->Update();
+  EXPECT_TRUE(messages.Errors.empty());
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_EQ(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+  const double iterations =
+    out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::Iterations)->GetComponent(0, 0);
+  EXPECT_GE(iterations, 1);
+  EXPECT_LT(iterations, 10);
+  ASSERT_NE(PointArray(out, vtkDevelopabilityArrayNames::DevelopabilityEnergy), nullptr);
+}
+
+#include <fstream>
+#include <regex>
+
+TEST(DevelopabilityFlowFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
+{
+  std::ifstream file(DEVELOPABILITY_PLUGIN_XML);
+  ASSERT_TRUE(file.good()) << DEVELOPABILITY_PLUGIN_XML;
+  const std::string xml((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+  auto property = [&xml](const std::string& name) {
+    const std::regex pattern("<(Int|Double)VectorProperty name=\"" + name +
+      "\" command=\"Set" + name + "\"[^>]*default_values=\"([^\"]*)\"[^>]*>([\\s\\S]*?)</\\1VectorProperty>");
+    std::smatch match;
+    EXPECT_TRUE(std::regex_search(xml, match, pattern)) << name;
+    return std::make_pair(match.size() > 2 ? match[2].str() : std::string(),
+      match.size() > 3 ? match[3].str() : std::string());
+  };
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  EXPECT_EQ(std::stoi(property("EnergyType").first), filter->GetEnergyType());
+  EXPECT_EQ(std::stoi(property("MaximumIterations").first), filter->GetMaximumIterations());
+  EXPECT_DOUBLE_EQ(std::stod(property("GradientTolerance").first), filter->GetGradientTolerance());
+  EXPECT_EQ(std::stoi(property("MergeCoincidentPoints").first) != 0, filter->GetMergeCoincidentPoints());
+  // Ranges equal the clamp ranges of the setters.
+  EXPECT_NE(property("MaximumIterations").second.find("min=\"0\" max=\"100000\""), std::string::npos);
+  EXPECT_NE(property("GradientTolerance").second.find("min=\"0\" max=\"1\""), std::string::npos);
+  filter->SetMaximumIterations(100001);
+  EXPECT_EQ(filter->GetMaximumIterations(), 100000);
+  EXPECT_NE(xml.find("label=\"Developability Flow\""), std::string::npos);
+  EXPECT_NE(xml.find("<ShowInMenu category=\"Developability\"/>"), std::string::npos);
+}
