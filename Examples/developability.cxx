@@ -266,6 +266,9 @@ void writeSurface(vtkPolyData* surface, const std::string& path)
   if (extension == ".vtp")
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
+    // Inline base64 rather than the default appended block: Debian 12's expat (2.5.0+deb12u5,
+    // with reparse deferral) makes VTK's XML readers fail on appended data of more than a few kB.
+    writer->SetDataModeToBinary();
     runWriter(writer.Get(), surface, path);
   }
   else if (extension == ".obj")

@@ -3,4 +3,5 @@ include(GoogleTest)
 
 add_subdirectory(Core)
 add_subdirectory(Filters)
+add_subdirectory(CLI)
 add_subdirectory(Python)

@@ -1,0 +1,4 @@
+add_test(NAME CLI.CommandLine
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestCommandLine.sh" $<TARGET_FILE:developability>
+    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work")
+set_tests_properties(CLI.CommandLine PROPERTIES TIMEOUT 300)

@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# Tests of the `developability` command line: usage errors, bad input, output formats, and the flow
+# on a generated mesh and (when ../shared/data is present) on a real mesh.
+# usage: TestCommandLine.sh DEVELOPABILITY_EXECUTABLE SOURCE_DIR WORK_DIR
+set -u
+cli="$1"
+source_dir="$2"
+work="$3"
+mkdir -p "$work"
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+expect_status() { # expected-status description command...
+  local expected="$1" description="$2"
+  shift 2
+  "$@" >"$work/stdout" 2>"$work/stderr"
+  local status=$?
+  [ "$status" -eq "$expected" ] || fail "$description: exit status $status, expected $expected ($(head -c 300 "$work/stderr"))"
+}
+energy_drop_percent() { # prints the relative change (percent) from the summary line of stdout
+  sed -n 's/.*energy [A-Za-z]*: \([^ ]*\) -> \([^ ]*\) .*/\1 \2/p' "$work/stdout" |
+    awk '{ if ($1 > 0) printf "%.3f", 100 * ($1 - $2) / $1; else print "nan" }'
+}
+
+# Usage.
+expect_status 0 "--help" "$cli" --help
+grep -q -- "--maximum-iterations" "$work/stdout" || fail "--help does not document --maximum-iterations"
+grep -q -- "--gradient-tolerance" "$work/stdout" || fail "--help does not document --gradient-tolerance"
+expect_status 2 "no arguments" "$cli"
+expect_status 2 "unknown command" "$cli" frobnicate x.obj
+grep -q "unknown command 'frobnicate'" "$work/stderr" || fail "unknown command not named"
+expect_status 2 "unknown option" "$cli" flow "$source_dir/Data/cube.obj" --bogus
+expect_status 2 "bad iteration count" "$cli" flow "$source_dir/Data/cube.obj" --maximum-iterations -3
+expect_status 2 "unavailable energy" "$cli" flow "$source_dir/Data/cube.obj" --energy-type Nonsense
+expect_status 2 "unsupported output format" "$cli" flow "$source_dir/Data/cube.obj" -o "$work/out.xyz"
+
+# Bad input.
+expect_status 1 "missing input" "$cli" flow "$work/does-not-exist.obj"
+grep -q "cannot open input file" "$work/stderr" || fail "missing input not reported"
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n' >"$work/fin.obj"
+expect_status 1 "non-manifold input" "$cli" flow "$work/fin.obj" -q
+grep -q "1 non-manifold edge" "$work/stderr" || fail "non-manifold edge not reported: $(cat "$work/stderr")"
+printf 'not a mesh\n' >"$work/garbage.ply"
+expect_status 1 "unreadable input" "$cli" flow "$work/garbage.ply" -q
+
+# Coincident points split by the reader are merged (square with a duplicated corner).
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 1 5 4\n' >"$work/split.obj"
+expect_status 0 "split square" "$cli" flow "$work/split.obj" --maximum-iterations 0
+grep -q "flow: 4 vertices, 2 triangles" "$work/stdout" || fail "split points were not merged: $(cat "$work/stdout")"
+expect_status 1 "split square without merging" "$cli" flow "$work/split.obj" --no-merge-coincident-points -q
+grep -q "non-manifold vertex" "$work/stderr" || fail "unmerged split square not reported"
+
+# Flow on a generated mesh, every output format.
+for extension in vtp obj ply; do
+  rm -f "$work/sheet.$extension"
+  expect_status 0 "flow -> .$extension" "$cli" flow "$source_dir/Data/noisy_developable_sheet.obj" \
+    --maximum-iterations 30 -o "$work/sheet.$extension"
+  [ -s "$work/sheet.$extension" ] || fail "flow did not write sheet.$extension"
+done
+drop=$(energy_drop_percent)
+awk -v d="$drop" 'BEGIN { exit !(d > 50) }' || fail "30 iterations on the noisy sheet lowered the energy by only $drop %"
+grep -q "DevelopabilityEnergy" "$work/sheet.vtp" || fail "sheet.vtp lacks DevelopabilityEnergy"
+grep -q "EnergyHistory" "$work/sheet.vtp" || fail "sheet.vtp lacks EnergyHistory"
+# What we write, we read back (all three formats).
+for extension in vtp obj ply; do
+  expect_status 0 "read back .$extension" "$cli" flow "$work/sheet.$extension" --maximum-iterations 0
+  grep -q "flow: 625 vertices, 1152 triangles" "$work/stdout" || fail "sheet.$extension did not read back: $(cat "$work/stdout" "$work/stderr" | head -c 300)"
+done
+
+# Zero iterations: the points are the input points.
+expect_status 0 "evaluate only" "$cli" flow "$source_dir/Data/torus.obj" --maximum-iterations 0 -o "$work/torus.obj"
+diff <(grep '^v ' "$source_dir/Data/torus.obj" | awk '{ printf "%.12g %.12g %.12g\n", $2, $3, $4 }') \
+  <(grep '^v ' "$work/torus.obj" | awk '{ printf "%.12g %.12g %.12g\n", $2, $3, $4 }') >/dev/null ||
+  fail "--maximum-iterations 0 moved points"
+
+# A real mesh: 50 iterations lower the covariance energy by at least 20 % (issue 2, "done when").
+real_mesh="$source_dir/../shared/data/bunny.obj"
+if [ -f "$real_mesh" ]; then
+  expect_status 0 "flow on the bunny" "$cli" flow "$real_mesh" --maximum-iterations 50 -o "$work/bunny.vtp"
+  drop=$(energy_drop_percent)
+  echo "bunny, 50 iterations: $(grep '^flow:' "$work/stdout")"
+  awk -v d="$drop" 'BEGIN { exit !(d >= 20) }' || fail "50 iterations on the bunny lowered the energy by only $drop %"
+else
+  echo "skipped the real-mesh check: $real_mesh not present"
+fi
+
+if [ "$failures" -gt 0 ]; then
+  echo "$failures failure(s)"
+  exit 1
+fi
+echo "TestCommandLine: all checks passed"
