@@ -174,8 +174,8 @@ private:
     self->lastPercent_ = percent;
     const int width = 40;
     const int filled = width * percent / 100;
-    std::fprintf(stderr, "\r%s [%s%s] %3d%%", self->label_.c_str(), std::string(filled, '#').c_str(),
-      std::string(width - filled, ' ').c_str(), percent);
+    std::fprintf(stderr, "\r%s [%s%s] %3d%%", self->label_.c_str(),
+      std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), percent);
     std::fflush(stderr);
     self->drawn_ = true;
   }
@@ -184,6 +184,14 @@ private:
   bool drawn_ = false;
   int lastPercent_ = -1;
 };
+
+template <class Reader>
+vtkSmartPointer<Reader> makeReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
 
 vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
 {
@@ -195,34 +203,25 @@ vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
   vtkSmartPointer<vtkAlgorithm> reader;
   if (extension == ".obj")
   {
-    auto r = vtkSmartPointer<vtkOBJReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = makeReader<vtkOBJReader>(path);
   }
   else if (extension == ".ply")
   {
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = makeReader<vtkPLYReader>(path);
   }
   else if (extension == ".stl")
   {
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->SetFileName(path.c_str());
-    r->MergingOff(); // the filter merges coincident points itself (stable order)
-    reader = r;
+    auto stl = makeReader<vtkSTLReader>(path);
+    stl->MergingOff(); // the filter merges coincident points itself (stable order)
+    reader = stl;
   }
   else if (extension == ".vtp")
   {
-    auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = makeReader<vtkXMLPolyDataReader>(path);
   }
   else if (extension == ".vtk")
   {
-    auto r = vtkSmartPointer<vtkPolyDataReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    reader = makeReader<vtkPolyDataReader>(path);
   }
   else
   {
@@ -326,7 +325,8 @@ int runFlow(const std::vector<std::string>& arguments)
   for (size_t k = 0; k < arguments.size(); ++k)
   {
     const std::string& a = arguments[k];
-    auto value = [&]() -> std::string {
+    auto value = [&]() -> std::string
+    {
       if (k + 1 >= arguments.size())
       {
         throw UsageError{ a + " needs a value" };
@@ -348,7 +348,8 @@ int runFlow(const std::vector<std::string>& arguments)
       const int type = vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(name.c_str());
       if (type < 0)
       {
-        throw UsageError{ "unknown or unavailable --energy-type '" + name + "' (available: Covariance)" };
+        throw UsageError{ "unknown or unavailable --energy-type '" + name +
+          "' (available: Covariance)" };
       }
       flow->SetEnergyType(type);
     }
@@ -394,7 +395,8 @@ int runFlow(const std::vector<std::string>& arguments)
     const std::string extension = lowerExtension(output);
     if (extension != ".vtp" && extension != ".obj" && extension != ".ply")
     {
-      throw UsageError{ "unsupported output format '" + extension + "' (supported: .vtp .obj .ply)" };
+      throw UsageError{ "unsupported output format '" + extension +
+        "' (supported: .vtp .obj .ply)" };
     }
   }
 
@@ -430,9 +432,10 @@ int runFlow(const std::vector<std::string>& arguments)
       static_cast<int>(fieldValue(result, vtkDevelopabilityArrayNames::Iterations, 0));
     std::ostringstream summary;
     summary.precision(6);
-    summary << "flow: " << result->GetNumberOfPoints() << " vertices, " << result->GetNumberOfPolys()
-            << " triangles, energy " << vtkDevelopabilityFlowFilter::GetEnergyTypeName(flow->GetEnergyType())
-            << ": " << initial << " -> " << final;
+    summary << "flow: " << result->GetNumberOfPoints() << " vertices, "
+            << result->GetNumberOfPolys() << " triangles, energy "
+            << vtkDevelopabilityFlowFilter::GetEnergyTypeName(flow->GetEnergyType()) << ": "
+            << initial << " -> " << final;
     if (initial > 0.0)
     {
       summary.precision(3);

@@ -82,8 +82,8 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
     if (!report.isValid())
     {
       vtkErrorMacro("Cannot run Developability Flow on this mesh: "
-        << report.describe() << (this->MergeCoincidentPoints ? "" : " (MergeCoincidentPoints is off)")
-        << ".");
+        << report.describe()
+        << (this->MergeCoincidentPoints ? "" : " (MergeCoincidentPoints is off)") << ".");
       return 0;
     }
 
@@ -114,8 +114,8 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
     output->ShallowCopy(flowed);
     if (result.aborted)
     {
-      vtkWarningMacro("Developability Flow aborted after " << result.iterations
-                                                           << " iterations; returning the best mesh so far.");
+      vtkWarningMacro("Developability Flow aborted after "
+        << result.iterations << " iterations; returning the best mesh so far.");
     }
   }
   catch (const std::exception& error)

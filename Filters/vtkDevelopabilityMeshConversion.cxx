@@ -95,10 +95,11 @@ TriangleMeshInput extractTriangleMesh(vtkPolyData* input, bool mergeCoincidentPo
   {
     if (count != 3)
     {
-      throw developability::InvalidInputError("triangulation left a cell with " +
-        std::to_string(count) + " points");
+      throw developability::InvalidInputError(
+        "triangulation left a cell with " + std::to_string(count) + " points");
     }
-    mesh.faces.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]), static_cast<int>(ids[2]);
+    mesh.faces.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]),
+      static_cast<int>(ids[2]);
   }
 
   if (mergeCoincidentPoints)

@@ -5,14 +5,15 @@
 
 #include <Eigen/Eigenvalues>
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <string>
-#include <Eigen/Geometry>
 
 namespace developability
 {
 
-void smallestEigenpair(const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector)
+void smallestEigenpair(
+  const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector)
 {
   // Iterative tridiagonal QR: eigenvalues ascending, orthonormal eigenvector columns.
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(matrix, Eigen::ComputeEigenvectors);
@@ -90,8 +91,8 @@ double CovarianceEnergy::evaluate(
   const Index nF = static_cast<Index>(faces_.rows());
   if (vertices.rows() != nV)
   {
-    throw InvalidInputError("CovarianceEnergy: expected " + std::to_string(nV) +
-      " vertices, got " + std::to_string(vertices.rows()));
+    throw InvalidInputError("CovarianceEnergy: expected " + std::to_string(nV) + " vertices, got " +
+      std::to_string(vertices.rows()));
   }
 
   // Pass 1 (faces): N_ijk, A_ijk, θ.

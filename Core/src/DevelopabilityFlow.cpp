@@ -67,10 +67,12 @@ DevelopabilityFlowResult runDevelopabilityFlow(
     Eigen::MatrixX3d positions =
       (input.vertices.rowwise() - normalization.centre) / normalization.scale;
     Eigen::MatrixX3d gradientMatrix(nV, 3);
-    const Objective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* gradient) {
+    const Objective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* gradient)
+    {
       positions = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>>(
         x.data(), nV, 3);
-      const double value = energy->evaluate(positions, gradient ? &gradientMatrix : nullptr, nullptr);
+      const double value =
+        energy->evaluate(positions, gradient ? &gradientMatrix : nullptr, nullptr);
       if (gradient)
       {
         gradient->resize(3 * nV);

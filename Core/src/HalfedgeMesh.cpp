@@ -19,9 +19,8 @@ HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices
     {
       if (faces(f, c) < 0 || faces(f, c) >= nV)
       {
-        throw InvalidInputError("HalfedgeMesh: face " + std::to_string(f) +
-          " references vertex " + std::to_string(faces(f, c)) + " outside [0, " +
-          std::to_string(nV) + ")");
+        throw InvalidInputError("HalfedgeMesh: face " + std::to_string(f) + " references vertex " +
+          std::to_string(faces(f, c)) + " outside [0, " + std::to_string(nV) + ")");
       }
     }
     if (faces(f, 0) == faces(f, 1) || faces(f, 1) == faces(f, 2) || faces(f, 2) == faces(f, 0))
@@ -47,9 +46,10 @@ HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices
       corners.push_back({ std::min(a, b), std::max(a, b), f, c });
     }
   }
-  std::sort(corners.begin(), corners.end(), [](const Corner& x, const Corner& y) {
-    return std::tie(x.low, x.high, x.face, x.corner) < std::tie(y.low, y.high, y.face, y.corner);
-  });
+  std::sort(corners.begin(), corners.end(),
+    [](const Corner& x, const Corner& y) {
+      return std::tie(x.low, x.high, x.face, x.corner) < std::tie(y.low, y.high, y.face, y.corner);
+    });
 
   std::vector<Index> faceCornerHalfedge(static_cast<size_t>(3 * nF), -1);
   halfedgeTail_.reserve(corners.size() + corners.size() / 2 + 2);
@@ -177,8 +177,8 @@ Index HalfedgeMesh::previous(Index h) const
     p = halfedgeNext_[p];
     if (++guard > numberOfHalfedges())
     {
-      throw TopologyError("HalfedgeMesh: next() does not cycle back to halfedge " +
-        std::to_string(h));
+      throw TopologyError(
+        "HalfedgeMesh: next() does not cycle back to halfedge " + std::to_string(h));
     }
   }
   return p;
@@ -292,7 +292,8 @@ Index HalfedgeMesh::eulerCharacteristic() const
 
 void HalfedgeMesh::validate() const
 {
-  auto fail = [](const std::string& what) { throw TopologyError("HalfedgeMesh::validate: " + what); };
+  auto fail = [](const std::string& what)
+  { throw TopologyError("HalfedgeMesh::validate: " + what); };
   const Index nH = numberOfHalfedges();
   const Index nV = numberOfVertices();
   const Index nF = numberOfFaces();

@@ -21,7 +21,8 @@ TriangleGeometry computeTriangleGeometry(
   {
     g.normal = cross / doubleArea;
   }
-  // θ at a corner between outgoing edges a and b: atan2(|a × b|, a·b); |a × b| = 2A for every corner.
+  // θ at a corner between outgoing edges a and b: atan2(|a × b|, a·b); |a × b| = 2A for every
+  // corner.
   g.angles[0] = std::atan2(doubleArea, eij.dot(-eki));
   g.angles[1] = std::atan2(doubleArea, ejk.dot(-eij));
   g.angles[2] = std::atan2(doubleArea, eki.dot(-ejk));
@@ -34,8 +35,8 @@ Eigen::Vector3d triangleAreaGradient(
   return 0.5 * normal.cross(fk - fj);
 }
 
-Eigen::Matrix3d triangleNormalJacobian(const Eigen::Vector3d& fj, const Eigen::Vector3d& fk,
-  const Eigen::Vector3d& normal, double area)
+Eigen::Matrix3d triangleNormalJacobian(
+  const Eigen::Vector3d& fj, const Eigen::Vector3d& fk, const Eigen::Vector3d& normal, double area)
 {
   return ((fk - fj).cross(normal) / (2.0 * area)) * normal.transpose();
 }

@@ -14,7 +14,8 @@ namespace developability
 namespace
 {
 
-TriangleMesh fromLists(const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3i>& triangles)
+TriangleMesh fromLists(
+  const std::vector<Eigen::Vector3d>& points, const std::vector<Eigen::Vector3i>& triangles)
 {
   TriangleMesh mesh;
   mesh.vertices.resize(static_cast<Index>(points.size()), 3);
@@ -93,13 +94,14 @@ TriangleMesh makeIcosphere(int subdivisions)
     p.normalize();
   }
   std::vector<Eigen::Vector3i> triangles = { { 0, 11, 5 }, { 0, 5, 1 }, { 0, 1, 7 }, { 0, 7, 10 },
-    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 },
-    { 3, 9, 4 }, { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 },
-    { 6, 2, 10 }, { 8, 6, 7 }, { 9, 8, 1 } };
+    { 0, 10, 11 }, { 1, 5, 9 }, { 5, 11, 4 }, { 11, 10, 2 }, { 10, 7, 6 }, { 7, 1, 8 }, { 3, 9, 4 },
+    { 3, 4, 2 }, { 3, 2, 6 }, { 3, 6, 8 }, { 3, 8, 9 }, { 4, 9, 5 }, { 2, 4, 11 }, { 6, 2, 10 },
+    { 8, 6, 7 }, { 9, 8, 1 } };
   for (int s = 0; s < subdivisions; ++s)
   {
     std::map<std::pair<int, int>, int> midpoint;
-    auto split = [&](int a, int b) {
+    auto split = [&](int a, int b)
+    {
       const auto key = std::minmax(a, b);
       const auto it = midpoint.find(key);
       if (it != midpoint.end())
@@ -138,12 +140,14 @@ TriangleMesh makeOpenCone(
 {
   requirePositive(segments - 2, "segments - 2");
   requirePositive(rings, "rings");
-  return makeGrid(segments, rings, true, false, [&](int i, int j) {
-    const double phi = 2.0 * M_PI * i / segments;
-    const double s = static_cast<double>(j) / rings;
-    const double r = (1.0 - s) * bottomRadius + s * topRadius;
-    return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), s * height);
-  });
+  return makeGrid(segments, rings, true, false,
+    [&](int i, int j)
+    {
+      const double phi = 2.0 * M_PI * i / segments;
+      const double s = static_cast<double>(j) / rings;
+      const double r = (1.0 - s) * bottomRadius + s * topRadius;
+      return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), s * height);
+    });
 }
 
 TriangleMesh makeFoldedSheet(int n, double foldAngle)
@@ -153,16 +157,18 @@ TriangleMesh makeFoldedSheet(int n, double foldAngle)
   {
     throw InvalidInputError("makeFoldedSheet: n must be even so that x = 0.5 is a grid line");
   }
-  return makeGrid(n, n, false, false, [&](int i, int j) {
-    const double x = static_cast<double>(i) / n;
-    const double y = static_cast<double>(j) / n;
-    if (x <= 0.5)
+  return makeGrid(n, n, false, false,
+    [&](int i, int j)
     {
-      return Eigen::Vector3d(x, y, 0.0);
-    }
-    const double d = x - 0.5;
-    return Eigen::Vector3d(0.5 + d * std::cos(foldAngle), y, d * std::sin(foldAngle));
-  });
+      const double x = static_cast<double>(i) / n;
+      const double y = static_cast<double>(j) / n;
+      if (x <= 0.5)
+      {
+        return Eigen::Vector3d(x, y, 0.0);
+      }
+      const double d = x - 0.5;
+      return Eigen::Vector3d(0.5 + d * std::cos(foldAngle), y, d * std::sin(foldAngle));
+    });
 }
 
 TriangleMesh makeNoisyDevelopableSheet(
@@ -172,16 +178,18 @@ TriangleMesh makeNoisyDevelopableSheet(
   requirePositive(nv, "nv");
   const double width = 2.0;
   const double radius = bendAngle > 0.0 ? width / bendAngle : 0.0;
-  TriangleMesh sheet = makeGrid(nu, nv, false, false, [&](int i, int j) {
-    const double s = width * (static_cast<double>(i) / nu - 0.5);
-    const double y = 2.0 * static_cast<double>(j) / nv;
-    if (radius == 0.0)
+  TriangleMesh sheet = makeGrid(nu, nv, false, false,
+    [&](int i, int j)
     {
-      return Eigen::Vector3d(s, y, 0.0);
-    }
-    const double phi = s / radius; // arc length s on a circle of this radius: isometric bend
-    return Eigen::Vector3d(radius * std::sin(phi), y, radius * (1.0 - std::cos(phi)));
-  });
+      const double s = width * (static_cast<double>(i) / nu - 0.5);
+      const double y = 2.0 * static_cast<double>(j) / nv;
+      if (radius == 0.0)
+      {
+        return Eigen::Vector3d(s, y, 0.0);
+      }
+      const double phi = s / radius; // arc length s on a circle of this radius: isometric bend
+      return Eigen::Vector3d(radius * std::sin(phi), y, radius * (1.0 - std::cos(phi)));
+    });
   const double edge = width / nu;
   return perturbVertices(sheet, noise * edge, seed);
 }
@@ -190,12 +198,14 @@ TriangleMesh makeTorus(int majorSegments, int minorSegments, double majorRadius,
 {
   requirePositive(majorSegments - 2, "majorSegments - 2");
   requirePositive(minorSegments - 2, "minorSegments - 2");
-  return makeGrid(majorSegments, minorSegments, true, true, [&](int i, int j) {
-    const double u = 2.0 * M_PI * i / majorSegments;
-    const double v = 2.0 * M_PI * j / minorSegments;
-    const double r = majorRadius + minorRadius * std::cos(v);
-    return Eigen::Vector3d(r * std::cos(u), r * std::sin(u), minorRadius * std::sin(v));
-  });
+  return makeGrid(majorSegments, minorSegments, true, true,
+    [&](int i, int j)
+    {
+      const double u = 2.0 * M_PI * i / majorSegments;
+      const double v = 2.0 * M_PI * j / minorSegments;
+      const double r = majorRadius + minorRadius * std::cos(v);
+      return Eigen::Vector3d(r * std::cos(u), r * std::sin(u), minorRadius * std::sin(v));
+    });
 }
 
 TriangleMesh makeCube(int n)
@@ -214,10 +224,12 @@ TriangleMesh makeCube(int n)
     { 0, 0, 2 } };
   for (int side = 0; side < 6; ++side)
   {
-    const TriangleMesh grid = makeGrid(n, n, false, false, [&](int i, int j) {
-      return Eigen::Vector3d(o[side] + a[side] * (static_cast<double>(i) / n) +
-        b[side] * (static_cast<double>(j) / n));
-    });
+    const TriangleMesh grid = makeGrid(n, n, false, false,
+      [&](int i, int j)
+      {
+        return Eigen::Vector3d(o[side] + a[side] * (static_cast<double>(i) / n) +
+          b[side] * (static_cast<double>(j) / n));
+      });
     const int base = static_cast<int>(points.size());
     for (Index v = 0; v < grid.numberOfVertices(); ++v)
     {
@@ -225,7 +237,8 @@ TriangleMesh makeCube(int n)
     }
     for (Index f = 0; f < grid.numberOfFaces(); ++f)
     {
-      triangles.emplace_back(grid.faces(f, 0) + base, grid.faces(f, 1) + base, grid.faces(f, 2) + base);
+      triangles.emplace_back(
+        grid.faces(f, 0) + base, grid.faces(f, 1) + base, grid.faces(f, 2) + base);
     }
   }
   return mergeCoincidentVertices(fromLists(points, triangles)).mesh;

@@ -16,8 +16,8 @@ namespace developability
 namespace
 {
 
-void appendCount(std::ostringstream& out, bool& first, Index count, const char* singular,
-  const char* plural)
+void appendCount(
+  std::ostringstream& out, bool& first, Index count, const char* singular, const char* plural)
 {
   if (count == 0)
   {
@@ -53,7 +53,8 @@ std::string MeshValidationReport::describe() const
 {
   std::ostringstream out;
   bool first = true;
-  appendCount(out, first, outOfRangeIndices, "face index out of range", "face indices out of range");
+  appendCount(
+    out, first, outOfRangeIndices, "face index out of range", "face indices out of range");
   appendCount(out, first, nonFiniteVertices, "vertex with NaN/Inf coordinates",
     "vertices with NaN/Inf coordinates");
   appendCount(out, first, repeatedIndexFaces, "degenerate triangle with a repeated vertex",
@@ -214,7 +215,8 @@ MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
       }
       parent.resize(static_cast<size_t>(count));
       std::iota(parent.begin(), parent.end(), 0);
-      auto findRoot = [&parent](Index x) {
+      auto findRoot = [&parent](Index x)
+      {
         while (parent[x] != x)
         {
           parent[x] = parent[parent[x]];
@@ -292,11 +294,13 @@ VertexMergeResult mergeCoincidentVertices(const TriangleMesh& mesh)
   auto key = [&mesh](Index v) {
     return std::array<double, 3>{ mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2) };
   };
-  std::sort(order.begin(), order.end(), [&](Index a, Index b) {
-    const auto ka = key(a);
-    const auto kb = key(b);
-    return ka != kb ? ka < kb : a < b;
-  });
+  std::sort(order.begin(), order.end(),
+    [&](Index a, Index b)
+    {
+      const auto ka = key(a);
+      const auto kb = key(b);
+      return ka != kb ? ka < kb : a < b;
+    });
   std::vector<Index> representative(static_cast<size_t>(nV));
   for (size_t k = 0; k < order.size(); ++k)
   {

@@ -68,8 +68,8 @@ void expectGradientMatches(const Prepared& p, double tolerance)
   CovarianceEnergy energy(p.mesh.faces, p.stars);
   Eigen::MatrixX3d gradient;
   energy.evaluate(p.mesh.vertices, &gradient, nullptr);
-  const Eigen::MatrixX3d fd = finiteDifferenceGradient(
-    [&](const Eigen::MatrixX3d& x) { return energy.evaluate(x, nullptr, nullptr); },
+  const Eigen::MatrixX3d fd = finiteDifferenceGradient([&](const Eigen::MatrixX3d& x)
+    { return energy.evaluate(x, nullptr, nullptr); },
     p.mesh.vertices, 1e-6);
   EXPECT_LT(relativeError(gradient, fd), tolerance);
 }

@@ -100,7 +100,8 @@ TEST(DevelopabilityFlow, ReportsProgressUpToOne)
   double last = -1.0;
   bool monotone = true;
   Progress progress;
-  progress.report = [&](double f) {
+  progress.report = [&](double f)
+  {
     monotone = monotone && f >= last;
     last = f;
   };
@@ -113,7 +114,8 @@ TEST(DevelopabilityFlow, ReportsProgressUpToOne)
 
 TEST(DevelopabilityFlow, EmptyInputGivesEmptyOutput)
 {
-  const DevelopabilityFlowResult r = runDevelopabilityFlow(TriangleMesh(), DevelopabilityFlowOptions());
+  const DevelopabilityFlowResult r =
+    runDevelopabilityFlow(TriangleMesh(), DevelopabilityFlowOptions());
   EXPECT_EQ(r.mesh.numberOfFaces(), 0);
   EXPECT_EQ(r.totalEnergy, 0.0);
 }
@@ -129,7 +131,8 @@ TEST(DevelopabilityFlow, RejectsInvalidInputWithItsReason)
   }
   catch (const InvalidInputError& error)
   {
-    EXPECT_NE(std::string(error.what()).find("1 vertex with NaN/Inf coordinates"), std::string::npos);
+    EXPECT_NE(
+      std::string(error.what()).find("1 vertex with NaN/Inf coordinates"), std::string::npos);
   }
   DevelopabilityFlowOptions options;
   options.energyType = EnergyType::CombinatorialMax;

@@ -53,7 +53,8 @@ TEST(HalfedgeMesh, BoundaryVertices)
 
 TEST(HalfedgeMesh, StarsAreCyclicallyOrdered)
 {
-  for (const TriangleMesh& mesh : { makeIcosphere(2), makeOpenCylinder(9, 3), makeFoldedSheet(6, 1.0) })
+  for (const TriangleMesh& mesh :
+    { makeIcosphere(2), makeOpenCylinder(9, 3), makeFoldedSheet(6, 1.0) })
   {
     const HalfedgeMesh hm(mesh.faces, mesh.numberOfVertices());
     const VertexStars stars = buildVertexStars(hm);

@@ -83,10 +83,8 @@ TEST(MeshGeometry, NormalJacobianMatchesFiniteDifferences)
         triangleNormalJacobian(t.row((p + 1) % 3), t.row((p + 2) % 3), g.normal, g.area);
       for (int r = 0; r < 3; ++r)
       {
-        const Eigen::MatrixX3d fd = finiteDifferenceGradient(
-          [r](const Eigen::MatrixX3d& q) {
-            return computeTriangleGeometry(q.row(0), q.row(1), q.row(2)).normal[r];
-          },
+        const Eigen::MatrixX3d fd = finiteDifferenceGradient([r](const Eigen::MatrixX3d& q)
+          { return computeTriangleGeometry(q.row(0), q.row(1), q.row(2)).normal[r]; },
           t);
         EXPECT_LT(relativeError(Eigen::RowVector3d(J.row(r)), Eigen::RowVector3d(fd.row(p))), 1e-6)
           << "corner " << p << " component " << r;
@@ -102,14 +100,12 @@ TEST(MeshGeometry, TipAngleGradientsMatchFiniteDifferences)
     const TriangleGeometry g = computeTriangleGeometry(t.row(0), t.row(1), t.row(2));
     for (int corner = 0; corner < 3; ++corner)
     {
-      const Eigen::MatrixX3d fd = finiteDifferenceGradient(
-        [corner](const Eigen::MatrixX3d& q) {
-          return computeTriangleGeometry(q.row(0), q.row(1), q.row(2)).angles[corner];
-        },
+      const Eigen::MatrixX3d fd = finiteDifferenceGradient([corner](const Eigen::MatrixX3d& q)
+        { return computeTriangleGeometry(q.row(0), q.row(1), q.row(2)).angles[corner]; },
         t);
       Eigen::Vector3d gi, gj, gk;
-      tipAngleGradients(t.row(corner), t.row((corner + 1) % 3), t.row((corner + 2) % 3),
-        g.normal, gi, gj, gk);
+      tipAngleGradients(
+        t.row(corner), t.row((corner + 1) % 3), t.row((corner + 2) % 3), g.normal, gi, gj, gk);
       Eigen::MatrixX3d analytic(3, 3);
       analytic.row(corner) = gi.transpose();
       analytic.row((corner + 1) % 3) = gj.transpose();
@@ -122,8 +118,8 @@ TEST(MeshGeometry, TipAngleGradientsMatchFiniteDifferences)
 TEST(MeshGeometry, AngleDefectsSatisfyGaussBonnet)
 {
   // Closed surfaces: Σ Ω_i = 2π χ.
-  for (const auto& [mesh, chi] : { std::make_pair(makeIcosphere(2), 2), std::make_pair(makeTorus(16, 9), 0),
-         std::make_pair(makeCube(3), 2) })
+  for (const auto& [mesh, chi] : { std::make_pair(makeIcosphere(2), 2),
+         std::make_pair(makeTorus(16, 9), 0), std::make_pair(makeCube(3), 2) })
   {
     const HalfedgeMesh hm(mesh.faces, mesh.numberOfVertices());
     const Eigen::VectorXd defects =
@@ -151,8 +147,8 @@ TEST(MeshGeometry, AngleDefectIsZeroOnBoundaryAndOnDevelopables)
 {
   const TriangleMesh cylinder = makeOpenCylinder(12, 4);
   const HalfedgeMesh hm(cylinder.faces, cylinder.numberOfVertices());
-  const Eigen::VectorXd defects =
-    computeAngleDefects(computeFaceGeometry(cylinder.vertices, cylinder.faces), buildVertexStars(hm));
+  const Eigen::VectorXd defects = computeAngleDefects(
+    computeFaceGeometry(cylinder.vertices, cylinder.faces), buildVertexStars(hm));
   EXPECT_LT(defects.cwiseAbs().maxCoeff(), 1e-12);
 }
 
@@ -164,10 +160,8 @@ TEST(MeshGeometry, AngleDefectGradientMatchesFiniteDifferences)
   for (Index v : { 0, 5, 17, 30 })
   {
     const Eigen::MatrixX3d analytic = angleDefectGradient(mesh.vertices, mesh.faces, stars, v);
-    const Eigen::MatrixX3d fd = finiteDifferenceGradient(
-      [&](const Eigen::MatrixX3d& x) {
-        return computeAngleDefects(computeFaceGeometry(x, mesh.faces), stars)[v];
-      },
+    const Eigen::MatrixX3d fd = finiteDifferenceGradient([&](const Eigen::MatrixX3d& x)
+      { return computeAngleDefects(computeFaceGeometry(x, mesh.faces), stars)[v]; },
       mesh.vertices);
     EXPECT_LT(relativeError(analytic, fd), 1e-6) << "vertex " << v;
   }

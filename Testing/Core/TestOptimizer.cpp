@@ -15,7 +15,8 @@ Objective convexQuadratic(Eigen::VectorXd& minimizer)
   Eigen::VectorXd d = Eigen::VectorXd::LinSpaced(n, 1.0, 10.0);
   Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(n, -2.0, 3.0);
   minimizer = b.cwiseQuotient(d);
-  return [d, b](const Eigen::VectorXd& x, Eigen::VectorXd* g) {
+  return [d, b](const Eigen::VectorXd& x, Eigen::VectorXd* g)
+  {
     if (g)
     {
       *g = d.cwiseProduct(x) - b;
@@ -89,7 +90,8 @@ TEST(GradientDescent, HonoursAbortAndKeepsTheBestPoint)
   options.maximumIterations = 1000;
   options.gradientTolerance = 0.0;
   const Objective f = convexQuadratic(minimizer);
-  const OptimizerResult r = minimizeByGradientDescent(f, Eigen::VectorXd::Zero(10), options, progress);
+  const OptimizerResult r =
+    minimizeByGradientDescent(f, Eigen::VectorXd::Zero(10), options, progress);
   EXPECT_EQ(r.stopReason, StopReason::Aborted);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_DOUBLE_EQ(f(r.x, nullptr), r.value);
@@ -98,7 +100,8 @@ TEST(GradientDescent, HonoursAbortAndKeepsTheBestPoint)
 
 TEST(GradientDescent, ReportsNonFiniteStart)
 {
-  const Objective f = [](const Eigen::VectorXd&, Eigen::VectorXd* g) {
+  const Objective f = [](const Eigen::VectorXd&, Eigen::VectorXd* g)
+  {
     if (g)
     {
       g->setConstant(1, 1.0);

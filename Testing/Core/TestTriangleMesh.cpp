@@ -88,7 +88,8 @@ TEST(TriangleMeshValidation, CountsInconsistentOrientation)
   std::swap(mesh.faces(5, 1), mesh.faces(5, 2)); // flip one face: its three edges disagree
   const MeshValidationReport report = validateTriangleMesh(mesh);
   EXPECT_EQ(report.inconsistentEdges, 3);
-  EXPECT_NE(report.describe().find("3 edges with inconsistent face orientation"), std::string::npos);
+  EXPECT_NE(
+    report.describe().find("3 edges with inconsistent face orientation"), std::string::npos);
   EXPECT_THROW(requireValidTriangleMesh(mesh), TopologyError);
 }
 

@@ -1,5 +1,5 @@
-// Unit tests of vtkDevelopabilityFlowFilter in VTK's unit-test pattern: print, no input, empty input,
-// one triangle, quads, non-manifold input, input unmodified, array names and types.
+// Unit tests of vtkDevelopabilityFlowFilter in VTK's unit-test pattern: print, no input, empty
+// input, one triangle, quads, non-manifold input, input unmodified, array names and types.
 
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityFlowFilter.h"
@@ -74,13 +74,12 @@ vtkSmartPointer<vtkPolyData> MakeSphere(int resolution = 12)
   sphere->SetThetaResolution(resolution);
   sphere->SetPhiResolution(resolution);
   sphere->Update();
-  vtkSmartPointer<vtkPolyData> mesh = sphere->GetOutput();
-  // Drop the source's normals from the picture? Keep them: the filter must not pass stale normals.
-  return mesh;
+  // The source's point normals stay: the filter must not pass them on (they go stale).
+  return sphere->GetOutput();
 }
 
-vtkSmartPointer<vtkPolyData> MakePolyData(
-  const std::vector<std::array<double, 3>>& points, const std::vector<std::vector<vtkIdType>>& cells)
+vtkSmartPointer<vtkPolyData> MakePolyData(const std::vector<std::array<double, 3>>& points,
+  const std::vector<std::vector<vtkIdType>>& cells)
 {
   auto mesh = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> p;
@@ -103,6 +102,19 @@ vtkDataArray* PointArray(vtkPolyData* data, const char* name)
   return data->GetPointData()->GetArray(name);
 }
 
+/// Bitwise equality of the points of two data sets, in order.
+void ExpectSamePoints(vtkPolyData* actual, vtkPolyData* expected)
+{
+  ASSERT_EQ(actual->GetNumberOfPoints(), expected->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < expected->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    actual->GetPoint(p, a);
+    expected->GetPoint(p, b);
+    EXPECT_TRUE(a[0] == b[0] && a[1] == b[1] && a[2] == b[2]) << "point " << p;
+  }
+}
+
 } // namespace
 
 TEST(DevelopabilityFlowFilter, PrintSelfMentionsEveryParameter)
@@ -110,7 +122,8 @@ TEST(DevelopabilityFlowFilter, PrintSelfMentionsEveryParameter)
   vtkNew<vtkDevelopabilityFlowFilter> filter;
   std::ostringstream out;
   filter->Print(out);
-  for (const char* name : { "EnergyType", "MaximumIterations", "GradientTolerance", "MergeCoincidentPoints" })
+  for (const char* name :
+    { "EnergyType", "MaximumIterations", "GradientTolerance", "MergeCoincidentPoints" })
   {
     EXPECT_NE(out.str().find(name), std::string::npos) << name;
   }
@@ -172,14 +185,10 @@ TEST(DevelopabilityFlowFilter, OneTriangle)
   for (vtkIdType v = 0; v < 3; ++v)
   {
     EXPECT_EQ(energy->GetComponent(v, 0), 0.0);
-    double a[3], b[3];
-    out->GetPoint(v, a);
-    triangle->GetPoint(v, b);
-    EXPECT_EQ(a[0], b[0]);
-    EXPECT_EQ(a[1], b[1]);
-    EXPECT_EQ(a[2], b[2]);
   }
-  EXPECT_EQ(out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::Iterations)->GetComponent(0, 0), 0);
+  ExpectSamePoints(out, triangle);
+  EXPECT_EQ(
+    out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::Iterations)->GetComponent(0, 0), 0);
 }
 
 TEST(DevelopabilityFlowFilter, QuadsAreTriangulated)
@@ -218,7 +227,8 @@ TEST(DevelopabilityFlowFilter, NonManifoldInputIsAnError)
   MessageObserver messages(filter);
   filter->SetInputData(fin);
   filter->Update();
-  EXPECT_TRUE(messages.ErrorContains("1 non-manifold edge")) << (messages.Errors.empty() ? "" : messages.Errors[0]);
+  EXPECT_TRUE(messages.ErrorContains("1 non-manifold edge"))
+    << (messages.Errors.empty() ? "" : messages.Errors[0]);
   EXPECT_EQ(filter->GetOutput()->GetNumberOfPoints(), 0);
 }
 
@@ -244,16 +254,7 @@ TEST(DevelopabilityFlowFilter, InputIsNotModified)
   filter->SetMaximumIterations(10);
   filter->Update();
   EXPECT_EQ(sphere->GetMTime(), mtime);
-  ASSERT_EQ(sphere->GetNumberOfPoints(), copy->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
-  {
-    double a[3], b[3];
-    sphere->GetPoint(p, a);
-    copy->GetPoint(p, b);
-    EXPECT_EQ(a[0], b[0]);
-    EXPECT_EQ(a[1], b[1]);
-    EXPECT_EQ(a[2], b[2]);
-  }
+  ExpectSamePoints(sphere, copy);
   EXPECT_EQ(sphere->GetPointData()->GetNumberOfArrays(), copy->GetPointData()->GetNumberOfArrays());
   EXPECT_EQ(sphere->GetFieldData()->GetNumberOfArrays(), 0);
 }
@@ -282,9 +283,12 @@ TEST(DevelopabilityFlowFilter, ArraysHaveTheSpecifiedNamesAndTypes)
   EXPECT_EQ(ruling->GetNumberOfTuples(), n);
 
   vtkFieldData* fd = out->GetFieldData();
-  vtkDoubleArray* total = vtkDoubleArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::TotalEnergy));
-  vtkDoubleArray* history = vtkDoubleArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::EnergyHistory));
-  vtkIntArray* iterations = vtkIntArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::Iterations));
+  vtkDoubleArray* total =
+    vtkDoubleArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::TotalEnergy));
+  vtkDoubleArray* history =
+    vtkDoubleArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::EnergyHistory));
+  vtkIntArray* iterations =
+    vtkIntArray::SafeDownCast(fd->GetArray(vtkDevelopabilityArrayNames::Iterations));
   ASSERT_NE(total, nullptr);
   ASSERT_NE(history, nullptr);
   ASSERT_NE(iterations, nullptr);
@@ -305,17 +309,9 @@ TEST(DevelopabilityFlowFilter, ZeroIterationsKeepsThePointsInOrder)
   filter->SetMaximumIterations(0);
   filter->Update();
   vtkPolyData* out = filter->GetOutput();
-  ASSERT_EQ(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
-  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
-  {
-    double a[3], b[3];
-    out->GetPoint(p, a);
-    sphere->GetPoint(p, b);
-    EXPECT_EQ(a[0], b[0]);
-    EXPECT_EQ(a[1], b[1]);
-    EXPECT_EQ(a[2], b[2]);
-  }
-  EXPECT_EQ(out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::Iterations)->GetComponent(0, 0), 0);
+  ExpectSamePoints(out, sphere);
+  EXPECT_EQ(
+    out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::Iterations)->GetComponent(0, 0), 0);
   // Gauss–Bonnet on the closed sphere: Σ Ω = 4π.
   vtkDataArray* curvature = PointArray(out, vtkDevelopabilityArrayNames::GaussianCurvature);
   double sum = 0.0;
@@ -384,13 +380,15 @@ TEST(DevelopabilityFlowFilter, AbortReturnsTheBestMeshSoFar)
   int events = 0;
   vtkNew<vtkCallbackCommand> abortAfterThree;
   abortAfterThree->SetClientData(&events);
-  abortAfterThree->SetCallback([](vtkObject* caller, unsigned long, void* clientData, void*) {
-    int* count = static_cast<int*>(clientData);
-    if (++*count == 4)
+  abortAfterThree->SetCallback(
+    [](vtkObject* caller, unsigned long, void* clientData, void*)
     {
-      static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
-    }
-  });
+      int* count = static_cast<int*>(clientData);
+      if (++*count == 4)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+    });
   filter->AddObserver(vtkCommand::ProgressEvent, abortAfterThree);
   MessageObserver messages(filter);
   filter->Update();
@@ -412,9 +410,10 @@ TEST(DevelopabilityFlowFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   std::ifstream file(DEVELOPABILITY_PLUGIN_XML);
   ASSERT_TRUE(file.good()) << DEVELOPABILITY_PLUGIN_XML;
   const std::string xml((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  auto property = [&xml](const std::string& name) {
-    const std::regex pattern("<(Int|Double)VectorProperty name=\"" + name +
-      "\" command=\"Set" + name + "\"[^>]*default_values=\"([^\"]*)\"[^>]*>([\\s\\S]*?)</\\1VectorProperty>");
+  auto property = [&xml](const std::string& name)
+  {
+    const std::regex pattern("<(Int|Double)VectorProperty name=\"" + name + "\" command=\"Set" +
+      name + "\"[^>]*default_values=\"([^\"]*)\"[^>]*>([\\s\\S]*?)</\\1VectorProperty>");
     std::smatch match;
     EXPECT_TRUE(std::regex_search(xml, match, pattern)) << name;
     return std::make_pair(match.size() > 2 ? match[2].str() : std::string(),
@@ -424,9 +423,11 @@ TEST(DevelopabilityFlowFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   EXPECT_EQ(std::stoi(property("EnergyType").first), filter->GetEnergyType());
   EXPECT_EQ(std::stoi(property("MaximumIterations").first), filter->GetMaximumIterations());
   EXPECT_DOUBLE_EQ(std::stod(property("GradientTolerance").first), filter->GetGradientTolerance());
-  EXPECT_EQ(std::stoi(property("MergeCoincidentPoints").first) != 0, filter->GetMergeCoincidentPoints());
+  EXPECT_EQ(
+    std::stoi(property("MergeCoincidentPoints").first) != 0, filter->GetMergeCoincidentPoints());
   // Ranges equal the clamp ranges of the setters.
-  EXPECT_NE(property("MaximumIterations").second.find("min=\"0\" max=\"100000\""), std::string::npos);
+  EXPECT_NE(
+    property("MaximumIterations").second.find("min=\"0\" max=\"100000\""), std::string::npos);
   EXPECT_NE(property("GradientTolerance").second.find("min=\"0\" max=\"1\""), std::string::npos);
   filter->SetMaximumIterations(100001);
   EXPECT_EQ(filter->GetMaximumIterations(), 100000);

@@ -15,7 +15,8 @@ namespace developability
 /// Smallest eigenvalue and a unit eigenvector of a symmetric 3×3 matrix, computed with Eigen's
 /// iterative (QR) self-adjoint solver, which stays accurate for nearly repeated eigenvalues — the
 /// hinge case (§4.3 asks for an accurate solver; the closed form loses digits there).
-void smallestEigenpair(const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector);
+void smallestEigenpair(
+  const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector);
 
 /// Per-vertex normal covariance analysis.
 struct NormalCovariance

@@ -53,8 +53,8 @@ public:
   /// Evaluates the total energy Σ_i E_i at positions @p vertices (#V×3).
   /// @param gradient if non-null, receives ∂E/∂f (#V×3), a subgradient where E is not smooth.
   /// @param vertexTerms if non-null, receives the per-vertex terms E_i (#V; zero where omitted).
-  virtual double evaluate(const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient,
-    Eigen::VectorXd* vertexTerms) = 0;
+  virtual double evaluate(
+    const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms) = 0;
 };
 
 /// Creates the energy @p type over the connectivity (faces, stars). The faces and stars must

@@ -87,9 +87,9 @@ private:
 /// occupies in each. Built once per topology.
 struct VertexStars
 {
-  std::vector<Index> offsets;        ///< #V+1
-  std::vector<Index> faces;          ///< incident faces, counter-clockwise around each vertex
-  std::vector<unsigned char> corner; ///< corner of the vertex in each incident face
+  std::vector<Index> offsets;          ///< #V+1
+  std::vector<Index> faces;            ///< incident faces, counter-clockwise around each vertex
+  std::vector<unsigned char> corner;   ///< corner of the vertex in each incident face
   std::vector<unsigned char> boundary; ///< 1 for boundary vertices
 
   Index numberOfVertices() const { return static_cast<Index>(offsets.size()) - 1; }

@@ -34,8 +34,8 @@ Eigen::Vector3d triangleAreaGradient(
 /// ∂N_ijk/∂f_i = ((f_k − f_j) × N) Nᵀ / (2 A_ijk)  (eq. 8; the paper's factor 1/A there uses the
 /// unnormalized area convention: with A the triangle area the factor is 1/(2A), checked against
 /// finite differences). Row r = ∂N_r.
-Eigen::Matrix3d triangleNormalJacobian(const Eigen::Vector3d& fj, const Eigen::Vector3d& fk,
-  const Eigen::Vector3d& normal, double area);
+Eigen::Matrix3d triangleNormalJacobian(
+  const Eigen::Vector3d& fj, const Eigen::Vector3d& fk, const Eigen::Vector3d& normal, double area);
 
 /// Gradients of the tip angle θ_i^jk at corner i with respect to f_i, f_j, f_k (eq. 9, with the
 /// 1/|e| magnitudes made explicit):

@@ -1,7 +1,7 @@
 #pragma once
 /// @file Optimizer.h
-/// Descent methods on a flat vector of unknowns (they know nothing of meshes): gradient descent with
-/// Armijo backtracking (paper §4.3, "to get a basic implementation up and running").
+/// Descent methods on a flat vector of unknowns (they know nothing of meshes): gradient descent
+/// with Armijo backtracking (paper §4.3, "to get a basic implementation up and running").
 
 #include "developability/Progress.h"
 
@@ -44,12 +44,12 @@ struct GradientDescentOptions
 
 struct OptimizerResult
 {
-  Eigen::VectorXd x;           ///< best point reached (the last accepted iterate)
-  double value = 0.0;          ///< f(x)
+  Eigen::VectorXd x;  ///< best point reached (the last accepted iterate)
+  double value = 0.0; ///< f(x)
   double initialGradientNorm = 0.0;
   double finalGradientNorm = 0.0;
-  int iterations = 0;          ///< accepted steps
-  int evaluations = 0;         ///< objective evaluations, including the initial one
+  int iterations = 0;               ///< accepted steps
+  int evaluations = 0;              ///< objective evaluations, including the initial one
   std::vector<double> valueHistory; ///< f(x₀), then f after every accepted step
   StopReason stopReason = StopReason::MaximumIterations;
 };

@@ -40,8 +40,8 @@ struct MeshValidationReport
 
   /// True when no error count is non-zero (unreferenced vertices are allowed).
   bool isValid() const;
-  /// Human-readable list of the problems and their counts, e.g. "2 non-manifold edges; 1 vertex with
-  /// NaN/Inf coordinates". Empty when valid.
+  /// Human-readable list of the problems and their counts, e.g. "2 non-manifold edges; 1 vertex
+  /// with NaN/Inf coordinates". Empty when valid.
   std::string describe() const;
 };
 
@@ -57,10 +57,10 @@ void requireValidTriangleMesh(const TriangleMesh& mesh);
 /// Result of mergeCoincidentVertices().
 struct VertexMergeResult
 {
-  TriangleMesh mesh;                  ///< merged mesh
-  std::vector<Index> outputToInput;   ///< for each output vertex, its representative input vertex
-  std::vector<Index> inputToOutput;   ///< for each input vertex, the output vertex it became
-  Index mergedVertices = 0;           ///< #input vertices − #output vertices
+  TriangleMesh mesh;                ///< merged mesh
+  std::vector<Index> outputToInput; ///< for each output vertex, its representative input vertex
+  std::vector<Index> inputToOutput; ///< for each input vertex, the output vertex it became
+  Index mergedVertices = 0;         ///< #input vertices − #output vertices
 };
 
 /// Merges vertices with bitwise-equal coordinates (as readers split them at texture seams).
