@@ -2,6 +2,7 @@
 add_library(DevelopabilityCore STATIC
   src/CovarianceEnergy.cpp
   src/DevelopabilityFlow.cpp
+  src/EnergyAssembly.cpp
   src/Energy.cpp
   src/HalfedgeMesh.cpp
   src/MeshGeometry.cpp

@@ -70,136 +70,69 @@ CovarianceEnergy::CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexSt
   , stars_(stars)
 {
   const Index nV = stars.numberOfVertices();
-  const Index nF = static_cast<Index>(faces.rows());
   hasTerm_.resize(static_cast<size_t>(nV));
   for (Index v = 0; v < nV; ++v)
   {
     hasTerm_[v] = hasEnergyTerm(stars, v) ? 1 : 0;
   }
-  normals_.resize(nF, 3);
-  areas_.resize(nF);
-  angles_.resize(nF, 3);
   lambda_.resize(nV);
-  eigenvectors_.resize(nV, 3);
-  cornerGradients_.assign(static_cast<size_t>(27) * nF, 0.0);
+  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
 }
 
 double CovarianceEnergy::evaluate(
   const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
 {
   const Index nV = stars_.numberOfVertices();
-  const Index nF = static_cast<Index>(faces_.rows());
   if (vertices.rows() != nV)
   {
     throw InvalidInputError("CovarianceEnergy: expected " + std::to_string(nV) + " vertices, got " +
       std::to_string(vertices.rows()));
   }
+  updateFaceGeometry(vertices, faces_, geometry_); // N_ijk, A_ijk, θ
 
-  // Pass 1 (faces): N_ijk, A_ijk, θ.
-#pragma omp parallel for schedule(static)
-  for (Index f = 0; f < nF; ++f)
-  {
-    const TriangleGeometry g = computeTriangleGeometry(vertices.row(faces_(f, 0)).transpose(),
-      vertices.row(faces_(f, 1)).transpose(), vertices.row(faces_(f, 2)).transpose());
-    normals_.row(f) = g.normal.transpose();
-    areas_[f] = g.area;
-    angles_.row(f) = g.angles.transpose();
-  }
-
-  // Pass 2 (vertices): λ_i = λ_min(A_i) and its eigenvector x_i (eq. 3–4).
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
     if (!hasTerm_[v])
     {
       lambda_[v] = 0.0;
-      eigenvectors_.row(v).setZero();
-      continue;
+      continue; // its gradient slots stay zero (set by reset())
     }
+    // λ_i = λ_min(A_i), A_i = Σ θ N Nᵀ (eq. 3–4), and its unit eigenvector x.
     double lambda = 0.0;
     Eigen::Vector3d x;
-    smallestEigenpair(normalCovarianceMatrix(stars_, v, normals_, angles_), lambda, x);
+    smallestEigenpair(
+      normalCovarianceMatrix(stars_, v, geometry_.normals, geometry_.angles), lambda, x);
     lambda_[v] = lambda;
-    eigenvectors_.row(v) = x.transpose();
+    if (!gradient)
+    {
+      continue;
+    }
+    // eq. 10 through ∂λ/∂A = x xᵀ: ∂λ/∂N_f = 2θ (xᵀN) x, ∂λ/∂θ = (xᵀN)².
+    for (Index s = stars_.offsets[v]; s < stars_.offsets[v + 1]; ++s)
+    {
+      const Index f = stars_.faces[s];
+      const int c = stars_.corner[s];
+      const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
+      const double xN = x.dot(N);
+      FaceSensitivity sensitivity;
+      sensitivity.normal = (2.0 * geometry_.angles(f, c) * xN) * x;
+      sensitivity.cornerAngle = xN * xN;
+      gradientBlocks_.setFaceContribution(f, c, sensitivity, vertices, faces_, geometry_);
+    }
   }
   double total = 0.0;
   for (Index v = 0; v < nV; ++v)
   {
-    total += lambda_[v]; // E^λ = Σ λ_i (sequential: identical for any thread count)
+    total += lambda_[v]; // E^λ = Σ λ_i, summed in vertex order (independent of threads)
   }
   if (vertexTerms)
   {
     *vertexTerms = lambda_;
   }
-  if (!gradient)
+  if (gradient)
   {
-    return total;
-  }
-
-  // Pass 3 (faces): for each corner c whose vertex i = F(f, c) has a term, the contribution of
-  // this face to ∇_{f_p} λ_i for its three vertices p (eq. 10):
-  //   (xᵀN)² ∇_{f_p} θ_i^jk + 2 θ_i^jk (xᵀN) (∂N/∂f_p)ᵀ x.
-#pragma omp parallel for schedule(static)
-  for (Index f = 0; f < nF; ++f)
-  {
-    double* block = &cornerGradients_[static_cast<size_t>(27) * f];
-    const Eigen::Vector3d N = normals_.row(f).transpose();
-    const double area = areas_[f];
-    const Eigen::Vector3d p[3] = { vertices.row(faces_(f, 0)).transpose(),
-      vertices.row(faces_(f, 1)).transpose(), vertices.row(faces_(f, 2)).transpose() };
-    // (∂N/∂f_t)ᵀ x = N ((e_t × N)·x) / (2A), e_t = f_{t+2} − f_{t+1} the edge opposite corner t.
-    Eigen::Vector3d oppositeCrossN[3];
-    for (int t = 0; t < 3; ++t)
-    {
-      oppositeCrossN[t] = (p[(t + 2) % 3] - p[(t + 1) % 3]).cross(N) / (2.0 * area);
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      const Index owner = faces_(f, c);
-      double* ownerBlock = block + 9 * c;
-      if (!hasTerm_[owner] || !(area > 0.0))
-      {
-        std::fill(ownerBlock, ownerBlock + 9, 0.0);
-        continue;
-      }
-      const Eigen::Vector3d x = eigenvectors_.row(owner).transpose();
-      const double xN = x.dot(N);
-      const double theta = angles_(f, c);
-      // ∇θ at corner c with respect to corners c, c+1, c+2.
-      Eigen::Vector3d gradTheta[3];
-      tipAngleGradients(p[c], p[(c + 1) % 3], p[(c + 2) % 3], N, gradTheta[c],
-        gradTheta[(c + 1) % 3], gradTheta[(c + 2) % 3]);
-      for (int t = 0; t < 3; ++t)
-      {
-        const Eigen::Vector3d g =
-          (xN * xN) * gradTheta[t] + (2.0 * theta * xN * oppositeCrossN[t].dot(x)) * N;
-        ownerBlock[3 * t + 0] = g[0];
-        ownerBlock[3 * t + 1] = g[1];
-        ownerBlock[3 * t + 2] = g[2];
-      }
-    }
-  }
-
-  // Pass 4 (vertices): gather ∂E/∂f_p = Σ over the faces of St(p) and their three owner corners.
-  gradient->resize(nV, 3);
-#pragma omp parallel for schedule(static)
-  for (Index v = 0; v < nV; ++v)
-  {
-    double g0 = 0.0, g1 = 0.0, g2 = 0.0;
-    for (Index s = stars_.offsets[v]; s < stars_.offsets[v + 1]; ++s)
-    {
-      const double* block = &cornerGradients_[static_cast<size_t>(27) * stars_.faces[s]];
-      const int t = stars_.corner[s];
-      for (int c = 0; c < 3; ++c)
-      {
-        g0 += block[9 * c + 3 * t + 0];
-        g1 += block[9 * c + 3 * t + 1];
-        g2 += block[9 * c + 3 * t + 2];
-      }
-    }
-    (*gradient)(v, 0) = g0;
-    (*gradient)(v, 1) = g1;
-    (*gradient)(v, 2) = g2;
+    gradientBlocks_.gather(stars_, *gradient);
   }
   return total;
 }

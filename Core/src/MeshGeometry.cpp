@@ -54,11 +54,21 @@ void tipAngleGradients(const Eigen::Vector3d& fi, const Eigen::Vector3d& fj,
 
 FaceGeometry computeFaceGeometry(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
 {
-  const Index nF = static_cast<Index>(faces.rows());
   FaceGeometry geometry;
-  geometry.normals.resize(nF, 3);
-  geometry.areas.resize(nF);
-  geometry.angles.resize(nF, 3);
+  updateFaceGeometry(vertices, faces, geometry);
+  return geometry;
+}
+
+void updateFaceGeometry(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, FaceGeometry& geometry)
+{
+  const Index nF = static_cast<Index>(faces.rows());
+  if (geometry.areas.size() != nF)
+  {
+    geometry.normals.resize(nF, 3);
+    geometry.areas.resize(nF);
+    geometry.angles.resize(nF, 3);
+  }
 #pragma omp parallel for schedule(static)
   for (Index f = 0; f < nF; ++f)
   {
@@ -68,7 +78,6 @@ FaceGeometry computeFaceGeometry(const Eigen::MatrixX3d& vertices, const Eigen::
     geometry.areas[f] = g.area;
     geometry.angles.row(f) = g.angles.transpose();
   }
-  return geometry;
 }
 
 Eigen::VectorXd computeAngleDefects(const FaceGeometry& geometry, const VertexStars& stars)

@@ -69,11 +69,15 @@ for extension in vtp obj ply; do
   grep -q "flow: 625 vertices, 1152 triangles" "$work/stdout" || fail "sheet.$extension did not read back: $(cat "$work/stdout" "$work/stderr" | head -c 300)"
 done
 
-# Zero iterations: the points are the input points.
+# Zero iterations: the points are the input points (up to the readers' precision: VTK 9.1's OBJ
+# reader stores single-precision points).
 expect_status 0 "evaluate only" "$cli" flow "$source_dir/Data/torus.obj" --maximum-iterations 0 -o "$work/torus.obj"
-diff <(grep '^v ' "$source_dir/Data/torus.obj" | awk '{ printf "%.12g %.12g %.12g\n", $2, $3, $4 }') \
-  <(grep '^v ' "$work/torus.obj" | awk '{ printf "%.12g %.12g %.12g\n", $2, $3, $4 }') >/dev/null ||
-  fail "--maximum-iterations 0 moved points"
+paste -d' ' <(grep '^v ' "$source_dir/Data/torus.obj") <(grep '^v ' "$work/torus.obj") |
+  awk 'function abs(x) { return x < 0 ? -x : x }
+       NF != 8 { bad = 1 }
+       { for (c = 2; c <= 4; ++c) if (abs($c - $(c + 4)) > 1e-6 * (1 + abs($c))) bad = 1 }
+       END { exit bad }' || fail "--maximum-iterations 0 moved points"
+[ "$(grep -c '^v ' "$work/torus.obj")" -eq 512 ] || fail "--maximum-iterations 0 changed the point count"
 
 # A real mesh: 50 iterations lower the covariance energy by at least 20 % (issue 2, "done when").
 real_mesh="$source_dir/../shared/data/bunny.obj"

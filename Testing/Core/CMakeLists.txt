@@ -2,6 +2,7 @@
 add_executable(DevelopabilityCoreTests
   TestCovarianceEnergy.cpp
   TestDevelopabilityFlow.cpp
+  TestEnergyAssembly.cpp
   TestHalfedgeMesh.cpp
   TestMeshGeometry.cpp
   TestOptimizer.cpp

@@ -4,6 +4,7 @@
 /// A_i = Σ_{ijk ∈ St(i)} θ_i^jk N_ijk N_ijkᵀ (paper eq. 3–4), with the gradient of eq. 10.
 
 #include "developability/Energy.h"
+#include "developability/EnergyAssembly.h"
 
 #include <Eigen/Core>
 
@@ -30,9 +31,9 @@ struct NormalCovariance
 NormalCovariance computeNormalCovariance(
   const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const VertexStars& stars);
 
-/// E^λ with analytic gradient (eq. 10). Per evaluation: O(#F) work in three parallel passes
-/// (faces → vertex eigenproblems → per-face-corner gradient blocks → gather per vertex), with all
-/// buffers allocated once; the gather makes the result independent of the thread count.
+/// E^λ with analytic gradient (eq. 10): ∇λ_i = Σ_f (xᵀN_f)² ∇θ_i^f + 2 θ_i^f (xᵀN_f) (∇N_f)ᵀ x,
+/// x the unit eigenvector of λ_i. Per evaluation: O(#F) work in parallel passes (faces, then
+/// vertex eigenproblems writing their gradient slots, then the gather), buffers allocated once.
 class CovarianceEnergy final : public DevelopabilityEnergy
 {
 public:
@@ -46,14 +47,9 @@ private:
   const VertexStars& stars_;
   std::vector<char> hasTerm_;
   // Scratch, sized once.
-  Eigen::MatrixX3d normals_;
-  Eigen::VectorXd areas_;
-  Eigen::MatrixX3d angles_;
+  FaceGeometry geometry_;
   Eigen::VectorXd lambda_;
-  Eigen::MatrixX3d eigenvectors_;
-  /// For face f, owner corner c (the vertex whose term is differentiated) and target corner t:
-  /// the 3-vector ∂λ_owner/∂f_target contributed by this face, at index ((9f + 3c + t) * 3).
-  std::vector<double> cornerGradients_;
+  VertexTermGradient gradientBlocks_;
 };
 
 } // namespace developability

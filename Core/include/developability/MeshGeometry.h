@@ -56,6 +56,11 @@ struct FaceGeometry
 /// Normals, areas and tip angles of every face of (V, F). Parallel over faces.
 FaceGeometry computeFaceGeometry(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
 
+/// The same into existing buffers (resized only when the face count changed): no allocation in
+/// repeated evaluations.
+void updateFaceGeometry(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, FaceGeometry& geometry);
+
 /// Angle defect Ω_i = 2π − Σ θ_i^jk at interior vertices; 0 at boundary and isolated vertices.
 Eigen::VectorXd computeAngleDefects(const FaceGeometry& geometry, const VertexStars& stars);
 

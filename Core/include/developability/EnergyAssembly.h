@@ -1,0 +1,58 @@
+#pragma once
+/// @file EnergyAssembly.h
+/// The machinery every per-vertex energy shares: per-face geometry buffers, and the assembly of the
+/// gradient of Σ_i E_i from face-local sensitivities by the chain rule of App. B.1 (eq. 7–9).
+///
+/// Each vertex term E_i depends only on the faces of its star St(i). A term reports, for every face
+/// f ∈ St(i), its sensitivities to the face's unit normal N_f, area vector A_f N_f and the tip
+/// angle θ_i^f at i's corner; setFaceContribution() turns them into ∂E_i/∂f_t for the three
+/// vertices t of f. Each (face, corner) slot has exactly one owner vertex, so owners write in
+/// parallel without races, and gather() sums every vertex's slots in a fixed order: results are
+/// identical for any thread count, with no allocation after reset().
+
+#include "developability/HalfedgeMesh.h"
+#include "developability/MeshGeometry.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace developability
+{
+
+/// Sensitivities of one vertex term E_i to the geometry of one face f of its star.
+struct FaceSensitivity
+{
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero(); ///< ∂E_i/∂N_f (unit normal)
+  Eigen::Vector3d areaVector = Eigen::Vector3d::Zero(); ///< ∂E_i/∂(A_f N_f) (½ (f_j−f_i)×(f_k−f_i))
+  double cornerAngle = 0.0;                             ///< ∂E_i/∂θ_i^f (angle at i's corner)
+};
+
+/// Gradient blocks of a sum of vertex terms over a fixed connectivity.
+class VertexTermGradient
+{
+public:
+  /// Allocates the blocks for @p numberOfFaces faces (27 doubles each).
+  void reset(Index numberOfFaces);
+
+  /// Stores ∂E_owner/∂f_t (t = 0, 1, 2) for face @p f whose corner @p ownerCorner is the owner:
+  ///   (∂N/∂f_t)ᵀ s.normal = N ((e_t × N)·s.normal) / (2A)      (eq. 8)
+  ///   (∂(A N)/∂f_t)ᵀ s.areaVector = ½ s.areaVector × e_t      (eq. 7 in vector form)
+  ///   s.cornerAngle ∇_{f_t} θ_owner                            (eq. 9)
+  /// with e_t = f_{t+2} − f_{t+1} the edge opposite corner t. Zero-area faces contribute nothing
+  /// (their normal is undefined; the energies give them zero weight).
+  void setFaceContribution(Index f, int ownerCorner, const FaceSensitivity& s,
+    const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry);
+
+  /// Zeroes the slot of (f, ownerCorner), e.g. for vertices without a term.
+  void clearFaceContribution(Index f, int ownerCorner);
+
+  /// ∂(Σ_i E_i)/∂f_p for every vertex p (#V×3), summing the slots of p's star in star order.
+  void gather(const VertexStars& stars, Eigen::MatrixX3d& gradient) const;
+
+private:
+  /// Face f, owner corner c, target corner t: blocks_[27 f + 9 c + 3 t + (0..2)].
+  std::vector<double> blocks_;
+};
+
+} // namespace developability

@@ -1,0 +1,82 @@
+#include "developability/EnergyAssembly.h"
+#include "developability/HalfedgeMesh.h"
+#include "developability/ProceduralMeshes.h"
+
+#include "TestUtilities.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace developability;
+using developability::testing::finiteDifferenceGradient;
+using developability::testing::relativeError;
+
+namespace
+{
+/// A synthetic vertex term: E = Σ_f∈St(owner) w_f·N_f + u_f·(A_f N_f) + s_f θ_owner^f, with fixed
+/// random coefficients, so that each sensitivity channel is exercised.
+struct SyntheticTerm
+{
+  std::vector<Eigen::Vector3d> w, u;
+  std::vector<double> s;
+};
+} // namespace
+
+TEST(VertexTermGradient, ChainRuleMatchesFiniteDifferences)
+{
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(1), 0.05, 21);
+  const HalfedgeMesh hm(mesh.faces, mesh.numberOfVertices());
+  const VertexStars stars = buildVertexStars(hm);
+  std::mt19937 generator(3);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  SyntheticTerm term;
+  for (size_t k = 0; k < stars.faces.size(); ++k)
+  {
+    term.w.emplace_back(uniform(generator), uniform(generator), uniform(generator));
+    term.u.emplace_back(uniform(generator), uniform(generator), uniform(generator));
+    term.s.push_back(uniform(generator));
+  }
+  auto energy = [&](const Eigen::MatrixX3d& x)
+  {
+    const FaceGeometry g = computeFaceGeometry(x, mesh.faces);
+    double total = 0.0;
+    for (Index v = 0; v < stars.numberOfVertices(); ++v)
+    {
+      for (Index k = stars.offsets[v]; k < stars.offsets[v + 1]; ++k)
+      {
+        const Index f = stars.faces[k];
+        const Eigen::Vector3d N = g.normals.row(f).transpose();
+        total += term.w[k].dot(N) + term.u[k].dot(g.areas[f] * N) +
+          term.s[k] * g.angles(f, stars.corner[k]);
+      }
+    }
+    return total;
+  };
+  const FaceGeometry g = computeFaceGeometry(mesh.vertices, mesh.faces);
+  VertexTermGradient blocks;
+  blocks.reset(mesh.numberOfFaces());
+  for (Index v = 0; v < stars.numberOfVertices(); ++v)
+  {
+    for (Index k = stars.offsets[v]; k < stars.offsets[v + 1]; ++k)
+    {
+      FaceSensitivity sensitivity;
+      sensitivity.normal = term.w[k];
+      sensitivity.areaVector = term.u[k];
+      sensitivity.cornerAngle = term.s[k];
+      blocks.setFaceContribution(
+        stars.faces[k], stars.corner[k], sensitivity, mesh.vertices, mesh.faces, g);
+    }
+  }
+  Eigen::MatrixX3d gradient;
+  blocks.gather(stars, gradient);
+  EXPECT_LT(relativeError(gradient, finiteDifferenceGradient(energy, mesh.vertices)), 1e-7);
+
+  // Cleared slots contribute nothing.
+  for (Index k = 0; k < static_cast<Index>(stars.faces.size()); ++k)
+  {
+    blocks.clearFaceContribution(stars.faces[k], stars.corner[k]);
+  }
+  blocks.gather(stars, gradient);
+  EXPECT_EQ(gradient.cwiseAbs().maxCoeff(), 0.0);
+}
