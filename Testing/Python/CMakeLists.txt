@@ -7,7 +7,8 @@ if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
   add_test(NAME Python.DevelopabilityFlowPlugin
     COMMAND "${DEVELOPABILITY_PVPYTHON}" --force-offscreen-rendering
       "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityFlowPlugin.py"
-      "${plugin_file}" "${PROJECT_SOURCE_DIR}/Plugin/Developability.xml")
+      "${plugin_file}" "${PROJECT_SOURCE_DIR}/Plugin/Developability.xml"
+      "${PROJECT_SOURCE_DIR}/../shared/data")
   set_tests_properties(Python.DevelopabilityFlowPlugin PROPERTIES TIMEOUT 300)
 else()
   add_test(NAME Python.SkippedWithoutParaView

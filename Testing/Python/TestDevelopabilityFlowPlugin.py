@@ -5,12 +5,13 @@ numpy, independently of the C++ code.
 
 usage: pvpython TestDevelopabilityFlowPlugin.py PLUGIN.so Developability.xml
 """
+import os
 import sys
 import xml.etree.ElementTree as ElementTree
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import LoadPlugin, Sphere, TrivialProducer, Delete
+from paraview.simple import LoadPlugin, Sphere, TrivialProducer, Delete, OpenDataFile
 from paraview.vtk.util.numpy_support import vtk_to_numpy, numpy_to_vtk, numpy_to_vtkIdTypeArray
 from paraview import vtk
 
@@ -24,6 +25,9 @@ def check(condition, message):
 
 
 plugin_file, xml_file = sys.argv[1], sys.argv[2]
+shared_data = sys.argv[3] if len(sys.argv) > 3 else ""
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import energy_reference  # noqa: E402
 LoadPlugin(plugin_file, remote=False, ns=globals())
 check("DevelopabilityFlow" in globals(), "LoadPlugin did not define DevelopabilityFlow()")
 DevelopabilityFlow = globals()["DevelopabilityFlow"]
@@ -151,6 +155,44 @@ producer = TrivialProducer()
 producer.GetClientSideObject().SetOutput(sheet)
 sheet_flow = DevelopabilityFlow(Input=producer, MaximumIterations=0)
 check_against_definitions(sheet_flow, grid, "noisy sheet")
+
+# 2b. Every energy type, evaluated with MaximumIterations=0, reproduces its definition per vertex
+# (relative error <= 1e-5) on the sphere, the noisy sheet (open) and, when present, real meshes
+# with boundaries (hand_lowres) and polygons (spot_control_mesh: quads and pentagons).
+energy_names = [e.get("text") for e in proxy_xml.findall(".//IntVectorProperty[@name='EnergyType']//Entry")]
+inputs = [("sphere", sphere), ("noisy sheet", producer)]
+real_sources = []
+for name in ("hand_lowres", "spot_control_mesh"):
+    path = os.path.join(shared_data, name + ".obj")
+    if shared_data and os.path.exists(path):
+        real_sources.append(OpenDataFile(path))
+        inputs.append((name, real_sources[-1]))
+    else:
+        print("skipped the real-mesh definition check on %s: %s not present" % (name, path))
+for label, source in inputs:
+    evaluator = DevelopabilityFlow(Input=source, MaximumIterations=0)
+    for energy in energy_names:
+        evaluator.EnergyType = energy
+        out = servermanager.Fetch(evaluator)
+        points, faces = mesh_arrays(out)
+        terms = vtk_to_numpy(out.GetPointData().GetArray("DevelopabilityEnergy"))
+        reference = energy_reference.reference_terms(points, faces, energy)
+        error = np.abs(terms - reference)
+        bad = np.nonzero(error > 1e-5 * np.abs(reference) + 1e-12)[0]
+        check(len(bad) == 0, "%s, %s: %d vertices differ from the definition (worst %g at %d: %g vs %g)" % (
+            label, energy, len(bad), error.max(), int(np.argmax(error)), terms[np.argmax(error)],
+            reference[np.argmax(error)]))
+        total = out.GetFieldData().GetArray("TotalEnergy").GetValue(0)
+        check(abs(total - terms.sum()) <= 1e-9 * max(1.0, abs(total)), "%s, %s: TotalEnergy is not the sum" % (label, energy))
+        # RulingDirection stays the eigenvector of lambda_min(A_i) whatever the energy.
+        ruling = vtk_to_numpy(out.GetPointData().GetArray("RulingDirection"))
+        lam_ref, _, _, has_term, cov = reference_terms(points, faces)
+        residual = max((np.linalg.norm(cov[i] @ ruling[i] - lam_ref[i] * ruling[i]) for i in np.nonzero(has_term)[0]), default=0.0)
+        check(residual < 1e-10, "%s, %s: RulingDirection is not the eigenvector of A_i" % (label, energy))
+    print("definitions reproduced on %s (%d vertices) for %s" % (label, len(points), ", ".join(energy_names)))
+    Delete(evaluator)
+for source in real_sources:
+    Delete(source)
 
 # 3. A real flow lowers the energy and records its history.
 sheet_flow.MaximumIterations = 40
