@@ -1,10 +1,13 @@
 # Developability Core: the whole engine, pure C++17 + Eigen (+ OpenMP). No VTK.
 add_library(DevelopabilityCore STATIC
+  src/CombinatorialEnergy.cpp
   src/CovarianceEnergy.cpp
+  src/CovarianceMaxEnergy.cpp
   src/DevelopabilityFlow.cpp
   src/EnergyAssembly.cpp
   src/Energy.cpp
   src/HalfedgeMesh.cpp
+  src/IntrinsicEnergy.cpp
   src/MeshGeometry.cpp
   src/Optimizer.cpp
   src/ProceduralMeshes.cpp

@@ -64,7 +64,9 @@ OBJ texture seams) are merged unless --no-merge-coincident-points is given.
 Options of `flow` (defaults equal those of the Developability Flow filter):
   -o, --output FILE               write the result (.vtp .obj .ply); without it only the summary
                                   is printed
-  --energy-type NAME              energy to minimize: Covariance (default)
+  --energy-type NAME              energy to minimize: Covariance (default), CovarianceMax,
+                                  Combinatorial, CombinatorialMax, IntrinsicCovariance,
+                                  IntrinsicMaxWidth
   --maximum-iterations N          accepted descent steps, 0 = evaluate only (default 200)
   --gradient-tolerance T          stop when |gradient| <= T * |initial gradient| (default 0.001)
   --merge-coincident-points       merge points with identical coordinates (default)
@@ -349,7 +351,8 @@ int runFlow(const std::vector<std::string>& arguments)
       if (type < 0)
       {
         throw UsageError{ "unknown or unavailable --energy-type '" + name +
-          "' (available: Covariance)" };
+          "' (available: Covariance, CovarianceMax, Combinatorial, CombinatorialMax, "
+          "IntrinsicCovariance, IntrinsicMaxWidth)" };
       }
       flow->SetEnergyType(type);
     }

@@ -3,10 +3,10 @@
  * @brief   Evolves a triangle mesh toward a piecewise developable surface.
  *
  * Minimizes a developability energy of Stein, Grinspun and Crane, "Developability of Triangle
- * Meshes" (SIGGRAPH 2018), over the vertex positions. Currently: the covariance energy
- * E^λ = Σ λ_i, λ_i the smallest eigenvalue of A_i = Σ θ_i^jk N_ijk N_ijkᵀ (eq. 3–4), minimized by
- * gradient descent with Armijo backtracking on coordinates normalized to a unit bounding-box
- * diagonal (mapped back on output).
+ * Meshes" (SIGGRAPH 2018), over the vertex positions, by gradient descent with Armijo
+ * backtracking on coordinates normalized to a unit bounding-box diagonal (mapped back on output).
+ * Every energy is a sum of per-vertex terms E_i (see EnergyType); a vertex has no term of its own
+ * when it is a boundary vertex or has fewer than four faces (a triple point, §4.1.4).
  *
  * Input: vtkPolyData. Polygons and strips are triangulated; lines and vertices are ignored with a
  * warning; coincident points are merged when MergeCoincidentPoints is on. The mesh must be
@@ -39,19 +39,31 @@ public:
   vtkTypeMacro(vtkDevelopabilityFlowFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Values of EnergyType (SPEC §3). Only COVARIANCE is available in this version.
+  /// Values of EnergyType (SPEC §3).
   enum EnergyTypes
   {
-    COVARIANCE = 0
+    COVARIANCE = 0,           ///< E^λ: λ_min of A_i = Σ θ N Nᵀ (eq. 3–4)
+    COVARIANCE_MAX = 1,       ///< λ^max = min_|u|=1 max_f ⟨u, N_f⟩² (eq. 6, App. B.4)
+    COMBINATORIAL = 2,        ///< E^P: min over two contiguous arcs of π(P) (eq. 1–2)
+    COMBINATORIAL_MAX = 3,    ///< min over the same arcs of π^max(P) (eq. 5)
+    INTRINSIC_COVARIANCE = 4, ///< λ_min of Ã_i = Σ θ Ñ Ñᵀ, Ñ log-mapped normals (App. B.5)
+    INTRINSIC_MAX_WIDTH = 5   ///< squared minimum width of the hull of {Ñ} (App. B.5.1)
   };
 
   ///@{
   /**
-   * The energy to minimize. Default COVARIANCE (0); range [0, 0] in this version.
+   * The energy to minimize (see EnergyTypes and the plugin documentation). The output array
+   * DevelopabilityEnergy holds its per-vertex terms and TotalEnergy their sum; RulingDirection is
+   * the eigenvector of λ_min(A_i) whatever the energy. Default COVARIANCE (0); range [0, 5].
    */
-  vtkSetClampMacro(EnergyType, int, COVARIANCE, COVARIANCE);
+  vtkSetClampMacro(EnergyType, int, COVARIANCE, INTRINSIC_MAX_WIDTH);
   vtkGetMacro(EnergyType, int);
   void SetEnergyTypeToCovariance() { this->SetEnergyType(COVARIANCE); }
+  void SetEnergyTypeToCovarianceMax() { this->SetEnergyType(COVARIANCE_MAX); }
+  void SetEnergyTypeToCombinatorial() { this->SetEnergyType(COMBINATORIAL); }
+  void SetEnergyTypeToCombinatorialMax() { this->SetEnergyType(COMBINATORIAL_MAX); }
+  void SetEnergyTypeToIntrinsicCovariance() { this->SetEnergyType(INTRINSIC_COVARIANCE); }
+  void SetEnergyTypeToIntrinsicMaxWidth() { this->SetEnergyType(INTRINSIC_MAX_WIDTH); }
   ///@}
 
   /**

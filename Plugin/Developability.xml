@@ -4,13 +4,12 @@
       <Documentation
         short_help="Evolve a triangle mesh toward a piecewise developable surface."
         long_help="Minimizes a developability energy (Stein, Grinspun, Crane: Developability of Triangle Meshes, SIGGRAPH 2018) over the vertex positions, so that the mesh becomes made of flattenable pieces joined along seams.">
-        Developability Flow minimizes the covariance energy E = sum of lambda_i, where lambda_i is the
-        smallest eigenvalue of the normal covariance matrix A_i = sum of theta N N^T over the faces
-        around vertex i (paper eq. 3-4), by gradient descent with Armijo backtracking on coordinates
-        normalized to a unit bounding-box diagonal. Polygons and strips are triangulated; lines and
+        Developability Flow minimizes one of the six developability energies of the paper (see
+        EnergyType), each a sum of per-vertex terms, by gradient descent with Armijo backtracking on
+        coordinates normalized to a unit bounding-box diagonal. Polygons and strips are triangulated; lines and
         vertices are ignored with a warning. The mesh must be manifold, consistently oriented,
         finite and free of zero-area triangles; otherwise the filter reports the problem and its
-        count. Output point data: DevelopabilityEnergy (per-vertex term lambda_i; zero at boundary
+        count. Output point data: DevelopabilityEnergy (the per-vertex term of the energy; zero at boundary
         vertices and at vertices with fewer than four faces, the paper's triple points),
         GaussianCurvature (angle defect 2 pi minus the angle sum, radians; zero on the boundary),
         RulingDirection (unit eigenvector of the smallest eigenvalue of A_i, sign arbitrary; the
@@ -31,11 +30,27 @@
       <IntVectorProperty name="EnergyType" command="SetEnergyType" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Covariance"/>
+          <Entry value="1" text="CovarianceMax"/>
+          <Entry value="2" text="Combinatorial"/>
+          <Entry value="3" text="CombinatorialMax"/>
+          <Entry value="4" text="IntrinsicCovariance"/>
+          <Entry value="5" text="IntrinsicMaxWidth"/>
         </EnumerationDomain>
         <Documentation>
-          The developability energy to minimize. Covariance: sum of the smallest eigenvalues
-          lambda_i of the angle-weighted normal covariance matrices (paper eq. 3-4), gradient of
-          eq. 10. Default Covariance.
+          The developability energy to minimize; each is a sum over vertices of a term E_i that is
+          zero exactly when the vertex star is a hinge or flat. Boundary vertices and vertices with
+          fewer than four faces (triple points) have no term of their own.
+          Covariance: lambda_i, the smallest eigenvalue of A_i = sum of theta N N^T over the star
+          (paper eq. 3-4). CovarianceMax: min over unit u of the max over the star of (u.N)^2
+          (eq. 6), evaluated at the spherical circumcentres of triples of the normals and their
+          antipodes (App. B.4). Combinatorial: the minimum over the bipartitions of the cyclic star
+          into two contiguous arcs of the normals' deviation from their arc means (eq. 1-2, first
+          line of eq. 1). CombinatorialMax: the same bipartitions with the largest squared distance
+          of two normals within an arc (eq. 5). IntrinsicCovariance: the smallest eigenvalue of the
+          2x2 matrix of the normals log-mapped at the area-weighted vertex normal (App. B.5).
+          IntrinsicMaxWidth: the squared minimum width of the convex hull of those log-mapped
+          normals (App. B.5.1). The max and combinatorial energies are only piecewise smooth; the
+          flow then follows a subgradient. Default Covariance.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="200">

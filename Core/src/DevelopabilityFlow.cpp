@@ -39,8 +39,8 @@ DevelopabilityFlowResult runDevelopabilityFlow(
 {
   if (!isEnergyTypeImplemented(options.energyType))
   {
-    throw InvalidInputError(std::string("energy type ") + energyTypeName(options.energyType) +
-      " is not available in this build (available: Covariance)");
+    throw InvalidInputError(
+      "unknown energy type " + std::to_string(static_cast<int>(options.energyType)));
   }
   DevelopabilityFlowResult result;
   result.mesh = input;

@@ -1,7 +1,12 @@
 #include "developability/Energy.h"
 
+#include "developability/CombinatorialEnergy.h"
 #include "developability/CovarianceEnergy.h"
+#include "developability/CovarianceMaxEnergy.h"
 #include "developability/Errors.h"
+#include "developability/IntrinsicEnergy.h"
+
+#include <string>
 
 #include <array>
 
@@ -35,7 +40,9 @@ bool parseEnergyType(const std::string& text, EnergyType& type)
 
 bool isEnergyTypeImplemented(EnergyType type)
 {
-  return type == EnergyType::Covariance;
+  const int value = static_cast<int>(type);
+  return value >= static_cast<int>(EnergyType::Covariance) &&
+    value <= static_cast<int>(EnergyType::IntrinsicMaxWidth);
 }
 
 std::unique_ptr<DevelopabilityEnergy> createEnergy(
@@ -45,9 +52,18 @@ std::unique_ptr<DevelopabilityEnergy> createEnergy(
   {
     case EnergyType::Covariance:
       return std::make_unique<CovarianceEnergy>(faces, stars);
+    case EnergyType::CovarianceMax:
+      return std::make_unique<CovarianceMaxEnergy>(faces, stars);
+    case EnergyType::Combinatorial:
+      return std::make_unique<CombinatorialEnergy>(faces, stars);
+    case EnergyType::CombinatorialMax:
+      return std::make_unique<CombinatorialMaxEnergy>(faces, stars);
+    case EnergyType::IntrinsicCovariance:
+      return std::make_unique<IntrinsicCovarianceEnergy>(faces, stars);
+    case EnergyType::IntrinsicMaxWidth:
+      return std::make_unique<IntrinsicMaxWidthEnergy>(faces, stars);
     default:
-      throw InvalidInputError(std::string("energy type ") + energyTypeName(type) +
-        " is not available in this build (available: Covariance)");
+      throw InvalidInputError("unknown energy type " + std::to_string(static_cast<int>(type)));
   }
 }
 

@@ -79,6 +79,19 @@ paste -d' ' <(grep '^v ' "$source_dir/Data/torus.obj") <(grep '^v ' "$work/torus
        END { exit bad }' || fail "--maximum-iterations 0 moved points"
 [ "$(grep -c '^v ' "$work/torus.obj")" -eq 512 ] || fail "--maximum-iterations 0 changed the point count"
 
+# Every energy type: 30 iterations give byte-identical outputs with 1 and 2 threads, and lower it.
+for energy in Covariance CovarianceMax Combinatorial CombinatorialMax IntrinsicCovariance IntrinsicMaxWidth; do
+  for threads in 1 2; do
+    OMP_NUM_THREADS=$threads "$cli" flow "$source_dir/Data/bumpy_icosphere.obj" --energy-type "$energy" \
+      --maximum-iterations 30 -o "$work/threads-$energy-$threads.vtp" >"$work/stdout" 2>"$work/stderr" ||
+      fail "flow --energy-type $energy with $threads threads: $(head -c 300 "$work/stderr")"
+  done
+  drop=$(energy_drop_percent)
+  awk -v d="$drop" 'BEGIN { exit !(d > 0) }' || fail "30 iterations of $energy did not lower it ($drop %)"
+  cmp -s "$work/threads-$energy-1.vtp" "$work/threads-$energy-2.vtp" ||
+    fail "$energy: outputs with 1 and 2 threads differ"
+done
+
 # A real mesh: 50 iterations lower the covariance energy by at least 20 % (issue 2, "done when").
 real_mesh="$source_dir/../shared/data/bunny.obj"
 if [ -f "$real_mesh" ]; then

@@ -1,9 +1,12 @@
 # Core tests: GoogleTest + Eigen only (no VTK).
 add_executable(DevelopabilityCoreTests
+  TestCombinatorialEnergy.cpp
   TestCovarianceEnergy.cpp
+  TestCovarianceMaxEnergy.cpp
   TestDevelopabilityFlow.cpp
   TestEnergyAssembly.cpp
   TestHalfedgeMesh.cpp
+  TestIntrinsicEnergy.cpp
   TestMeshGeometry.cpp
   TestOptimizer.cpp
   TestProceduralMeshes.cpp

@@ -135,6 +135,6 @@ TEST(DevelopabilityFlow, RejectsInvalidInputWithItsReason)
       std::string(error.what()).find("1 vertex with NaN/Inf coordinates"), std::string::npos);
   }
   DevelopabilityFlowOptions options;
-  options.energyType = EnergyType::CombinatorialMax;
+  options.energyType = static_cast<EnergyType>(17);
   EXPECT_THROW(runDevelopabilityFlow(makeIcosphere(1), options), InvalidInputError);
 }

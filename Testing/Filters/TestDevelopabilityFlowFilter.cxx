@@ -140,8 +140,17 @@ TEST(DevelopabilityFlowFilter, DefaultsAreTheDocumentedOnes)
   EXPECT_EQ(filter->GetMaximumIterations(), 0);
   filter->SetGradientTolerance(7.0);
   EXPECT_DOUBLE_EQ(filter->GetGradientTolerance(), 1.0);
-  filter->SetEnergyType(3);
-  EXPECT_EQ(filter->GetEnergyType(), 0); // only Covariance in this version
+  filter->SetEnergyType(9);
+  EXPECT_EQ(filter->GetEnergyType(), vtkDevelopabilityFlowFilter::INTRINSIC_MAX_WIDTH);
+  filter->SetEnergyType(-1);
+  EXPECT_EQ(filter->GetEnergyType(), vtkDevelopabilityFlowFilter::COVARIANCE);
+  const char* names[] = { "Covariance", "CovarianceMax", "Combinatorial", "CombinatorialMax",
+    "IntrinsicCovariance", "IntrinsicMaxWidth" };
+  for (int type = 0; type < 6; ++type)
+  {
+    EXPECT_STREQ(vtkDevelopabilityFlowFilter::GetEnergyTypeName(type), names[type]);
+    EXPECT_EQ(vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(names[type]), type);
+  }
   EXPECT_STREQ(vtkDevelopabilityFlowFilter::GetEnergyTypeName(0), "Covariance");
   EXPECT_EQ(vtkDevelopabilityFlowFilter::GetEnergyTypeFromName("Covariance"), 0);
   EXPECT_EQ(vtkDevelopabilityFlowFilter::GetEnergyTypeFromName("Bogus"), -1);

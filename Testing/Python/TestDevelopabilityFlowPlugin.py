@@ -124,7 +124,9 @@ for name, value in expected.items():
     check(flow.GetPropertyValue(name) == value,
           "default of %s is %r, expected %r" % (name, flow.GetPropertyValue(name), value))
 entries = [(e.get("value"), e.get("text")) for e in proxy_xml.findall(".//IntVectorProperty[@name='EnergyType']//Entry")]
-check(entries == [("0", "Covariance")], "EnergyType entries (SPEC section 3 values): %r" % entries)
+check(entries == [("0", "Covariance"), ("1", "CovarianceMax"), ("2", "Combinatorial"),
+                  ("3", "CombinatorialMax"), ("4", "IntrinsicCovariance"), ("5", "IntrinsicMaxWidth")],
+      "EnergyType entries (SPEC section 3 values): %r" % entries)
 
 # 2. MaximumIterations=0 reproduces the definitions on a closed mesh...
 flow.EnergyType = "Covariance"

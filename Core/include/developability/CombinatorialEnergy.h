@@ -14,9 +14,10 @@
 ///   that.)
 /// - Boundary vertices and vertices of fewer than four faces have no term (see hasEnergyTerm()).
 ///
-/// Degenerate faces: a zero-area face keeps the normal N = 0 that FaceGeometry gives it and counts
-/// as a member of its arc (it adds 1 to n_p and |N̄_p − 0|² or |N_τ − 0|² to the deviations), so
-/// every term stays finite (n_p ≥ 1 always); its sensitivity is dropped by
+/// Degenerate faces: a zero-area face keeps the normal N = 0 that FaceGeometry gives it and stays a
+/// member of its arc: it counts in n_p and adds |0 − N̄_p|² to the deviation of π, and squared
+/// distances |N_τ − 0|² to the pairs of π^max. Every term stays finite (n_p ≥ 1 always), though
+/// it jumps when a face reaches zero area; the face's sensitivity is dropped by
 /// VertexTermGradient::setFaceContribution(), which gives zero for a zero-area face. A nearly
 /// degenerate face has a unit normal like any other; only its normal Jacobian (∝ 1/area) is large.
 
@@ -52,7 +53,7 @@ private:
   std::vector<char> hasTerm_;
   // Scratch, sized once.
   FaceGeometry geometry_;
-  Eigen::MatrixX3d prefixNormalSum_;  ///< per star slot s of v: Σ N over slots offsets[v] .. s
+  Eigen::MatrixX3d prefixNormalSum_; ///< per star slot s of v: Σ N over slots offsets[v] .. s
   Eigen::VectorXd prefixSquaredSum_; ///< per star slot s of v: Σ |N|² over slots offsets[v] .. s
   Eigen::VectorXd terms_;
   VertexTermGradient gradientBlocks_;
