@@ -17,39 +17,6 @@ namespace developability
 namespace
 {
 
-/// Throws unless @p vertices has one row per vertex of the stars.
-void checkVertexCount(const char* energyName, const Eigen::MatrixX3d& vertices, Index expected)
-{
-  if (vertices.rows() != expected)
-  {
-    throw InvalidInputError(std::string(energyName) + ": expected " + std::to_string(expected) +
-      " vertices, got " + std::to_string(vertices.rows()));
-  }
-}
-
-/// hasEnergyTerm() of every vertex, computed once per connectivity.
-std::vector<char> verticesWithTerms(const VertexStars& stars)
-{
-  const Index nV = stars.numberOfVertices();
-  std::vector<char> hasTerm(static_cast<size_t>(nV));
-  for (Index v = 0; v < nV; ++v)
-  {
-    hasTerm[v] = hasEnergyTerm(stars, v) ? 1 : 0;
-  }
-  return hasTerm;
-}
-
-/// Sum of the per-vertex terms in vertex order (independent of the thread count).
-double sumInVertexOrder(const Eigen::VectorXd& terms)
-{
-  double total = 0.0;
-  for (Index v = 0; v < terms.size(); ++v)
-  {
-    total += terms[v];
-  }
-  return total;
-}
-
 /// The unit normal of the face in star slot @p slot.
 Eigen::Vector3d slotNormal(const VertexStars& stars, const FaceGeometry& geometry, Index slot)
 {
@@ -79,23 +46,18 @@ void arcMeanAndDeviation(const VertexStars& stars, const FaceGeometry& geometry,
 // --- CombinatorialEnergy ----------------------------------------------------------------------
 
 CombinatorialEnergy::CombinatorialEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : faces_(faces)
-  , stars_(stars)
-  , hasTerm_(verticesWithTerms(stars))
+  : VertexStarEnergy("CombinatorialEnergy", faces, stars)
 {
   const Index numberOfSlots = static_cast<Index>(stars.faces.size());
   prefixNormalSum_.resize(numberOfSlots, 3);
   prefixSquaredSum_.resize(numberOfSlots);
-  terms_.resize(stars.numberOfVertices());
-  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
 }
 
 double CombinatorialEnergy::evaluate(
   const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
 {
   const Index nV = stars_.numberOfVertices();
-  checkVertexCount("CombinatorialEnergy", vertices, nV);
-  updateFaceGeometry(vertices, faces_, geometry_); // N_σ, A_σ
+  beginEvaluation(vertices); // N_σ, A_σ
 
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
@@ -189,25 +151,14 @@ double CombinatorialEnergy::evaluate(
       }
     }
   }
-  const double total = sumInVertexOrder(terms_); // E^P = Σ_i E_i^P
-  if (vertexTerms)
-  {
-    *vertexTerms = terms_;
-  }
-  if (gradient)
-  {
-    gradientBlocks_.gather(stars_, *gradient);
-  }
-  return total;
+  return finishEvaluation(gradient, vertexTerms); // E^P = Σ_i E_i^P
 }
 
 // --- CombinatorialMaxEnergy -------------------------------------------------------------------
 
 CombinatorialMaxEnergy::CombinatorialMaxEnergy(
   const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : faces_(faces)
-  , stars_(stars)
-  , hasTerm_(verticesWithTerms(stars))
+  : VertexStarEnergy("CombinatorialMaxEnergy", faces, stars)
 {
   for (Index v = 0; v < stars.numberOfVertices(); ++v)
   {
@@ -221,8 +172,6 @@ CombinatorialMaxEnergy::CombinatorialMaxEnergy(
 #else
   reserveThreadScratch(1);
 #endif
-  terms_.resize(stars.numberOfVertices());
-  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
 }
 
 void CombinatorialMaxEnergy::reserveThreadScratch(int numberOfThreads)
@@ -240,11 +189,10 @@ double CombinatorialMaxEnergy::evaluate(
   const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
 {
   const Index nV = stars_.numberOfVertices();
-  checkVertexCount("CombinatorialMaxEnergy", vertices, nV);
 #ifdef _OPENMP
   reserveThreadScratch(omp_get_max_threads());
 #endif
-  updateFaceGeometry(vertices, faces_, geometry_); // N_σ, A_σ
+  beginEvaluation(vertices); // N_σ, A_σ
   const size_t perThread = static_cast<size_t>(2) * maximalStarSize_ * maximalStarSize_;
 
 #pragma omp parallel for schedule(static)
@@ -364,16 +312,7 @@ double CombinatorialMaxEnergy::evaluate(
     gradientBlocks_.setFaceContribution(
       stars_.faces[s2], stars_.corner[s2], sensitivity, vertices, faces_, geometry_);
   }
-  const double total = sumInVertexOrder(terms_); // Σ_i min_P π^max(P)
-  if (vertexTerms)
-  {
-    *vertexTerms = terms_;
-  }
-  if (gradient)
-  {
-    gradientBlocks_.gather(stars_, *gradient);
-  }
-  return total;
+  return finishEvaluation(gradient, vertexTerms); // Σ_i min_P π^max(P)
 }
 
 } // namespace developability

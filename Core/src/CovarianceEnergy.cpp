@@ -66,36 +66,22 @@ NormalCovariance computeNormalCovariance(
 }
 
 CovarianceEnergy::CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : faces_(faces)
-  , stars_(stars)
+  : VertexStarEnergy("CovarianceEnergy", faces, stars)
 {
-  const Index nV = stars.numberOfVertices();
-  hasTerm_.resize(static_cast<size_t>(nV));
-  for (Index v = 0; v < nV; ++v)
-  {
-    hasTerm_[v] = hasEnergyTerm(stars, v) ? 1 : 0;
-  }
-  lambda_.resize(nV);
-  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
 }
 
 double CovarianceEnergy::evaluate(
   const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
 {
   const Index nV = stars_.numberOfVertices();
-  if (vertices.rows() != nV)
-  {
-    throw InvalidInputError("CovarianceEnergy: expected " + std::to_string(nV) + " vertices, got " +
-      std::to_string(vertices.rows()));
-  }
-  updateFaceGeometry(vertices, faces_, geometry_); // N_ijk, A_ijk, θ
+  beginEvaluation(vertices); // N_ijk, A_ijk, θ
 
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
     if (!hasTerm_[v])
     {
-      lambda_[v] = 0.0;
+      terms_[v] = 0.0;
       continue; // its gradient slots stay zero (set by reset())
     }
     // λ_i = λ_min(A_i), A_i = Σ θ N Nᵀ (eq. 3–4), and its unit eigenvector x.
@@ -103,7 +89,7 @@ double CovarianceEnergy::evaluate(
     Eigen::Vector3d x;
     smallestEigenpair(
       normalCovarianceMatrix(stars_, v, geometry_.normals, geometry_.angles), lambda, x);
-    lambda_[v] = lambda;
+    terms_[v] = lambda;
     if (!gradient)
     {
       continue;
@@ -121,20 +107,7 @@ double CovarianceEnergy::evaluate(
       gradientBlocks_.setFaceContribution(f, c, sensitivity, vertices, faces_, geometry_);
     }
   }
-  double total = 0.0;
-  for (Index v = 0; v < nV; ++v)
-  {
-    total += lambda_[v]; // E^λ = Σ λ_i, summed in vertex order (independent of threads)
-  }
-  if (vertexTerms)
-  {
-    *vertexTerms = lambda_;
-  }
-  if (gradient)
-  {
-    gradientBlocks_.gather(stars_, *gradient);
-  }
-  return total;
+  return finishEvaluation(gradient, vertexTerms); // E^λ = Σ λ_i
 }
 
 } // namespace developability

@@ -278,39 +278,25 @@ void addMaximalCovarianceNormalGradient(const Eigen::Vector3d* normals,
 }
 
 CovarianceMaxEnergy::CovarianceMaxEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : faces_(faces)
-  , stars_(stars)
+  : VertexStarEnergy("CovarianceMaxEnergy", faces, stars)
 {
-  const Index nV = stars.numberOfVertices();
-  hasTerm_.resize(static_cast<size_t>(nV));
-  for (Index v = 0; v < nV; ++v)
-  {
-    hasTerm_[v] = hasEnergyTerm(stars, v) ? 1 : 0;
-  }
   slotNormals_.assign(stars.faces.size(), Eigen::Vector3d::Zero());
   slotNormalGradients_.assign(stars.faces.size(), Eigen::Vector3d::Zero());
-  lambda_.resize(nV);
-  directions_.resize(nV, 3);
-  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
+  directions_.resize(stars.numberOfVertices(), 3);
 }
 
 double CovarianceMaxEnergy::evaluate(
   const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
 {
   const Index nV = stars_.numberOfVertices();
-  if (vertices.rows() != nV)
-  {
-    throw InvalidInputError("CovarianceMaxEnergy: expected " + std::to_string(nV) +
-      " vertices, got " + std::to_string(vertices.rows()));
-  }
-  updateFaceGeometry(vertices, faces_, geometry_); // N_ijk (zero for zero-area faces)
+  beginEvaluation(vertices); // N_ijk (zero for zero-area faces)
 
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
     if (!hasTerm_[v])
     {
-      lambda_[v] = 0.0;
+      terms_[v] = 0.0;
       directions_.row(v).setZero();
       continue; // its gradient slots stay zero (set by reset())
     }
@@ -324,7 +310,7 @@ double CovarianceMaxEnergy::evaluate(
     // λ_i^max = min over the Voronoi-vertex candidates v of φ(v) = max_f ⟨v, N_f⟩² (eq. 6).
     const MaximalCovarianceSolution solution =
       minimizeMaximalCovariance(&slotNormals_[begin], count);
-    lambda_[v] = solution.value;
+    terms_[v] = solution.value;
     directions_.row(v) = solution.direction.transpose();
     if (!gradient)
     {
@@ -351,20 +337,7 @@ double CovarianceMaxEnergy::evaluate(
       gradientBlocks_.setFaceContribution(f, c, sensitivity, vertices, faces_, geometry_);
     }
   }
-  double total = 0.0;
-  for (Index v = 0; v < nV; ++v)
-  {
-    total += lambda_[v]; // E^max = Σ λ_i^max, summed in vertex order (independent of threads)
-  }
-  if (vertexTerms)
-  {
-    *vertexTerms = lambda_;
-  }
-  if (gradient)
-  {
-    gradientBlocks_.gather(stars_, *gradient);
-  }
-  return total;
+  return finishEvaluation(gradient, vertexTerms); // E^max = Σ λ_i^max
 }
 
 } // namespace developability

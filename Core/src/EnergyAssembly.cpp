@@ -2,7 +2,10 @@
 
 #include <Eigen/Geometry>
 
+#include "developability/Errors.h"
+
 #include <algorithm>
+#include <string>
 
 namespace developability
 {
@@ -76,6 +79,52 @@ void VertexTermGradient::gather(const VertexStars& stars, Eigen::MatrixX3d& grad
     gradient(v, 1) = g1;
     gradient(v, 2) = g2;
   }
+}
+
+VertexStarEnergy::VertexStarEnergy(
+  const char* energyName, const Eigen::MatrixX3i& faces, const VertexStars& stars)
+  : energyName_(energyName)
+  , faces_(faces)
+  , stars_(stars)
+{
+  const Index nV = stars.numberOfVertices();
+  hasTerm_.resize(static_cast<size_t>(nV));
+  for (Index v = 0; v < nV; ++v)
+  {
+    hasTerm_[v] = hasEnergyTerm(stars, v) ? 1 : 0;
+  }
+  terms_ = Eigen::VectorXd::Zero(nV);
+  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
+}
+
+void VertexStarEnergy::beginEvaluation(const Eigen::MatrixX3d& vertices)
+{
+  const Index nV = stars_.numberOfVertices();
+  if (vertices.rows() != nV)
+  {
+    throw InvalidInputError(std::string(energyName_) + ": expected " + std::to_string(nV) +
+      " vertices, got " + std::to_string(vertices.rows()));
+  }
+  updateFaceGeometry(vertices, faces_, geometry_); // N_f, A_f, θ (zero normal for zero area)
+}
+
+double VertexStarEnergy::finishEvaluation(
+  Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms) const
+{
+  double total = 0.0;
+  for (Index v = 0; v < terms_.size(); ++v)
+  {
+    total += terms_[v];
+  }
+  if (vertexTerms)
+  {
+    *vertexTerms = terms_;
+  }
+  if (gradient)
+  {
+    gradientBlocks_.gather(stars_, *gradient);
+  }
+  return total;
 }
 
 } // namespace developability

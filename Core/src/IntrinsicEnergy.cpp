@@ -33,26 +33,6 @@ double cross2(const Eigen::Vector2d& x, const Eigen::Vector2d& y)
   return x[0] * y[1] - x[1] * y[0];
 }
 
-void throwOnVertexCount(const char* name, Index expected, Index actual)
-{
-  if (actual != expected)
-  {
-    throw InvalidInputError(std::string(name) + ": expected " + std::to_string(expected) +
-      " vertices, got " + std::to_string(actual));
-  }
-}
-
-std::vector<char> verticesWithTerms(const VertexStars& stars)
-{
-  const Index nV = stars.numberOfVertices();
-  std::vector<char> hasTerm(static_cast<size_t>(nV));
-  for (Index v = 0; v < nV; ++v)
-  {
-    hasTerm[v] = hasEnergyTerm(stars, v) ? 1 : 0;
-  }
-  return hasTerm;
-}
-
 } // namespace
 
 void smallestWeightedScatterEigenpair(const Eigen::Ref<const Eigen::Matrix2Xd>& points,
@@ -280,21 +260,16 @@ void LogMappedStarNormals::writeFaceContributions(Index v, const IntrinsicStarFr
 
 IntrinsicCovarianceEnergy::IntrinsicCovarianceEnergy(
   const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : faces_(faces)
-  , stars_(stars)
-  , hasTerm_(verticesWithTerms(stars))
+  : VertexStarEnergy("IntrinsicCovarianceEnergy", faces, stars)
   , logMap_(faces, stars)
 {
-  terms_.setZero(stars.numberOfVertices());
-  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
 }
 
 double IntrinsicCovarianceEnergy::evaluate(
   const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
 {
   const Index nV = stars_.numberOfVertices();
-  throwOnVertexCount("IntrinsicCovarianceEnergy", nV, static_cast<Index>(vertices.rows()));
-  updateFaceGeometry(vertices, faces_, geometry_); // N_ijk, A_ijk, θ
+  beginEvaluation(vertices); // N_ijk, A_ijk, θ
 
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
@@ -330,39 +305,21 @@ double IntrinsicCovarianceEnergy::evaluate(
     }
     logMap_.writeFaceContributions(v, frame, vertices, geometry_, gradientBlocks_);
   }
-  double total = 0.0;
-  for (Index v = 0; v < nV; ++v)
-  {
-    total += terms_[v]; // summed in vertex order (independent of threads)
-  }
-  if (vertexTerms)
-  {
-    *vertexTerms = terms_;
-  }
-  if (gradient)
-  {
-    gradientBlocks_.gather(stars_, *gradient);
-  }
-  return total;
+  return finishEvaluation(gradient, vertexTerms);
 }
 
 IntrinsicMaxWidthEnergy::IntrinsicMaxWidthEnergy(
   const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : faces_(faces)
-  , stars_(stars)
-  , hasTerm_(verticesWithTerms(stars))
+  : VertexStarEnergy("IntrinsicMaxWidthEnergy", faces, stars)
   , logMap_(faces, stars)
 {
-  terms_.setZero(stars.numberOfVertices());
-  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
 }
 
 double IntrinsicMaxWidthEnergy::evaluate(
   const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
 {
   const Index nV = stars_.numberOfVertices();
-  throwOnVertexCount("IntrinsicMaxWidthEnergy", nV, static_cast<Index>(vertices.rows()));
-  updateFaceGeometry(vertices, faces_, geometry_); // N_ijk, A_ijk, θ
+  beginEvaluation(vertices); // N_ijk, A_ijk, θ
 
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
@@ -400,20 +357,7 @@ double IntrinsicMaxWidthEnergy::evaluate(
     }
     logMap_.writeFaceContributions(v, frame, vertices, geometry_, gradientBlocks_);
   }
-  double total = 0.0;
-  for (Index v = 0; v < nV; ++v)
-  {
-    total += terms_[v]; // summed in vertex order (independent of threads)
-  }
-  if (vertexTerms)
-  {
-    *vertexTerms = terms_;
-  }
-  if (gradient)
-  {
-    gradientBlocks_.gather(stars_, *gradient);
-  }
-  return total;
+  return finishEvaluation(gradient, vertexTerms);
 }
 
 } // namespace developability

@@ -26,23 +26,11 @@
 
 using namespace developability;
 using developability::testing::finiteDifferenceGradient;
+using Prepared = developability::testing::PreparedMesh;
 using developability::testing::relativeError;
 
 namespace
 {
-
-struct Prepared
-{
-  TriangleMesh mesh;
-  HalfedgeMesh connectivity;
-  VertexStars stars;
-  explicit Prepared(TriangleMesh m)
-    : mesh(std::move(m))
-    , connectivity(mesh.faces, mesh.numberOfVertices())
-    , stars(buildVertexStars(connectivity))
-  {
-  }
-};
 
 // --- Brute force, from the definitions (eq. 1, 2, 5), independent of the energy classes --------
 

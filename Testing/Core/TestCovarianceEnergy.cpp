@@ -17,23 +17,11 @@
 
 using namespace developability;
 using developability::testing::finiteDifferenceGradient;
+using Prepared = developability::testing::PreparedMesh;
 using developability::testing::relativeError;
 
 namespace
 {
-
-struct Prepared
-{
-  TriangleMesh mesh;
-  HalfedgeMesh connectivity;
-  VertexStars stars;
-  explicit Prepared(TriangleMesh m)
-    : mesh(std::move(m))
-    , connectivity(mesh.faces, mesh.numberOfVertices())
-    , stars(buildVertexStars(connectivity))
-  {
-  }
-};
 
 /// λ_i recomputed from the definition (eq. 3–4) with a dense eigen-solver, independently of the
 /// energy class.

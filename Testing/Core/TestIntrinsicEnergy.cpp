@@ -24,23 +24,11 @@
 
 using namespace developability;
 using developability::testing::finiteDifferenceGradient;
+using Prepared = developability::testing::PreparedMesh;
 using developability::testing::relativeError;
 
 namespace
 {
-
-struct Prepared
-{
-  TriangleMesh mesh;
-  HalfedgeMesh connectivity;
-  VertexStars stars;
-  explicit Prepared(TriangleMesh m)
-    : mesh(std::move(m))
-    , connectivity(mesh.faces, mesh.numberOfVertices())
-    , stars(buildVertexStars(connectivity))
-  {
-  }
-};
 
 std::unique_ptr<DevelopabilityEnergy> makeIntrinsicEnergy(EnergyType type, const Prepared& p)
 {

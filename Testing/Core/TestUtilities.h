@@ -1,14 +1,31 @@
 #pragma once
 // Helpers shared by the Core tests: central finite differences and relative errors.
 
+#include "developability/HalfedgeMesh.h"
 #include "developability/TriangleMesh.h"
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <functional>
+#include <utility>
 
 namespace developability::testing
 {
+
+/// A mesh with its connectivity and vertex stars, as energies need them.
+struct PreparedMesh
+{
+  TriangleMesh mesh;
+  HalfedgeMesh connectivity;
+  VertexStars stars;
+  explicit PreparedMesh(TriangleMesh m)
+    : mesh(std::move(m))
+    , connectivity(mesh.faces, mesh.numberOfVertices())
+    , stars(buildVertexStars(connectivity))
+  {
+  }
+};
 
 /// Central finite-difference gradient of a function of the #V×3 positions.
 inline Eigen::MatrixX3d finiteDifferenceGradient(

@@ -39,7 +39,7 @@ namespace developability
 /// each arc's Σ_σ |N_σ − N̄|² = Σ|N_σ|² − |Σ N_σ|²/n in O(1); the value of the minimizing
 /// partition is then recomputed in two passes (mean, then deviations) so that it is accurate and
 /// non-negative near zero. Scratch (the prefix sums, one slot per star slot) is allocated once.
-class CombinatorialEnergy final : public DevelopabilityEnergy
+class CombinatorialEnergy final : public VertexStarEnergy
 {
 public:
   CombinatorialEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars);
@@ -48,15 +48,9 @@ public:
     Eigen::VectorXd* vertexTerms) override;
 
 private:
-  const Eigen::MatrixX3i& faces_;
-  const VertexStars& stars_;
-  std::vector<char> hasTerm_;
   // Scratch, sized once.
-  FaceGeometry geometry_;
   Eigen::MatrixX3d prefixNormalSum_; ///< per star slot s of v: Σ N over slots offsets[v] .. s
   Eigen::VectorXd prefixSquaredSum_; ///< per star slot s of v: Σ |N|² over slots offsets[v] .. s
-  Eigen::VectorXd terms_;
-  VertexTermGradient gradientBlocks_;
 };
 
 /// Σ_i min_P π^max(P) over the same bipartitions, π^max(P) = max_{F_p ∈ P} max_{σ_1, σ_2 ∈ F_p}
@@ -70,7 +64,7 @@ private:
 /// d(a, b)), then O(1) per partition. Scratch: two k_max×k_max tables per thread (k_max the largest
 /// star with a term), allocated in the constructor and regrown before the parallel loop when the
 /// thread count grew.
-class CombinatorialMaxEnergy final : public DevelopabilityEnergy
+class CombinatorialMaxEnergy final : public VertexStarEnergy
 {
 public:
   CombinatorialMaxEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars);
@@ -82,16 +76,10 @@ private:
   /// Grows the per-thread scratch to @p numberOfThreads threads (never inside the parallel loop).
   void reserveThreadScratch(int numberOfThreads);
 
-  const Eigen::MatrixX3i& faces_;
-  const VertexStars& stars_;
-  std::vector<char> hasTerm_;
   Index maximalStarSize_ = 0;
   // Scratch, sized once (per thread: distances then arc widths, 2 k_max² doubles).
-  FaceGeometry geometry_;
   std::vector<double> threadScratch_;
   int scratchThreads_ = 0;
-  Eigen::VectorXd terms_;
-  VertexTermGradient gradientBlocks_;
 };
 
 } // namespace developability

@@ -34,22 +34,13 @@ NormalCovariance computeNormalCovariance(
 /// E^λ with analytic gradient (eq. 10): ∇λ_i = Σ_f (xᵀN_f)² ∇θ_i^f + 2 θ_i^f (xᵀN_f) (∇N_f)ᵀ x,
 /// x the unit eigenvector of λ_i. Per evaluation: O(#F) work in parallel passes (faces, then
 /// vertex eigenproblems writing their gradient slots, then the gather), buffers allocated once.
-class CovarianceEnergy final : public DevelopabilityEnergy
+class CovarianceEnergy final : public VertexStarEnergy
 {
 public:
   CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars);
   EnergyType type() const override { return EnergyType::Covariance; }
   double evaluate(const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient,
     Eigen::VectorXd* vertexTerms) override;
-
-private:
-  const Eigen::MatrixX3i& faces_;
-  const VertexStars& stars_;
-  std::vector<char> hasTerm_;
-  // Scratch, sized once.
-  FaceGeometry geometry_;
-  Eigen::VectorXd lambda_;
-  VertexTermGradient gradientBlocks_;
 };
 
 } // namespace developability

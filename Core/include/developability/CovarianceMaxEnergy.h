@@ -82,7 +82,7 @@ void addMaximalCovarianceNormalGradient(const Eigen::Vector3d* normals,
 /// face chain rule of App. B.1 as ∂λ_i/∂N_f. Vertices without a term (hasEnergyTerm()) contribute
 /// 0. Per evaluation: face geometry, then a parallel pass over vertices (candidate enumeration,
 /// O(k⁴) for a star of k faces, and gradient slots), then the gather; buffers allocated once.
-class CovarianceMaxEnergy final : public DevelopabilityEnergy
+class CovarianceMaxEnergy final : public VertexStarEnergy
 {
 public:
   CovarianceMaxEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars);
@@ -95,16 +95,10 @@ public:
   const Eigen::MatrixX3d& minimizingDirections() const { return directions_; }
 
 private:
-  const Eigen::MatrixX3i& faces_;
-  const VertexStars& stars_;
-  std::vector<char> hasTerm_;
   // Scratch, sized once. Star slots offsets[v] .. offsets[v+1] belong to vertex v alone.
-  FaceGeometry geometry_;
   std::vector<Eigen::Vector3d> slotNormals_;
   std::vector<Eigen::Vector3d> slotNormalGradients_;
-  Eigen::VectorXd lambda_;
   Eigen::MatrixX3d directions_;
-  VertexTermGradient gradientBlocks_;
 };
 
 } // namespace developability

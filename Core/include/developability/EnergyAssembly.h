@@ -10,6 +10,7 @@
 /// parallel without races, and gather() sums every vertex's slots in a fixed order: results are
 /// identical for any thread count, with no allocation after reset().
 
+#include "developability/Energy.h"
 #include "developability/HalfedgeMesh.h"
 #include "developability/MeshGeometry.h"
 
@@ -53,6 +54,34 @@ public:
 private:
   /// Face f, owner corner c, target corner t: blocks_[27 f + 9 c + 3 t + (0..2)].
   std::vector<double> blocks_;
+};
+
+/// Base of the energies whose terms live on vertex stars: it holds the connectivity, which
+/// vertices have a term (hasEnergyTerm()), the face-geometry buffers, the per-vertex terms and the
+/// gradient blocks, and does the parts of evaluate() that every such energy shares. A derived
+/// evaluate() is: beginEvaluation(); a parallel loop over vertices filling terms_[v] and, when a
+/// gradient is wanted, v's gradient slots; return finishEvaluation().
+class VertexStarEnergy : public DevelopabilityEnergy
+{
+protected:
+  /// @p energyName names the energy in error messages.
+  VertexStarEnergy(const char* energyName, const Eigen::MatrixX3i& faces, const VertexStars& stars);
+
+  /// Throws InvalidInputError unless @p vertices has one row per vertex; fills geometry_.
+  void beginEvaluation(const Eigen::MatrixX3d& vertices);
+
+  /// Σ_i terms_[i], summed in vertex order (identical for any thread count); copies the terms into
+  /// @p vertexTerms and gathers the gradient into @p gradient when they are non-null.
+  double finishEvaluation(Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms) const;
+
+  const char* energyName_;
+  const Eigen::MatrixX3i& faces_;
+  const VertexStars& stars_;
+  std::vector<char> hasTerm_; ///< hasEnergyTerm() of each vertex
+  // Scratch, sized once.
+  FaceGeometry geometry_;             ///< N_f, A_f, θ of the current positions
+  Eigen::VectorXd terms_;             ///< E_i (0 where the vertex has no term)
+  VertexTermGradient gradientBlocks_; ///< slots of never-written vertices stay zero
 };
 
 } // namespace developability

@@ -142,7 +142,7 @@ private:
 /// dλ = uᵀ dÃ u with u the unit eigenvector of λ_min, i.e. ∂λ/∂Ñ_f = 2 θ_i^f ⟨Ñ_f, u⟩ u and
 /// ∂λ/∂θ_i^f = ⟨Ñ_f, u⟩² (eq. 10 with Ñ for N), chained through the log map (see
 /// LogMappedStarNormals). Smooth away from repeated eigenvalues.
-class IntrinsicCovarianceEnergy final : public DevelopabilityEnergy
+class IntrinsicCovarianceEnergy final : public VertexStarEnergy
 {
 public:
   IntrinsicCovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars);
@@ -151,14 +151,7 @@ public:
     Eigen::VectorXd* vertexTerms) override;
 
 private:
-  const Eigen::MatrixX3i& faces_;
-  const VertexStars& stars_;
-  std::vector<char> hasTerm_;
-  // Scratch, sized once.
-  FaceGeometry geometry_;
-  LogMappedStarNormals logMap_;
-  Eigen::VectorXd terms_;
-  VertexTermGradient gradientBlocks_;
+  LogMappedStarNormals logMap_; ///< scratch, sized once
 };
 
 /// Intrinsic maximum-width energy (App. B.5.1, SPEC §4): E = Σ_i w_i² with w_i the minimum width of
@@ -170,7 +163,7 @@ private:
 /// of u), chained through the log map. Where the minimizing edge (a, b) supports the hull, the
 /// extreme on its side is a or b (⟨Ñ_a, u⟩ = ⟨Ñ_b, u⟩); either choice gives the same gradient.
 /// It is the gradient wherever the minimizing pair and the opposite extreme point are unique.
-class IntrinsicMaxWidthEnergy final : public DevelopabilityEnergy
+class IntrinsicMaxWidthEnergy final : public VertexStarEnergy
 {
 public:
   IntrinsicMaxWidthEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars);
@@ -179,14 +172,7 @@ public:
     Eigen::VectorXd* vertexTerms) override;
 
 private:
-  const Eigen::MatrixX3i& faces_;
-  const VertexStars& stars_;
-  std::vector<char> hasTerm_;
-  // Scratch, sized once.
-  FaceGeometry geometry_;
-  LogMappedStarNormals logMap_;
-  Eigen::VectorXd terms_;
-  VertexTermGradient gradientBlocks_;
+  LogMappedStarNormals logMap_; ///< scratch, sized once
 };
 
 } // namespace developability
