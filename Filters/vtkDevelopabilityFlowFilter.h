@@ -55,6 +55,9 @@ public:
    * The energy to minimize (see EnergyTypes and the plugin documentation). The output array
    * DevelopabilityEnergy holds its per-vertex terms and TotalEnergy their sum; RulingDirection is
    * the eigenvector of λ_min(A_i) whatever the energy. Default COVARIANCE (0); range [0, 5].
+   * The default was chosen by measurement: after 200 iterations on the bunny, spot and hand
+   * meshes it leaves the largest share of vertices with |Ω| < 1e-3 rad of all six energies
+   * (bunny: 37.9 % against 18–33 %), at 0.9–1.2 µs per vertex and evaluation (README).
    */
   vtkSetClampMacro(EnergyType, int, COVARIANCE, INTRINSIC_MAX_WIDTH);
   vtkGetMacro(EnergyType, int);
