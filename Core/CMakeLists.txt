@@ -11,6 +11,8 @@ add_library(DevelopabilityCore STATIC
   src/MeshGeometry.cpp
   src/Optimizer.cpp
   src/ProceduralMeshes.cpp
+  src/Remeshing.cpp
+  src/Subdivision.cpp
   src/TriangleMesh.cpp)
 add_library(Developability::Core ALIAS DevelopabilityCore)
 

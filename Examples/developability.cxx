@@ -8,6 +8,7 @@
 
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityFlowFilter.h"
+#include "vtkDevelopabilitySubdivideFilter.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
@@ -20,6 +21,7 @@
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
 #include "vtkSmartPointer.h"
@@ -34,6 +36,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -57,28 +60,44 @@ const char* const kUsage = R"(usage: developability <command> INPUT [options]
 
 Commands:
   flow        evolve the mesh toward a piecewise developable surface (Developability Flow)
+  subdivide   regular 4-1 midpoint subdivision, no smoothing (Developability Subdivide)
 
 INPUT: a surface mesh (.obj .ply .stl .vtp .vtk). Coincident points split by the reader (e.g. at
 OBJ texture seams) are merged unless --no-merge-coincident-points is given.
 
-Options of `flow` (defaults equal those of the Developability Flow filter):
+Options of every command:
   -o, --output FILE               write the result (.vtp .obj .ply); without it only the summary
                                   is printed
-  --energy-type NAME              energy to minimize: Covariance (default), CovarianceMax,
-                                  Combinatorial, CombinatorialMax, IntrinsicCovariance,
-                                  IntrinsicMaxWidth
-  --maximum-iterations N          accepted descent steps, 0 = evaluate only (default 200)
-  --gradient-tolerance T          stop when |gradient| <= T * |initial gradient| (default 0.001)
   --merge-coincident-points       merge points with identical coordinates (default)
   --no-merge-coincident-points    keep coincident points apart
   -q, --quiet                     no progress bar, no summary
   -h, --help                      show this help
 
-The output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and field
-data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). OMP_NUM_THREADS sets the number
-of threads; results do not depend on it.
+Options of `flow` (defaults equal those of the Developability Flow filter):
+  --energy-type NAME              energy to minimize: Covariance (default), CovarianceMax,
+                                  Combinatorial, CombinatorialMax, IntrinsicCovariance,
+                                  IntrinsicMaxWidth
+  --optimizer NAME                LBFGS (default), GradientDescent, FixedStep
+  --maximum-iterations N          accepted steps per level, 0 = evaluate only (default 200)
+  --gradient-tolerance T          stop a level when |gradient| <= T * |gradient at its start|
+                                  (default 0.001)
+  --subdivision-levels L          coarse-to-fine schedule: L 4-1 subdivisions (default 0)
+  --remesh, --no-remesh           flip/collapse small-angle triangles (default on)
+  --small-angle-threshold DEG     corner angle below which remeshing acts (default 0.5)
+  --fidelity-weight W             penalty on the distance to the start positions (default 0)
+  --fixed-points-array NAME       point-data array whose non-zero points stay fixed
+  --step-size S                   FixedStep: largest move per step, fraction of the diagonal
+                                  (default 0.001)
 
-Exit status: 0 on success, 1 when reading, validating, flowing or writing fails, 2 on usage errors.
+Options of `subdivide`:
+  --number-of-subdivisions N      levels of 4-1 subdivision (default 1)
+
+The flow output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and
+field data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). OMP_NUM_THREADS sets the
+number of threads; results do not depend on it.
+
+Exit status: 0 on success, 1 when reading, validating, computing or writing fails, 2 on usage
+errors.
 )";
 
 std::string lowerExtension(const std::string& path)
@@ -290,24 +309,27 @@ void writeSurface(vtkPolyData* surface, const std::string& path)
   }
 }
 
-int parseInteger(const std::string& option, const std::string& text)
+int parseInteger(const std::string& option, const std::string& text, long lo, long hi)
 {
   char* end = nullptr;
   const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0' || value < 0 || value > 100000)
+  if (text.empty() || *end != '\0' || value < lo || value > hi)
   {
-    throw UsageError{ option + " expects an integer in [0, 100000], got '" + text + "'" };
+    throw UsageError{ option + " expects an integer in [" + std::to_string(lo) + ", " +
+      std::to_string(hi) + "], got '" + text + "'" };
   }
   return static_cast<int>(value);
 }
 
-double parseNonNegative(const std::string& option, const std::string& text)
+double parseNumber(const std::string& option, const std::string& text, double lo, double hi)
 {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(value >= 0.0 && value <= 1.0))
+  if (text.empty() || *end != '\0' || !(value >= lo && value <= hi))
   {
-    throw UsageError{ option + " expects a number in [0, 1], got '" + text + "'" };
+    std::ostringstream range;
+    range << "[" << lo << ", " << hi << "]";
+    throw UsageError{ option + " expects a number in " + range.str() + ", got '" + text + "'" };
   }
   return value;
 }
@@ -318,12 +340,22 @@ double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple)
   return array && tuple < array->GetNumberOfTuples() ? array->GetComponent(tuple, 0) : 0.0;
 }
 
-int runFlow(const std::vector<std::string>& arguments)
+/// What every command shares: INPUT, -o, -q, the merge flags, --help.
+struct CommonArguments
 {
   std::string input;
   std::string output;
   bool quiet = false;
-  vtkNew<vtkDevelopabilityFlowFilter> flow;
+  bool help = false;
+};
+
+/// Parses @p arguments of @p command. @p specific(option, value) handles the command's own options
+/// (value() fetches the option's value) and returns false for an unknown one.
+template <class Filter, class Specific>
+CommonArguments parseArguments(const std::string& command,
+  const std::vector<std::string>& arguments, Filter* filter, Specific specific)
+{
+  CommonArguments common;
   for (size_t k = 0; k < arguments.size(); ++k)
   {
     const std::string& a = arguments[k];
@@ -337,80 +369,69 @@ int runFlow(const std::vector<std::string>& arguments)
     };
     if (a == "-h" || a == "--help")
     {
-      std::cout << kUsage;
-      return 0;
+      common.help = true;
+      return common;
     }
     else if (a == "-o" || a == "--output")
     {
-      output = value();
-    }
-    else if (a == "--energy-type")
-    {
-      const std::string name = value();
-      const int type = vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(name.c_str());
-      if (type < 0)
-      {
-        throw UsageError{ "unknown or unavailable --energy-type '" + name +
-          "' (available: Covariance, CovarianceMax, Combinatorial, CombinatorialMax, "
-          "IntrinsicCovariance, IntrinsicMaxWidth)" };
-      }
-      flow->SetEnergyType(type);
-    }
-    else if (a == "--maximum-iterations")
-    {
-      flow->SetMaximumIterations(parseInteger(a, value()));
-    }
-    else if (a == "--gradient-tolerance")
-    {
-      flow->SetGradientTolerance(parseNonNegative(a, value()));
+      common.output = value();
     }
     else if (a == "--merge-coincident-points")
     {
-      flow->MergeCoincidentPointsOn();
+      filter->MergeCoincidentPointsOn();
     }
     else if (a == "--no-merge-coincident-points")
     {
-      flow->MergeCoincidentPointsOff();
+      filter->MergeCoincidentPointsOff();
     }
     else if (a == "-q" || a == "--quiet")
     {
-      quiet = true;
+      common.quiet = true;
     }
     else if (!a.empty() && a[0] == '-')
     {
-      throw UsageError{ "unknown option '" + a + "' for flow" };
+      if (!specific(a, value))
+      {
+        throw UsageError{ "unknown option '" + a + "' for " + command };
+      }
     }
-    else if (input.empty())
+    else if (common.input.empty())
     {
-      input = a;
+      common.input = a;
     }
     else
     {
       throw UsageError{ "unexpected argument '" + a + "' (one INPUT only)" };
     }
   }
-  if (input.empty())
+  if (common.input.empty())
   {
-    throw UsageError{ "flow needs an INPUT mesh" };
+    throw UsageError{ command + " needs an INPUT mesh" };
   }
-  if (!output.empty())
+  if (!common.output.empty())
   {
-    const std::string extension = lowerExtension(output);
+    const std::string extension = lowerExtension(common.output);
     if (extension != ".vtp" && extension != ".obj" && extension != ".ply")
     {
       throw UsageError{ "unsupported output format '" + extension +
         "' (supported: .vtp .obj .ply)" };
     }
   }
+  return common;
+}
 
-  vtkSmartPointer<vtkPolyData> surface = readSurface(input);
-  flow->SetInputData(surface);
+/// Reads the input, runs @p filter on it with a progress bar, reports its warnings, turns its
+/// errors into RunError and writes the output. Returns the wall time in seconds.
+double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label)
+{
+  vtkSmartPointer<vtkPolyData> surface = readSurface(common.input);
+  filter->SetInputData(surface);
   MessageCollector messages;
-  messages.observe(flow, true);
+  messages.observe(filter, true);
   const auto start = std::chrono::steady_clock::now();
   {
-    ProgressBar bar(flow, "flow", !quiet);
-    flow->Update();
+    ProgressBar bar(filter, label, !common.quiet);
+    filter->Update();
   }
   const double seconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -422,36 +443,148 @@ int runFlow(const std::vector<std::string>& arguments)
   {
     throw RunError{ messages.errors().front() };
   }
-  vtkPolyData* result = flow->GetOutput();
-  if (!output.empty())
+  if (!common.output.empty())
   {
-    writeSurface(result, output);
+    writeSurface(filter->GetOutput(), common.output);
   }
-  if (!quiet)
+  return seconds;
+}
+
+int runFlow(const std::vector<std::string>& arguments)
+{
+  vtkNew<vtkDevelopabilityFlowFilter> flow;
+  const CommonArguments common = parseArguments("flow", arguments, flow.Get(),
+    [&flow](const std::string& a, const auto& value)
+    {
+      if (a == "--energy-type")
+      {
+        const std::string name = value();
+        const int type = vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(name.c_str());
+        if (type < 0)
+        {
+          throw UsageError{ "unknown or unavailable --energy-type '" + name +
+            "' (available: Covariance, CovarianceMax, Combinatorial, CombinatorialMax, "
+            "IntrinsicCovariance, IntrinsicMaxWidth)" };
+        }
+        flow->SetEnergyType(type);
+      }
+      else if (a == "--maximum-iterations")
+      {
+        flow->SetMaximumIterations(parseInteger(a, value(), 0, 100000));
+      }
+      else if (a == "--gradient-tolerance")
+      {
+        flow->SetGradientTolerance(parseNumber(a, value(), 0.0, 1.0));
+      }
+      else if (a == "--optimizer")
+      {
+        const std::string name = value();
+        const int type = vtkDevelopabilityFlowFilter::GetOptimizerFromName(name.c_str());
+        if (type < 0)
+        {
+          throw UsageError{ "unknown --optimizer '" + name +
+            "' (available: LBFGS, GradientDescent, FixedStep)" };
+        }
+        flow->SetOptimizer(type);
+      }
+      else if (a == "--step-size")
+      {
+        flow->SetStepSize(parseNumber(a, value(), 1e-6, 0.1));
+      }
+      else if (a == "--subdivision-levels")
+      {
+        flow->SetSubdivisionLevels(parseInteger(a, value(), 0, 4));
+      }
+      else if (a == "--remesh")
+      {
+        flow->RemeshOn();
+      }
+      else if (a == "--no-remesh")
+      {
+        flow->RemeshOff();
+      }
+      else if (a == "--small-angle-threshold")
+      {
+        flow->SetSmallAngleThreshold(parseNumber(a, value(), 0.01, 20.0));
+      }
+      else if (a == "--fidelity-weight")
+      {
+        flow->SetFidelityWeight(parseNumber(a, value(), 0.0, 1e9));
+      }
+      else if (a == "--fixed-points-array")
+      {
+        flow->SetFixedPointsArray(value().c_str());
+      }
+      else
+      {
+        return false;
+      }
+      return true;
+    });
+  if (common.help)
   {
-    const double initial = fieldValue(result, vtkDevelopabilityArrayNames::EnergyHistory, 0);
-    const double final = fieldValue(result, vtkDevelopabilityArrayNames::TotalEnergy, 0);
-    const int iterations =
-      static_cast<int>(fieldValue(result, vtkDevelopabilityArrayNames::Iterations, 0));
-    std::ostringstream summary;
-    summary.precision(6);
-    summary << "flow: " << result->GetNumberOfPoints() << " vertices, "
-            << result->GetNumberOfPolys() << " triangles, energy "
-            << vtkDevelopabilityFlowFilter::GetEnergyTypeName(flow->GetEnergyType()) << ": "
-            << initial << " -> " << final;
-    if (initial > 0.0)
-    {
-      summary.precision(3);
-      summary << " (" << std::fixed << 100.0 * (final - initial) / initial << " %)";
-    }
-    summary.unsetf(std::ios::fixed);
+    std::cout << kUsage;
+    return 0;
+  }
+  const double seconds = runFilter(flow, common, "flow");
+  if (common.quiet)
+  {
+    return 0;
+  }
+  vtkPolyData* result = flow->GetOutput();
+  const double initial = fieldValue(result, vtkDevelopabilityArrayNames::EnergyHistory, 0);
+  const double final = fieldValue(result, vtkDevelopabilityArrayNames::TotalEnergy, 0);
+  const int iterations =
+    static_cast<int>(fieldValue(result, vtkDevelopabilityArrayNames::Iterations, 0));
+  std::ostringstream summary;
+  summary.precision(6);
+  summary << "flow: " << result->GetNumberOfPoints() << " vertices, " << result->GetNumberOfPolys()
+          << " triangles, energy "
+          << vtkDevelopabilityFlowFilter::GetEnergyTypeName(flow->GetEnergyType()) << ": "
+          << initial << " -> " << final;
+  if (initial > 0.0)
+  {
     summary.precision(3);
-    summary << ", " << iterations << " iterations, " << seconds << " s";
-    if (!output.empty())
+    summary << " (" << std::fixed << 100.0 * (final - initial) / initial << " %)";
+  }
+  summary.unsetf(std::ios::fixed);
+  summary.precision(3);
+  summary << ", " << iterations << " iterations, " << seconds << " s";
+  if (!common.output.empty())
+  {
+    summary << ", wrote " << common.output;
+  }
+  std::cout << summary.str() << std::endl;
+  return 0;
+}
+
+int runSubdivide(const std::vector<std::string>& arguments)
+{
+  vtkNew<vtkDevelopabilitySubdivideFilter> subdivide;
+  const CommonArguments common = parseArguments("subdivide", arguments, subdivide.Get(),
+    [&subdivide](const std::string& a, const auto& value)
     {
-      summary << ", wrote " << output;
-    }
-    std::cout << summary.str() << std::endl;
+      if (a == "--number-of-subdivisions")
+      {
+        subdivide->SetNumberOfSubdivisions(parseInteger(a, value(), 0, 8));
+        return true;
+      }
+      return false;
+    });
+  if (common.help)
+  {
+    std::cout << kUsage;
+    return 0;
+  }
+  const double seconds = runFilter(subdivide, common, "subdivide");
+  if (!common.quiet)
+  {
+    vtkPolyData* result = subdivide->GetOutput();
+    std::cout << "subdivide: " << result->GetNumberOfPoints() << " vertices, "
+              << result->GetNumberOfPolys() << " triangles, "
+              << subdivide->GetNumberOfSubdivisions() << " levels, " << std::setprecision(3)
+              << seconds << " s" << (common.output.empty() ? "" : ", wrote " + common.output)
+              << std::endl;
   }
   return 0;
 }
@@ -475,7 +608,11 @@ int main(int argc, char* argv[])
     {
       return runFlow(arguments);
     }
-    throw UsageError{ "unknown command '" + command + "' (available: flow)" };
+    if (command == "subdivide")
+    {
+      return runSubdivide(arguments);
+    }
+    throw UsageError{ "unknown command '" + command + "' (available: flow, subdivide)" };
   }
   catch (const UsageError& error)
   {

@@ -8,6 +8,7 @@
 
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMath.h"
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
@@ -37,13 +38,40 @@ int vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(const char* name)
 }
 
 //------------------------------------------------------------------------------
+const char* vtkDevelopabilityFlowFilter::GetOptimizerName(int optimizer)
+{
+  return developability::optimizerTypeName(static_cast<developability::OptimizerType>(optimizer));
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlowFilter::GetOptimizerFromName(const char* name)
+{
+  developability::OptimizerType type;
+  if (!name || !developability::parseOptimizerType(name, type))
+  {
+    return -1;
+  }
+  return static_cast<int>(type);
+}
+
+//------------------------------------------------------------------------------
 void vtkDevelopabilityFlowFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EnergyType: " << this->EnergyType << " (" << GetEnergyTypeName(this->EnergyType)
      << ")\n";
+  os << indent << "Optimizer: " << this->Optimizer << " (" << GetOptimizerName(this->Optimizer)
+     << ")\n";
   os << indent << "MaximumIterations: " << this->MaximumIterations << "\n";
   os << indent << "GradientTolerance: " << this->GradientTolerance << "\n";
+  os << indent << "StepSize: " << this->StepSize << "\n";
+  os << indent << "SubdivisionLevels: " << this->SubdivisionLevels << "\n";
+  os << indent << "Remesh: " << (this->Remesh ? "On" : "Off") << "\n";
+  os << indent << "SmallAngleThreshold: " << this->SmallAngleThreshold << " degrees\n";
+  os << indent << "FidelityWeight: " << this->FidelityWeight << "\n";
+  os << indent
+     << "FixedPointsArray: " << (this->FixedPointsArray.empty() ? "(none)" : this->FixedPointsArray)
+     << "\n";
   os << indent << "MergeCoincidentPoints: " << (this->MergeCoincidentPoints ? "On" : "Off") << "\n";
 }
 
@@ -89,8 +117,18 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
 
     developability::DevelopabilityFlowOptions options;
     options.energyType = static_cast<developability::EnergyType>(this->EnergyType);
+    options.optimizer = static_cast<developability::OptimizerType>(this->Optimizer);
     options.maximumIterations = this->MaximumIterations;
     options.gradientTolerance = this->GradientTolerance;
+    options.stepSize = this->StepSize;
+    options.subdivisionLevels = this->SubdivisionLevels;
+    options.remesh = this->Remesh;
+    options.remeshMinimumAngle = vtkMath::RadiansFromDegrees(this->SmallAngleThreshold);
+    options.fidelityWeight = this->FidelityWeight;
+    if (!this->FixedPointsArray.empty())
+    {
+      options.fixedVertices = conversion::markedVertices(source, this->FixedPointsArray);
+    }
     developability::Progress progress;
     progress.report = [this](double fraction) { this->UpdateProgress(fraction); };
     progress.shouldAbort = [this]() { return this->GetAbortExecute() != 0; };
@@ -98,8 +136,9 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
     const developability::DevelopabilityFlowResult result =
       developability::runDevelopabilityFlow(source.mesh, options, progress);
 
-    vtkSmartPointer<vtkPolyData> flowed =
-      conversion::buildOutput(source, result.mesh.vertices, result.mesh.faces, input);
+    vtkSmartPointer<vtkPolyData> flowed = conversion::buildOutput(source, result.mesh.vertices,
+      result.mesh.faces, input, result.connectivityChanged ? &result.vertexOrigin : nullptr,
+      result.connectivityChanged ? &result.faceOrigin : nullptr);
     conversion::setPointArray(
       flowed, vtkDevelopabilityArrayNames::DevelopabilityEnergy, result.vertexEnergy);
     conversion::setPointArray(

@@ -32,6 +32,8 @@
 #include "DevelopabilityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <string> // for FixedPointsArray
+
 class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilityFlowFilter : public vtkPolyDataAlgorithm
 {
 public:
@@ -97,6 +99,84 @@ public:
   vtkGetMacro(GradientTolerance, double);
   ///@}
 
+  /// Values of Optimizer (SPEC §3).
+  enum Optimizers
+  {
+    LBFGS = 0,            ///< L-BFGS with the Lewis–Overton weak-Wolfe line search (§4.3)
+    GRADIENT_DESCENT = 1, ///< steepest descent with Armijo backtracking
+    FIXED_STEP = 2        ///< steepest descent with a fixed step (StepSize)
+  };
+
+  ///@{
+  /**
+   * The descent method. Default LBFGS (0); range [0, 2].
+   */
+  vtkSetClampMacro(Optimizer, int, LBFGS, FIXED_STEP);
+  vtkGetMacro(Optimizer, int);
+  void SetOptimizerToLBFGS() { this->SetOptimizer(LBFGS); }
+  void SetOptimizerToGradientDescent() { this->SetOptimizer(GRADIENT_DESCENT); }
+  void SetOptimizerToFixedStep() { this->SetOptimizer(FIXED_STEP); }
+  static const char* GetOptimizerName(int optimizer);
+  static int GetOptimizerFromName(const char* name);
+  ///@}
+
+  ///@{
+  /**
+   * FixedStep only: how far the fastest-moving vertex coordinate moves per step, as a fraction of
+   * the bounding-box diagonal. Default 0.001; range [1e-6, 0.1].
+   */
+  vtkSetClampMacro(StepSize, double, 1e-6, 0.1);
+  vtkGetMacro(StepSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * 0: no subdivision. L > 0: the coarse-to-fine schedule (paper §4.2, §5.2): optimize until
+   * the gradient tolerance, stagnation or MaximumIterations, 4-1 subdivide, continue — L times.
+   * Default 0; range [0, 4].
+   */
+  vtkSetClampMacro(SubdivisionLevels, int, 0, 4);
+  vtkGetMacro(SubdivisionLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Flip the longest edge of triangles with two small angles and collapse the short edge of
+   * triangles with one (§4.3) whenever a corner falls below SmallAngleThreshold. Boundaries stay
+   * boundaries, fixed points stay. Default on.
+   */
+  vtkSetMacro(Remesh, bool);
+  vtkGetMacro(Remesh, bool);
+  vtkBooleanMacro(Remesh, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The corner angle, in degrees, below which Remesh acts. Default 0.5; range [0.01, 20].
+   */
+  vtkSetClampMacro(SmallAngleThreshold, double, 0.01, 20.0);
+  vtkGetMacro(SmallAngleThreshold, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of a penalty on the squared distance of each vertex to its start position
+   * (area-weighted, in units of the bounding-box diagonal): trades developability for fidelity.
+   * Default 0 (the paper's pure flow); range [0, 1e9].
+   */
+  vtkSetClampMacro(FidelityWeight, double, 0.0, 1e9);
+  vtkGetMacro(FidelityWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Name of an input point-data array whose non-zero entries mark points that must not move
+   * (e.g. a boundary or a mounting face). Empty (default): no fixed points.
+   */
+  vtkSetStdStringFromCharMacro(FixedPointsArray);
+  vtkGetCharFromStdStringMacro(FixedPointsArray);
+  ///@}
+
   ///@{
   /**
    * Merge points with identical coordinates before building connectivity (readers such as OBJ
@@ -114,8 +194,15 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int EnergyType = COVARIANCE;
+  int Optimizer = LBFGS;
   int MaximumIterations = 200;
   double GradientTolerance = 1e-3;
+  double StepSize = 1e-3;
+  int SubdivisionLevels = 0;
+  bool Remesh = true;
+  double SmallAngleThreshold = 0.5;
+  double FidelityWeight = 0.0;
+  std::string FixedPointsArray;
   bool MergeCoincidentPoints = true;
 
 private:

@@ -4,6 +4,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkIntArray.h"
@@ -122,7 +123,9 @@ TriangleMeshInput extractTriangleMesh(vtkPolyData* input, bool mergeCoincidentPo
 }
 
 vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, vtkPolyData* input)
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, vtkPolyData* input,
+  const std::vector<developability::Index>* vertexOrigin,
+  const std::vector<developability::Index>* faceOrigin)
 {
   auto output = vtkSmartPointer<vtkPolyData>::New();
   const vtkIdType nV = vertices.rows();
@@ -152,18 +155,19 @@ vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
   outPD->CopyAllocate(inPD, nV);
   for (vtkIdType v = 0; v < nV; ++v)
   {
-    outPD->CopyData(inPD, source.meshToInputPoint[v], v);
+    const vtkIdType meshVertex = vertexOrigin ? (*vertexOrigin)[v] : v;
+    outPD->CopyData(inPD, source.meshToInputPoint[meshVertex], v);
   }
 
   vtkCellData* inCD = source.triangles->GetCellData();
   vtkCellData* outCD = output->GetCellData();
   outCD->CopyNormalsOff();
-  if (source.triangles->GetNumberOfPolys() == nF)
+  if (faceOrigin || source.triangles->GetNumberOfPolys() == nF)
   {
     outCD->CopyAllocate(inCD, nF);
     for (vtkIdType f = 0; f < nF; ++f)
     {
-      outCD->CopyData(inCD, f, f);
+      outCD->CopyData(inCD, faceOrigin ? (*faceOrigin)[f] : f, f);
     }
   }
   if (input && input->GetFieldData())
@@ -171,6 +175,22 @@ vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
     output->GetFieldData()->PassData(input->GetFieldData());
   }
   return output;
+}
+
+std::vector<char> markedVertices(const TriangleMeshInput& source, const std::string& name)
+{
+  vtkDataArray* array = source.triangles->GetPointData()->GetArray(name.c_str());
+  if (!array)
+  {
+    throw developability::InvalidInputError(
+      "the input has no numeric point-data array named '" + name + "'");
+  }
+  std::vector<char> marked(source.meshToInputPoint.size(), 0);
+  for (size_t v = 0; v < marked.size(); ++v)
+  {
+    marked[v] = array->GetComponent(source.meshToInputPoint[v], 0) != 0.0 ? 1 : 0;
+  }
+  return marked;
 }
 
 void setPointArray(vtkPolyData* output, const char* name, const Eigen::VectorXd& values)

@@ -43,9 +43,18 @@ TriangleMeshInput extractTriangleMesh(vtkPolyData* input, bool mergeCoincidentPo
 /// A new vtkPolyData with points @p vertices and triangles @p faces whose point data are those of
 /// @p source mapped through source.meshToInputPoint (normals dropped: the geometry changed) and
 /// whose cell data are those of source.triangles (same triangle order; cell normals dropped).
-/// The input's field data are passed.
+/// When the connectivity changed, @p vertexOrigin / @p faceOrigin give for each output vertex /
+/// face the mesh vertex / triangle of @p source it descends from, and attributes are copied from
+/// there (nullptr: identity). The input's field data are passed.
 vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, vtkPolyData* input);
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, vtkPolyData* input,
+  const std::vector<developability::Index>* vertexOrigin = nullptr,
+  const std::vector<developability::Index>* faceOrigin = nullptr);
+
+/// Per mesh vertex of @p source, 1 where the input point-data array @p name (any numeric type,
+/// first component) is non-zero. Throws developability::InvalidInputError when there is no such
+/// numeric point array.
+std::vector<char> markedVertices(const TriangleMeshInput& source, const std::string& name);
 
 /// Adds (replacing any array of the same name) a point-data array of 1 or 3 components.
 void setPointArray(vtkPolyData* output, const char* name, const Eigen::VectorXd& values);

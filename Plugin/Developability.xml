@@ -5,8 +5,9 @@
         short_help="Evolve a triangle mesh toward a piecewise developable surface."
         long_help="Minimizes a developability energy (Stein, Grinspun, Crane: Developability of Triangle Meshes, SIGGRAPH 2018) over the vertex positions, so that the mesh becomes made of flattenable pieces joined along seams.">
         Developability Flow minimizes one of the six developability energies of the paper (see
-        EnergyType), each a sum of per-vertex terms, by gradient descent with Armijo backtracking on
-        coordinates normalized to a unit bounding-box diagonal. Polygons and strips are triangulated; lines and
+        EnergyType), each a sum of per-vertex terms, with L-BFGS (or another Optimizer) on
+        coordinates normalized to a unit bounding-box diagonal; it flips or collapses triangles whose
+        angles become tiny (Remesh) and, with SubdivisionLevels, refines the mesh coarse to fine. Polygons and strips are triangulated; lines and
         vertices are ignored with a warning. The mesh must be manifold, consistently oriented,
         finite and free of zero-area triangles; otherwise the filter reports the problem and its
         count. Output point data: DevelopabilityEnergy (the per-vertex term of the energy; zero at boundary
@@ -55,11 +56,26 @@
           with an angle defect below 1e-3 rad of all six energies.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Optimizer" command="SetOptimizer" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="LBFGS"/>
+          <Entry value="1" text="GradientDescent"/>
+          <Entry value="2" text="FixedStep"/>
+        </EnumerationDomain>
+        <Documentation>
+          The descent method. LBFGS: limited-memory BFGS (memory 8) with the Lewis-Overton
+          weak-Wolfe line search, which the paper recommends for these nonsmooth energies; a failed
+          line search returns to the best point and resets the memory. GradientDescent: steepest
+          descent with Armijo backtracking. FixedStep: steepest descent with the step StepSize.
+          Default LBFGS.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="200">
         <IntRangeDomain name="range" min="0" max="100000"/>
         <Documentation>
-          Number of accepted descent steps. 0 evaluates only: the output points are the input
-          points (triangulated and merged), with the energy arrays computed. Default 200.
+          Number of accepted steps per resolution level. 0 evaluates only: no iteration, no
+          remeshing, no subdivision; the output points are the input points (triangulated and
+          merged), with the energy arrays computed. Default 200.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="GradientTolerance" command="SetGradientTolerance" number_of_elements="1" default_values="0.001">
@@ -69,6 +85,94 @@
           start. Default 0.001.
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="StepSize" command="SetStepSize" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="1e-06" max="0.1"/>
+        <Documentation>
+          FixedStep only: how far the fastest-moving vertex coordinate moves per step, as a fraction
+          of the bounding-box diagonal. Default 0.001.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SubdivisionLevels" command="SetSubdivisionLevels" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="4"/>
+        <Documentation>
+          0: no subdivision. L greater than 0: the coarse-to-fine schedule of the paper (sections
+          4.2, 5.2): optimize until the gradient tolerance, stagnation or MaximumIterations, apply
+          regular 4-1 subdivision, continue, L times. Each level multiplies the triangle count by 4.
+          Default 0.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Remesh" command="SetRemesh" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Flip the longest edge of triangles with two small angles and collapse the short edge of
+          triangles with one (paper section 4.3) whenever a corner falls below SmallAngleThreshold.
+          Boundaries stay boundaries and fixed points stay. Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SmallAngleThreshold" command="SetSmallAngleThreshold" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0.01" max="20"/>
+        <Documentation>
+          The corner angle, in degrees, below which Remesh flips or collapses. Default 0.5.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FidelityWeight" command="SetFidelityWeight" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <Documentation>
+          Weight of a penalty on the squared distance of each vertex to its start position
+          (area-weighted, lengths in units of the bounding-box diagonal), to trade developability
+          for fidelity to the design. Default 0: the paper's pure flow.
+        </Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="FixedPointsArray" command="SetFixedPointsArray" number_of_elements="1" default_values="">
+        <Documentation>
+          Name of an input point-data array whose non-zero entries mark points that must not move
+          (a boundary, a mounting face). Empty (default): no fixed points.
+        </Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Merge points with identical coordinates before building the connectivity (readers such
+          as OBJ split points at texture seams, which would leave cracks). Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Developability"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="DevelopabilitySubdivide" class="vtkDevelopabilitySubdivideFilter" label="Developability Subdivide">
+      <Documentation
+        short_help="Regular 4-1 (midpoint) subdivision of a triangle mesh, without smoothing."
+        long_help="Splits every triangle into four by its edge midpoints (Stein, Grinspun, Crane: Developability of Triangle Meshes, SIGGRAPH 2018, section 4.2), so that a following Developability Flow can refine its seams.">
+        Developability Subdivide splits every triangle into four by its edge midpoints,
+        NumberOfSubdivisions times; the shape is unchanged (no smoothing). Each level multiplies the
+        number of triangles by 4 and adds one point per edge. Polygons and strips are triangulated;
+        lines and vertices are ignored with a warning. The mesh must be manifold, consistently
+        oriented and finite (zero-area triangles are allowed); otherwise the filter reports the
+        problem and its count. The output keeps the original (triangulated, merged) points first,
+        unchanged and in order, followed by the new midpoints. Point data are interpolated at the
+        new points (the mean of the two end points of the split edge), cell data are copied to the
+        four children of each triangle, field data are passed, and point and cell normals are
+        dropped. The input is never modified; interrupting the filter returns the last completed
+        level.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A surface mesh (vtkPolyData with triangles, polygons or strips).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="NumberOfSubdivisions" command="SetNumberOfSubdivisions" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>
+          Number of regular 4-1 subdivisions: the output has 4^n times as many triangles as the
+          triangulated input. 0 returns the triangulated, merged input. Default 1.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>

@@ -92,6 +92,30 @@ for energy in Covariance CovarianceMax Combinatorial CombinatorialMax IntrinsicC
     fail "$energy: outputs with 1 and 2 threads differ"
 done
 
+# Subdivide: exact counts (cube 98 v., 192 f., 288 e. -> 386 v., 768 f.), then two levels.
+expect_status 0 "subdivide" "$cli" subdivide "$source_dir/Data/cube.obj" -o "$work/cube1.vtp"
+grep -q "subdivide: 386 vertices, 768 triangles, 1 levels" "$work/stdout" || fail "subdivide counts: $(cat "$work/stdout")"
+expect_status 0 "subdivide twice" "$cli" subdivide "$source_dir/Data/cube.obj" --number-of-subdivisions 2
+grep -q "subdivide: 1538 vertices, 3072 triangles, 2 levels" "$work/stdout" || fail "subdivide 2 counts: $(cat "$work/stdout")"
+expect_status 2 "subdivide bad level" "$cli" subdivide "$source_dir/Data/cube.obj" --number-of-subdivisions 12
+expect_status 1 "subdivide non-manifold" "$cli" subdivide "$work/fin.obj" -q
+grep -q "1 non-manifold edge" "$work/stderr" || fail "subdivide: non-manifold edge not reported"
+
+# The flow's schedule and optimizers from the command line.
+expect_status 0 "flow with subdivision" "$cli" flow "$source_dir/Data/bumpy_icosphere.obj" \
+  --subdivision-levels 1 --maximum-iterations 10 -o "$work/levels.vtp"
+vertices=$(sed -n 's/^flow: \([0-9]*\) vertices.*/\1/p' "$work/stdout")
+[ "${vertices:-0}" -gt 2000 ] || fail "--subdivision-levels 1 did not refine: $(cat "$work/stdout")"
+for optimizer in LBFGS GradientDescent FixedStep; do
+  expect_status 0 "flow --optimizer $optimizer" "$cli" flow "$source_dir/Data/bumpy_icosphere.obj" \
+    --optimizer "$optimizer" --maximum-iterations 20 --no-remesh
+  drop=$(energy_drop_percent)
+  awk -v d="$drop" 'BEGIN { exit !(d > 5) }' || fail "--optimizer $optimizer lowered the energy by only $drop %"
+done
+expect_status 2 "unknown optimizer" "$cli" flow "$source_dir/Data/cube.obj" --optimizer Newton
+expect_status 1 "missing fixed-points array" "$cli" flow "$source_dir/Data/cube.obj" --fixed-points-array Nope -q
+grep -q "no numeric point-data array named 'Nope'" "$work/stderr" || fail "missing fixed-points array not reported"
+
 # A real mesh: 50 iterations lower the covariance energy by at least 20 % (issue 2, "done when").
 real_mesh="$source_dir/../shared/data/bunny.obj"
 if [ -f "$real_mesh" ]; then

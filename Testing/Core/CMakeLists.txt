@@ -10,6 +10,8 @@ add_executable(DevelopabilityCoreTests
   TestMeshGeometry.cpp
   TestOptimizer.cpp
   TestProceduralMeshes.cpp
+  TestRemeshing.cpp
+  TestSubdivision.cpp
   TestTriangleMesh.cpp)
 target_link_libraries(DevelopabilityCoreTests PRIVATE Developability::Core GTest::gtest_main)
 target_compile_options(DevelopabilityCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -2,6 +2,7 @@
 #include "developability/Errors.h"
 #include "developability/HalfedgeMesh.h"
 #include "developability/MeshGeometry.h"
+#include "developability/Optimizer.h"
 #include "developability/ProceduralMeshes.h"
 
 #include <gtest/gtest.h>
@@ -137,4 +138,141 @@ TEST(DevelopabilityFlow, RejectsInvalidInputWithItsReason)
   DevelopabilityFlowOptions options;
   options.energyType = static_cast<EnergyType>(17);
   EXPECT_THROW(runDevelopabilityFlow(makeIcosphere(1), options), InvalidInputError);
+}
+
+TEST(DevelopabilityFlow, EveryOptimizerLowersTheEnergy)
+{
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(2), 0.02, 6);
+  for (OptimizerType optimizer :
+    { OptimizerType::LBFGS, OptimizerType::GradientDescent, OptimizerType::FixedStep })
+  {
+    DevelopabilityFlowOptions options;
+    options.optimizer = optimizer;
+    options.maximumIterations = 30;
+    const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options);
+    EXPECT_LT(r.totalEnergy, 0.9 * r.energyHistory.front()) << optimizerTypeName(optimizer);
+    EXPECT_EQ(static_cast<int>(r.energyHistory.size()), r.iterations + 1);
+    if (optimizer != OptimizerType::FixedStep)
+    {
+      for (size_t k = 1; k < r.energyHistory.size(); ++k)
+      {
+        EXPECT_LE(r.energyHistory[k], r.energyHistory[k - 1] * (1.0 + 1e-12));
+      }
+    }
+  }
+}
+
+TEST(DevelopabilityFlow, LbfgsBeatsGradientDescentAtEqualIterations)
+{
+  const TriangleMesh mesh = makeNoisyDevelopableSheet(16, 16, 2.0, 0.2, 3);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 40;
+  options.gradientTolerance = 0.0;
+  options.optimizer = OptimizerType::LBFGS;
+  const double lbfgs = runDevelopabilityFlow(mesh, options).totalEnergy;
+  options.optimizer = OptimizerType::GradientDescent;
+  const double descent = runDevelopabilityFlow(mesh, options).totalEnergy;
+  EXPECT_LT(lbfgs, descent);
+}
+
+TEST(DevelopabilityFlow, SubdivisionScheduleReachesEveryLevel)
+{
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(1), 0.02, 7);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 15;
+  options.subdivisionLevels = 2;
+  const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options);
+  EXPECT_EQ(r.levels, 2);
+  EXPECT_TRUE(r.connectivityChanged);
+  EXPECT_EQ(r.mesh.numberOfFaces(), 16 * mesh.numberOfFaces() - 2 * r.collapses);
+  EXPECT_EQ(r.vertexEnergy.size(), r.mesh.numberOfVertices());
+  EXPECT_EQ(static_cast<Index>(r.vertexOrigin.size()), r.mesh.numberOfVertices());
+  EXPECT_EQ(static_cast<Index>(r.faceOrigin.size()), r.mesh.numberOfFaces());
+  EXPECT_EQ(static_cast<int>(r.energyHistory.size()), r.iterations + 1);
+  EXPECT_GT(r.iterations, 15); // more than one level ran
+  EXPECT_TRUE(validateTriangleMesh(r.mesh).isValid());
+  const HalfedgeMesh hm(r.mesh.faces, r.mesh.numberOfVertices());
+  EXPECT_NO_THROW(hm.validate());
+  EXPECT_EQ(hm.eulerCharacteristic(), 2);
+  for (Index v : r.vertexOrigin)
+  {
+    EXPECT_TRUE(v >= 0 && v < mesh.numberOfVertices());
+  }
+}
+
+TEST(DevelopabilityFlow, ZeroIterationsNeverSubdividesNorRemeshes)
+{
+  TriangleMesh mesh = makeIcosphere(1);
+  mesh.vertices.row(0) = 0.999 * mesh.vertices.row(1) + 0.001 * mesh.vertices.row(0); // a needle
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 0;
+  options.subdivisionLevels = 3;
+  options.remesh = true;
+  const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options);
+  EXPECT_EQ(r.mesh.vertices, mesh.vertices);
+  EXPECT_EQ(r.mesh.faces, mesh.faces);
+  EXPECT_EQ(r.levels, 0);
+  EXPECT_FALSE(r.connectivityChanged);
+}
+
+TEST(DevelopabilityFlow, RemeshingRemovesANeedleAndKeepsTheMeshValid)
+{
+  TriangleMesh mesh = perturbVertices(makeIcosphere(2), 0.01, 8);
+  // Move vertex 0 next to its neighbour along an edge: its faces become needles.
+  const Index neighbour = mesh.faces(0, 1) == 0 ? mesh.faces(0, 2) : mesh.faces(0, 1);
+  mesh.vertices.row(0) =
+    mesh.vertices.row(neighbour) + 1e-4 * (mesh.vertices.row(0) - mesh.vertices.row(neighbour));
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 20;
+  const DevelopabilityFlowResult remeshed = runDevelopabilityFlow(mesh, options);
+  EXPECT_GE(remeshed.collapses + remeshed.flips, 1);
+  EXPECT_TRUE(remeshed.connectivityChanged);
+  EXPECT_TRUE(validateTriangleMesh(remeshed.mesh).isValid());
+  const FaceGeometry g = computeFaceGeometry(remeshed.mesh.vertices, remeshed.mesh.faces);
+  EXPECT_GT(g.angles.minCoeff(), options.remeshMinimumAngle * 0.5);
+  options.remesh = false;
+  const DevelopabilityFlowResult kept = runDevelopabilityFlow(mesh, options);
+  EXPECT_EQ(kept.collapses + kept.flips, 0);
+  EXPECT_EQ(kept.mesh.faces, mesh.faces);
+}
+
+TEST(DevelopabilityFlow, FixedVerticesDoNotMove)
+{
+  const TriangleMesh mesh = makeNoisyDevelopableSheet(10, 10, 1.5, 0.3, 4);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 30;
+  options.fixedVertices.assign(static_cast<size_t>(mesh.numberOfVertices()), 0);
+  for (Index v = 0; v < mesh.numberOfVertices(); v += 3)
+  {
+    options.fixedVertices[v] = 1;
+  }
+  const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options);
+  ASSERT_EQ(r.mesh.numberOfVertices(), mesh.numberOfVertices()); // a noisy sheet has no needles
+  for (Index v = 0; v < mesh.numberOfVertices(); ++v)
+  {
+    if (options.fixedVertices[v])
+    {
+      EXPECT_LT((r.mesh.vertices.row(v) - mesh.vertices.row(v)).norm(), 1e-12) << v;
+    }
+  }
+  EXPECT_GT((r.mesh.vertices - mesh.vertices).norm(), 1e-3);
+  options.fixedVertices.resize(3);
+  EXPECT_THROW(runDevelopabilityFlow(mesh, options), InvalidInputError);
+}
+
+TEST(DevelopabilityFlow, FidelityWeightKeepsTheShapeCloser)
+{
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(2), 0.02, 9);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 60;
+  const DevelopabilityFlowResult free = runDevelopabilityFlow(mesh, options);
+  options.fidelityWeight = 1e4;
+  const DevelopabilityFlowResult held = runDevelopabilityFlow(mesh, options);
+  ASSERT_EQ(free.mesh.numberOfVertices(), mesh.numberOfVertices());
+  ASSERT_EQ(held.mesh.numberOfVertices(), mesh.numberOfVertices());
+  const double freeMove = (free.mesh.vertices - mesh.vertices).rowwise().norm().maxCoeff();
+  const double heldMove = (held.mesh.vertices - mesh.vertices).rowwise().norm().maxCoeff();
+  EXPECT_LT(heldMove, 0.5 * freeMove);
+  EXPECT_LT(held.totalEnergy, held.energyHistory.front()); // still more developable
+  EXPECT_GT(held.totalEnergy, free.totalEnergy);
 }

@@ -1,5 +1,7 @@
 # Filter tests: GoogleTest + VTK (the unit-test pattern of VTK's own filters).
-add_executable(DevelopabilityFilterTests TestDevelopabilityFlowFilter.cxx)
+add_executable(DevelopabilityFilterTests
+  TestDevelopabilityFlowFilter.cxx
+  TestDevelopabilitySubdivideFilter.cxx)
 target_link_libraries(DevelopabilityFilterTests PRIVATE
   Developability::Filters GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersSources)

@@ -13,6 +13,7 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
@@ -20,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 
+#include <algorithm>
 #include <array>
 
 #include <gtest/gtest.h>
@@ -122,8 +124,9 @@ TEST(DevelopabilityFlowFilter, PrintSelfMentionsEveryParameter)
   vtkNew<vtkDevelopabilityFlowFilter> filter;
   std::ostringstream out;
   filter->Print(out);
-  for (const char* name :
-    { "EnergyType", "MaximumIterations", "GradientTolerance", "MergeCoincidentPoints" })
+  for (const char* name : { "EnergyType", "Optimizer", "MaximumIterations", "GradientTolerance",
+         "StepSize", "SubdivisionLevels", "Remesh", "SmallAngleThreshold", "FidelityWeight",
+         "FixedPointsArray", "MergeCoincidentPoints" })
   {
     EXPECT_NE(out.str().find(name), std::string::npos) << name;
   }
@@ -136,6 +139,21 @@ TEST(DevelopabilityFlowFilter, DefaultsAreTheDocumentedOnes)
   EXPECT_EQ(filter->GetMaximumIterations(), 200);
   EXPECT_DOUBLE_EQ(filter->GetGradientTolerance(), 1e-3);
   EXPECT_TRUE(filter->GetMergeCoincidentPoints());
+  EXPECT_EQ(filter->GetOptimizer(), vtkDevelopabilityFlowFilter::LBFGS);
+  EXPECT_DOUBLE_EQ(filter->GetStepSize(), 1e-3);
+  EXPECT_EQ(filter->GetSubdivisionLevels(), 0);
+  EXPECT_TRUE(filter->GetRemesh());
+  EXPECT_DOUBLE_EQ(filter->GetSmallAngleThreshold(), 0.5);
+  EXPECT_DOUBLE_EQ(filter->GetFidelityWeight(), 0.0);
+  EXPECT_STREQ(filter->GetFixedPointsArray(), "");
+  EXPECT_STREQ(vtkDevelopabilityFlowFilter::GetOptimizerName(0), "LBFGS");
+  EXPECT_STREQ(vtkDevelopabilityFlowFilter::GetOptimizerName(2), "FixedStep");
+  EXPECT_EQ(vtkDevelopabilityFlowFilter::GetOptimizerFromName("GradientDescent"), 1);
+  EXPECT_EQ(vtkDevelopabilityFlowFilter::GetOptimizerFromName("Newton"), -1);
+  filter->SetOptimizer(7);
+  EXPECT_EQ(filter->GetOptimizer(), vtkDevelopabilityFlowFilter::FIXED_STEP);
+  filter->SetSubdivisionLevels(9);
+  EXPECT_EQ(filter->GetSubdivisionLevels(), 4);
   filter->SetMaximumIterations(-5);
   EXPECT_EQ(filter->GetMaximumIterations(), 0);
   filter->SetGradientTolerance(7.0);
@@ -434,6 +452,18 @@ TEST(DevelopabilityFlowFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   EXPECT_DOUBLE_EQ(std::stod(property("GradientTolerance").first), filter->GetGradientTolerance());
   EXPECT_EQ(
     std::stoi(property("MergeCoincidentPoints").first) != 0, filter->GetMergeCoincidentPoints());
+  EXPECT_EQ(std::stoi(property("Optimizer").first), filter->GetOptimizer());
+  EXPECT_DOUBLE_EQ(std::stod(property("StepSize").first), filter->GetStepSize());
+  EXPECT_EQ(std::stoi(property("SubdivisionLevels").first), filter->GetSubdivisionLevels());
+  EXPECT_EQ(std::stoi(property("Remesh").first) != 0, filter->GetRemesh());
+  EXPECT_DOUBLE_EQ(
+    std::stod(property("SmallAngleThreshold").first), filter->GetSmallAngleThreshold());
+  EXPECT_DOUBLE_EQ(std::stod(property("FidelityWeight").first), filter->GetFidelityWeight());
+  EXPECT_NE(property("StepSize").second.find("min=\"1e-06\" max=\"0.1\""), std::string::npos);
+  EXPECT_NE(property("SubdivisionLevels").second.find("min=\"0\" max=\"4\""), std::string::npos);
+  EXPECT_NE(
+    property("SmallAngleThreshold").second.find("min=\"0.01\" max=\"20\""), std::string::npos);
+  EXPECT_NE(property("FidelityWeight").second.find("min=\"0\" max=\"1e+09\""), std::string::npos);
   // Ranges equal the clamp ranges of the setters.
   EXPECT_NE(
     property("MaximumIterations").second.find("min=\"0\" max=\"100000\""), std::string::npos);
@@ -442,4 +472,77 @@ TEST(DevelopabilityFlowFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   EXPECT_EQ(filter->GetMaximumIterations(), 100000);
   EXPECT_NE(xml.find("label=\"Developability Flow\""), std::string::npos);
   EXPECT_NE(xml.find("<ShowInMenu category=\"Developability\"/>"), std::string::npos);
+}
+
+TEST(DevelopabilityFlowFilter, FixedPointsArrayHoldsPointsInPlace)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(14);
+  vtkNew<vtkIntArray> fixed;
+  fixed->SetName("Mount");
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    sphere->GetPoint(p, x);
+    fixed->InsertNextValue(x[2] > 0.2 ? 1 : 0);
+  }
+  sphere->GetPointData()->AddArray(fixed);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(30);
+  filter->SetFixedPointsArray("Mount");
+  filter->Update();
+  ASSERT_TRUE(messages.Errors.empty()) << messages.Errors[0];
+  vtkPolyData* out = filter->GetOutput();
+  ASSERT_EQ(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+  double largestMove = 0.0;
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    out->GetPoint(p, a);
+    sphere->GetPoint(p, b);
+    const double move = std::sqrt(vtkMath::Distance2BetweenPoints(a, b));
+    if (fixed->GetValue(p))
+    {
+      EXPECT_LT(move, 1e-12) << p;
+    }
+    largestMove = std::max(largestMove, move);
+  }
+  EXPECT_GT(largestMove, 1e-4);
+
+  filter->SetFixedPointsArray("NoSuchArray");
+  filter->Update();
+  EXPECT_TRUE(messages.ErrorContains("no numeric point-data array named 'NoSuchArray'"));
+}
+
+TEST(DevelopabilityFlowFilter, SubdivisionLevelsRefineAndMapAttributes)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(10);
+  vtkNew<vtkFloatArray> label;
+  label->SetName("Label");
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    label->InsertNextValue(static_cast<float>(p));
+  }
+  sphere->GetPointData()->AddArray(label);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(10);
+  filter->SetSubdivisionLevels(1);
+  filter->Update();
+  ASSERT_TRUE(messages.Errors.empty());
+  vtkPolyData* out = filter->GetOutput();
+  EXPECT_GT(out->GetNumberOfPolys(), 3 * sphere->GetNumberOfPolys());
+  vtkDataArray* mapped = out->GetPointData()->GetArray("Label");
+  ASSERT_NE(mapped, nullptr);
+  EXPECT_EQ(mapped->GetNumberOfTuples(), out->GetNumberOfPoints());
+  EXPECT_EQ(PointArray(out, vtkDevelopabilityArrayNames::DevelopabilityEnergy)->GetNumberOfTuples(),
+    out->GetNumberOfPoints());
+  const double iterations =
+    out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::Iterations)->GetComponent(0, 0);
+  EXPECT_GT(iterations, 10); // both levels iterated
+  EXPECT_EQ(
+    out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::EnergyHistory)->GetNumberOfTuples(),
+    iterations + 1);
 }

@@ -118,7 +118,9 @@ proxy_xml = root.find(".//SourceProxy[@name='DevelopabilityFlow']")
 check(proxy_xml.get("label") == "Developability Flow", "label is not 'Developability Flow'")
 sphere = Sphere(ThetaResolution=18, PhiResolution=14)
 flow = DevelopabilityFlow(Input=sphere)
-expected = {"EnergyType": "Covariance", "MaximumIterations": 200, "GradientTolerance": 0.001,
+expected = {"EnergyType": "Covariance", "Optimizer": "LBFGS", "MaximumIterations": 200,
+            "GradientTolerance": 0.001, "StepSize": 0.001, "SubdivisionLevels": 0, "Remesh": 1,
+            "SmallAngleThreshold": 0.5, "FidelityWeight": 0.0, "FixedPointsArray": "",
             "MergeCoincidentPoints": 1}
 for name, value in expected.items():
     check(flow.GetPropertyValue(name) == value,
@@ -206,6 +208,31 @@ check(iterations > 0, "no iteration was accepted")
 check(len(history) == iterations + 1, "EnergyHistory length is not Iterations + 1")
 check(history[-1] < 0.8 * history[0], "40 iterations lowered the energy by less than 20 %%: %g -> %g" % (history[0], history[-1]))
 check(np.all(np.diff(history) <= 1e-15), "EnergyHistory is not monotone")
+
+# 4. Developability Subdivide: by its pvpython name, defaults, exact counts, then the chain
+# Subdivide -> Flow with the new properties.
+check("DevelopabilitySubdivide" in globals(), "LoadPlugin did not define DevelopabilitySubdivide()")
+subdivide = globals()["DevelopabilitySubdivide"](Input=producer)
+check(subdivide.NumberOfSubdivisions == 1, "NumberOfSubdivisions default is not 1")
+check(subdivide.MergeCoincidentPoints == 1, "Subdivide MergeCoincidentPoints default is not 1")
+fine = servermanager.Fetch(subdivide)
+edges = len({tuple(sorted((t[k], t[(k + 1) % 3]))) for t in triangles for k in range(3)})
+check(fine.GetNumberOfPolys() == 4 * len(triangles), "subdivide: F' != 4F")
+check(fine.GetNumberOfPoints() == len(grid) + edges, "subdivide: V' != V + E")
+check(np.array_equal(mesh_arrays(fine)[0][:len(grid)], grid), "subdivide moved the original points")
+chain = DevelopabilityFlow(Input=subdivide, MaximumIterations=30, Optimizer="LBFGS", SubdivisionLevels=1,
+                           Remesh=1, FidelityWeight=0.0)
+chained = servermanager.Fetch(chain)
+history = vtk_to_numpy(chained.GetFieldData().GetArray("EnergyHistory"))
+check(chained.GetNumberOfPolys() >= 15 * len(triangles), "SubdivisionLevels=1 did not refine the subdivided sheet")
+check(history[-1] < 0.5 * history[0], "Subdivide -> Flow lowered the energy by less than half: %g -> %g" % (history[0], history[-1]))
+for name in ("GradientDescent", "FixedStep"):
+    chain.Optimizer = name
+    chain.SubdivisionLevels = 0
+    history = vtk_to_numpy(servermanager.Fetch(chain).GetFieldData().GetArray("EnergyHistory"))
+    check(history[-1] < history[0], "Optimizer %s did not lower the energy" % name)
+Delete(chain)
+Delete(subdivide)
 
 for proxy in (sheet_flow, producer, flow, sphere):
     Delete(proxy)

@@ -1,8 +1,10 @@
 #pragma once
 /// @file DevelopabilityFlow.h
-/// The driver of the developability flow (paper §4): validate the input, normalize it (centred,
-/// unit bounding-box diagonal, so that step sizes and tolerances are scale free), descend on the
-/// selected energy, map the result back and evaluate the per-vertex outputs of SPEC §4.
+/// The driver of the developability flow (paper §4.2, §4.3, §5.2): validate the input, normalize it
+/// (centred, unit bounding-box diagonal, so that step sizes and tolerances are scale free), descend
+/// on the selected energy with the selected optimizer, flip or collapse small-angle triangles when
+/// they appear, subdivide and continue for the requested number of levels, map the result back and
+/// evaluate the per-vertex outputs of SPEC §4.
 
 #include "developability/Energy.h"
 #include "developability/Optimizer.h"
@@ -18,10 +20,26 @@ namespace developability
 struct DevelopabilityFlowOptions
 {
   EnergyType energyType = EnergyType::Covariance;
-  /// Accepted descent steps. 0 = evaluate only: the output is the input, vertex for vertex.
+  OptimizerType optimizer = OptimizerType::LBFGS;
+  /// Accepted steps per resolution level. 0 = evaluate only: no iteration, no remeshing, no
+  /// subdivision; the output is the input, vertex for vertex.
   int maximumIterations = 200;
-  /// Stop when |∇E| ≤ gradientTolerance · |∇E| at the start (SPEC §3).
+  /// Stop a level when |∇E| ≤ gradientTolerance · |∇E| at the start of that level (SPEC §3).
   double gradientTolerance = 1e-3;
+  /// L > 0: the coarse-to-fine schedule of §4.2/§5.2, optimize, 4-1 subdivide, optimize, … L times.
+  int subdivisionLevels = 0;
+  /// Flip the longest edge of triangles with two small angles, collapse the short edge of
+  /// triangles with one (§4.3), whenever a corner falls below remeshMinimumAngle.
+  bool remesh = true;
+  double remeshMinimumAngle = 0.01; ///< radians
+  /// Weight w of the fidelity penalty w Σ_i a_i |f_i − f_i⁰|² (a_i: the vertex's share of the
+  /// area, normalized to sum 1; f⁰: the start positions, subdivided with the mesh), in coordinates
+  /// normalized to a unit bounding-box diagonal. 0 = the paper's pure flow.
+  double fidelityWeight = 0.0;
+  /// Optional, #V or empty: non-zero entries never move (nor are they removed by remeshing).
+  std::vector<char> fixedVertices;
+  int lbfgsMemory = 8;    ///< L-BFGS pairs
+  double stepSize = 1e-3; ///< FixedStep: largest move of one coordinate per step (unit diagonal)
 };
 
 struct DevelopabilityFlowResult
@@ -31,20 +49,30 @@ struct DevelopabilityFlowResult
   Eigen::VectorXd gaussianCurvature; ///< angle defect Ω_i (0 on the boundary)
   Eigen::MatrixX3d rulingDirection;  ///< unit eigenvector of λ_min(A_i); 0 where no term
   double totalEnergy = 0.0;          ///< Σ_i E_i of the output
-  std::vector<double> energyHistory; ///< initial energy, then one value per accepted iteration
-  int iterations = 0;
-  int evaluations = 0;
-  bool converged = false; ///< stopped by the gradient tolerance
+  /// The energy Σ_i E_i: initially, then after every accepted iteration, across all levels (a
+  /// subdivision or remeshing starts the next value from the changed mesh).
+  std::vector<double> energyHistory;
+  int iterations = 0;     ///< accepted iterations over all levels
+  int evaluations = 0;    ///< energy evaluations
+  int levels = 0;         ///< subdivisions performed
+  int flips = 0;          ///< remeshing edge flips
+  int collapses = 0;      ///< remeshing edge collapses
+  bool converged = false; ///< the last level stopped by the gradient tolerance or stagnation
   bool aborted = false;   ///< stopped through Progress::shouldAbort (result = best mesh so far)
-  StopReason stopReason = StopReason::MaximumIterations;
+  StopReason stopReason = StopReason::MaximumIterations; ///< of the last level
+  /// For each output vertex / face, the input vertex / face it descends from (identity when the
+  /// connectivity did not change): used to carry input attributes over.
+  std::vector<Index> vertexOrigin;
+  std::vector<Index> faceOrigin;
+  bool connectivityChanged = false;
 };
 
 /// Runs the flow on @p input.
 /// Preconditions: a valid manifold, consistently oriented triangle mesh (see
 /// validateTriangleMesh()); throws InvalidInputError / TopologyError naming the problem otherwise,
-/// and InvalidInputError for an energy type this build does not implement.
-/// An empty mesh gives an empty result. Energies are scale invariant, so the reported values do
-/// not depend on the normalization.
+/// and InvalidInputError for bad options (unknown energy or optimizer, negative levels, a
+/// fixedVertices array of the wrong size). An empty mesh gives an empty result. Energies are scale
+/// invariant, so the reported values do not depend on the normalization.
 DevelopabilityFlowResult runDevelopabilityFlow(const TriangleMesh& input,
   const DevelopabilityFlowOptions& options, const Progress& progress = Progress());
 
