@@ -375,6 +375,13 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         result.collapses += remeshed.collapses;
         unfixableSmallAngles = remeshed.remainingSmallAngles;
       }
+      if (options.remesh && !result.aborted)
+      {
+        // Small angles made by the level's last steps: fix them before subdividing or returning.
+        const RemeshingResult remeshed = remeshState(state, options.remeshMinimumAngle);
+        result.flips += remeshed.flips;
+        result.collapses += remeshed.collapses;
+      }
     }
     result.converged = result.stopReason == StopReason::GradientTolerance ||
       result.stopReason == StopReason::Stagnation;

@@ -13,7 +13,6 @@
 #endif
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -447,32 +446,6 @@ void expectStaleGradientSlotsAreOverwritten()
   EXPECT_EQ(g1, g2);
 }
 
-template <class Energy>
-void timeOnIcosphere5()
-{
-  const Prepared p(makeIcosphere(5));
-  Energy energy(p.mesh.faces, p.stars);
-#ifdef _OPENMP
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-#endif
-  Eigen::MatrixX3d gradient;
-  std::vector<double> seconds;
-  for (int run = 0; run < 5; ++run)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    energy.evaluate(p.mesh.vertices, &gradient, nullptr);
-    seconds.push_back(
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-#ifdef _OPENMP
-  omp_set_num_threads(saved);
-#endif
-  std::sort(seconds.begin(), seconds.end());
-  std::cout << "evaluate() with gradient on icosphere(5), 1 thread, median of 5: "
-            << 1e3 * seconds[2] << " ms\n";
-}
-
 } // namespace
 
 // --- The definitions --------------------------------------------------------------------------
@@ -700,12 +673,4 @@ TEST(CombinatorialMaxEnergy, FiniteWithDegenerateTriangles)
   expectFiniteOnDegenerateStars<CombinatorialMaxEnergy>(naiveCombinatorialMax);
 }
 
-TEST(CombinatorialEnergy, DISABLED_TimingOnIcosphere5)
-{
-  timeOnIcosphere5<CombinatorialEnergy>();
-}
 
-TEST(CombinatorialMaxEnergy, DISABLED_TimingOnIcosphere5)
-{
-  timeOnIcosphere5<CombinatorialMaxEnergy>();
-}

@@ -13,7 +13,6 @@
 #endif
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -568,27 +567,3 @@ TEST(CovarianceMaxEnergy, FiniteWithDegenerateTriangles)
   }
 }
 
-TEST(CovarianceMaxEnergy, DISABLED_TimingIcosphere5SingleThread)
-{
-  const Prepared p(perturbVertices(makeIcosphere(5), 0.002, 41));
-  CovarianceMaxEnergy energy(p.mesh.faces, p.stars);
-#ifdef _OPENMP
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-#endif
-  Eigen::MatrixX3d gradient;
-  std::vector<double> seconds;
-  for (int run = 0; run < 5; ++run)
-  {
-    const auto start = std::chrono::steady_clock::now();
-    energy.evaluate(p.mesh.vertices, &gradient, nullptr);
-    seconds.push_back(
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  }
-#ifdef _OPENMP
-  omp_set_num_threads(saved);
-#endif
-  std::sort(seconds.begin(), seconds.end());
-  std::printf("CovarianceMaxEnergy evaluate+gradient, icosphere(5), 1 thread: median %.3f ms\n",
-    1e3 * seconds[2]);
-}

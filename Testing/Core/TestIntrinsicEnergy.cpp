@@ -14,7 +14,6 @@
 #endif
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -670,30 +669,3 @@ TEST(IntrinsicEnergy, FiniteWithFoldedStarsAndCollapsedMeshes)
       .valid);
 }
 
-TEST(IntrinsicEnergy, DISABLED_TimingIcosphere5)
-{
-  const Prepared p(perturbVertices(makeIcosphere(5), 0.002, 1));
-#ifdef _OPENMP
-  const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-#endif
-  for (EnergyType type : intrinsicTypes)
-  {
-    const auto energy = makeIntrinsicEnergy(type, p);
-    Eigen::MatrixX3d gradient;
-    std::vector<double> milliseconds;
-    for (int run = 0; run < 5; ++run)
-    {
-      const auto start = std::chrono::steady_clock::now();
-      energy->evaluate(p.mesh.vertices, &gradient, nullptr);
-      const auto stop = std::chrono::steady_clock::now();
-      milliseconds.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
-    }
-    std::sort(milliseconds.begin(), milliseconds.end());
-    std::printf("%s: median %.3f ms (V = %d)\n", energyTypeName(type), milliseconds[2],
-      static_cast<int>(p.mesh.numberOfVertices()));
-  }
-#ifdef _OPENMP
-  omp_set_num_threads(saved);
-#endif
-}
