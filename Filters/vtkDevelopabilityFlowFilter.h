@@ -3,8 +3,10 @@
  * @brief   Evolves a triangle mesh toward a piecewise developable surface.
  *
  * Minimizes a developability energy of Stein, Grinspun and Crane, "Developability of Triangle
- * Meshes" (SIGGRAPH 2018), over the vertex positions, by gradient descent with Armijo
- * backtracking on coordinates normalized to a unit bounding-box diagonal (mapped back on output).
+ * Meshes" (SIGGRAPH 2018), over the vertex positions, with L-BFGS (or another Optimizer) on
+ * coordinates normalized to a unit bounding-box diagonal (mapped back on output); small-angle
+ * triangles are flipped or collapsed (Remesh) and SubdivisionLevels runs the coarse-to-fine
+ * schedule of §4.2/§5.2. FidelityWeight and FixedPointsArray keep the result close to the design.
  * Every energy is a sum of per-vertex terms E_i (see EnergyType); a vertex has no term of its own
  * when it is a boundary vertex or has fewer than four faces (a triple point, §4.1.4).
  *
@@ -13,7 +15,9 @@
  * manifold, consistently oriented, finite and without zero-area triangles, otherwise the filter
  * reports the problem and its count and fails. The input is never modified.
  *
- * Output: the flowed mesh (same connectivity) with point data DevelopabilityEnergy (per-vertex
+ * Output: the flowed mesh (same connectivity unless remeshing or subdivision changed it; then
+ * input attributes are carried over from the vertex / triangle each output element descends
+ * from) with point data DevelopabilityEnergy (per-vertex
  * term; zero at boundary vertices and vertices with fewer than four faces), GaussianCurvature
  * (angle defect 2π − Σθ, zero on the boundary) and RulingDirection (unit eigenvector of the
  * smallest eigenvalue of A_i, sign arbitrary; zero where no term), and field data TotalEnergy,
