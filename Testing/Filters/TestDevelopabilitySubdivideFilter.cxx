@@ -20,6 +20,8 @@
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
 
+#include "FilterTestUtilities.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,53 +37,10 @@
 #include <utility>
 #include <vector>
 
+using namespace FilterTest;
+
 namespace
 {
-
-/// Records the error and warning messages of a VTK object (so they are not printed).
-class MessageObserver
-{
-public:
-  explicit MessageObserver(vtkObject* object)
-  {
-    this->Callback->SetClientData(this);
-    this->Callback->SetCallback(&MessageObserver::Record);
-    object->AddObserver(vtkCommand::ErrorEvent, this->Callback);
-    object->AddObserver(vtkCommand::WarningEvent, this->Callback);
-  }
-  std::vector<std::string> Errors;
-  std::vector<std::string> Warnings;
-  bool ErrorContains(const std::string& text) const
-  {
-    for (const auto& e : this->Errors)
-    {
-      if (e.find(text) != std::string::npos)
-      {
-        return true;
-      }
-    }
-    return false;
-  }
-
-private:
-  static void Record(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto* self = static_cast<MessageObserver*>(clientData);
-    (event == vtkCommand::ErrorEvent ? self->Errors : self->Warnings)
-      .emplace_back(static_cast<const char*>(callData));
-  }
-  vtkNew<vtkCallbackCommand> Callback;
-};
-
-vtkSmartPointer<vtkPolyData> MakeSphere(int resolution = 12)
-{
-  vtkNew<vtkSphereSource> sphere;
-  sphere->SetThetaResolution(resolution);
-  sphere->SetPhiResolution(resolution);
-  sphere->Update();
-  // The source's point normals stay: the filter must not pass them on (they go stale).
-  return sphere->GetOutput();
-}
 
 /// vtkPlaneSource's 4 × 3 quads on [−0.5, 0.5]² (20 points; with normals and texture coordinates).
 vtkSmartPointer<vtkPolyData> MakePlane()
@@ -90,25 +49,6 @@ vtkSmartPointer<vtkPolyData> MakePlane()
   plane->SetResolution(4, 3);
   plane->Update();
   return plane->GetOutput();
-}
-
-vtkSmartPointer<vtkPolyData> MakePolyData(const std::vector<std::array<double, 3>>& points,
-  const std::vector<std::vector<vtkIdType>>& cells)
-{
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  vtkNew<vtkPoints> p;
-  for (const auto& x : points)
-  {
-    p->InsertNextPoint(x.data());
-  }
-  vtkNew<vtkCellArray> polys;
-  for (const auto& c : cells)
-  {
-    polys->InsertNextCell(static_cast<vtkIdType>(c.size()), c.data());
-  }
-  mesh->SetPoints(p);
-  mesh->SetPolys(polys);
-  return mesh;
 }
 
 /// Runs the filter on @p input with @p levels subdivisions and no error expected.
