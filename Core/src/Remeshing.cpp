@@ -336,14 +336,17 @@ private:
     {
       return false;
     }
-    // No fold-over: each new normal agrees with both old normals.
+    // No fold-over: each new normal agrees with the neighbour's normal and with the normal of the
+    // quad (c, a, d, b) (the sum of the two area vectors). The small-angle face's own normal is
+    // not used: a cap's normal is ill-conditioned and would refuse flips that fold nothing.
     const TriangleGeometry oldF = geometryOf(cornerPositions(t));
     const TriangleGeometry oldG = geometryOf(cornerPositions(faces_[g]));
+    const Eigen::Vector3d quadNormal = oldF.area * oldF.normal + oldG.area * oldG.normal;
     const TriangleGeometry newFirst = geometryOf(firstPositions);
     const TriangleGeometry newSecond = geometryOf(secondPositions);
     for (const TriangleGeometry* created : { &newFirst, &newSecond })
     {
-      if (!(created->normal.dot(oldF.normal) > 0.0) || !(created->normal.dot(oldG.normal) > 0.0))
+      if (!(created->normal.dot(quadNormal) > 0.0) || !(created->normal.dot(oldG.normal) > 0.0))
       {
         return false;
       }

@@ -417,10 +417,35 @@ TEST(Remeshing, FlipOntoAnExistingEdgeIsRefused)
   EXPECT_TRUE(bitwiseEqual(result.mesh, tetrahedron));
 }
 
-TEST(Remeshing, FlipThatTurnsANormalIsRefused)
+TEST(Remeshing, NonConvexQuadIsNotFlipped)
 {
-  // The strip of FlatStripCapIsFlipped with the cap's apex lifted out of the plane and slightly
-  // past ab: the cap faces sideways and down, the flipped pair would face up.
+  // A cap (0, 1, 2) over edge 0–1 whose neighbour (1, 0, 3) reaches far past vertex 1: the quad
+  // (2, 0, 3, 1) is not convex, so a flip of 0–1 would give a triangle facing down. (In the plane
+  // the small-corner rules already refuse it; the fold-over test on the neighbour's and the quad's
+  // normals is the guard for the same situation bent out of the plane.)
+  TriangleMesh strip;
+  strip.vertices.resize(5, 3);
+  strip.vertices << 0, 0, 0, 2, 0, 0, 1, 0.001, 0, 10, -0.001, 0, 1, 1, 0;
+  strip.faces.resize(4, 3);
+  strip.faces << 0, 1, 2, 1, 0, 3, 0, 2, 4, 2, 1, 4;
+  ASSERT_TRUE(validateTriangleMesh(strip).isValid());
+  const RemeshingResult result = remeshSmallAngles(strip, RemeshingOptions());
+  EXPECT_EQ(result.flips, 0);
+  EXPECT_GE(result.refusedFlips, 1);
+  EXPECT_TRUE(validateTriangleMesh(result.mesh).isValid());
+  // Whatever was done, no triangle turned against its neighbourhood: all normals still face up.
+  const FaceGeometry g = computeFaceGeometry(result.mesh.vertices, result.mesh.faces);
+  for (Index f = 0; f < result.mesh.numberOfFaces(); ++f)
+  {
+    EXPECT_GE(g.normals(f, 2), 0.0) << f;
+  }
+}
+
+TEST(Remeshing, FlipIgnoresTheIllConditionedNormalOfTheCap)
+{
+  // The cap's apex lies just past edge 0–1 and out of the plane, so the cap itself faces
+  // sideways; its normal says nothing about fold-over. The flip only has to agree with the
+  // neighbour and the quad, which it does: it happens and the small corners go.
   TriangleMesh strip;
   strip.vertices.resize(5, 3);
   strip.vertices << 0, 0, 0, 2, 0, 0, 1, -0.001, 0.005, 1, -1, 0, 1, 1, 0;
@@ -429,9 +454,9 @@ TEST(Remeshing, FlipThatTurnsANormalIsRefused)
   ASSERT_TRUE(validateTriangleMesh(strip).isValid());
   ASSERT_EQ(countSmallCorners(strip, 0.01), 2);
   const RemeshingResult result = remeshSmallAngles(strip, RemeshingOptions());
-  EXPECT_FALSE(result.changed());
-  EXPECT_EQ(result.refusedFlips, 1);
-  EXPECT_TRUE(bitwiseEqual(result.mesh, strip));
+  EXPECT_EQ(result.flips, 1);
+  EXPECT_EQ(countSmallCorners(result.mesh, 0.01), 0);
+  EXPECT_TRUE(validateTriangleMesh(result.mesh).isValid());
 }
 
 TEST(Remeshing, TetrahedronCollapseIsRefused)

@@ -50,8 +50,10 @@ struct RemeshingResult
 /// vertices no earlier repair of the same pass touched:
 /// - a cap (two small corners, or one whose opposite edge exceeds 0.1 × the sum of the other
 ///   two) flips its longest edge ab → cd, if ab is interior, cd is not already an edge, both new
-///   triangles are non-degenerate, each new normal has a positive dot product with both old
-///   normals (no fold-over), and the two triangles lose small corners;
+///   triangles are non-degenerate, each new normal has a positive dot product with the
+///   neighbour's normal and with the quad's normal (the sum of the two area vectors; no fold-over —
+///   the cap's own normal is ill-conditioned and not used), and the two triangles lose small
+///   corners;
 /// - a needle (one small corner, at c) collapses its short edge ab, opposite c, to its midpoint,
 ///   or onto the endpoint that is fixed or on the boundary. Refused when both endpoints are fixed,
 ///   when an interior edge joins two boundary vertices, when a fixed interior endpoint meets a
