@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -66,18 +67,26 @@ Eigen::VectorXd vertexAreaShares(const Eigen::MatrixX3d& vertices, const Eigen::
   return total > 0.0 ? Eigen::VectorXd(shares / total) : shares;
 }
 
-/// Number of corners whose tip angle is below @p minimumAngle.
+/// Number of corners whose tip angle is below @p minimumAngle (< π/2), without trigonometry:
+/// θ < θ_min ⇔ u·v > cos θ_min |u| |v| for the corner's edges u, v (a zero-length edge counts as
+/// small). Called after every accepted step, so it must stay cheap.
 Index countSmallAngles(
   const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, double minimumAngle)
 {
+  const double cosine = std::cos(minimumAngle);
   Index count = 0;
   for (Index f = 0; f < static_cast<Index>(faces.rows()); ++f)
   {
-    const TriangleGeometry g = computeTriangleGeometry(vertices.row(faces(f, 0)).transpose(),
-      vertices.row(faces(f, 1)).transpose(), vertices.row(faces(f, 2)).transpose());
+    const Eigen::Vector3d p[3] = { vertices.row(faces(f, 0)).transpose(),
+      vertices.row(faces(f, 1)).transpose(), vertices.row(faces(f, 2)).transpose() };
+    const Eigen::Vector3d e[3] = { p[1] - p[0], p[2] - p[1], p[0] - p[2] }; // e[c]: corner c → c+1
+    const double length[3] = { e[0].norm(), e[1].norm(), e[2].norm() };
     for (int c = 0; c < 3; ++c)
     {
-      count += g.angles[c] < minimumAngle ? 1 : 0;
+      // Corner c between e[c] and −e[c+2].
+      const int previous = (c + 2) % 3;
+      const double lengths = length[c] * length[previous];
+      count += (lengths == 0.0 || -e[c].dot(e[previous]) > cosine * lengths) ? 1 : 0;
     }
   }
   return count;
