@@ -122,10 +122,8 @@ TriangleMeshInput extractTriangleMesh(vtkPolyData* input, bool mergeCoincidentPo
   return result;
 }
 
-vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, vtkPolyData* input,
-  const std::vector<developability::Index>* vertexOrigin,
-  const std::vector<developability::Index>* faceOrigin)
+vtkSmartPointer<vtkPolyData> makeTriangleSurface(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
 {
   auto output = vtkSmartPointer<vtkPolyData>::New();
   const vtkIdType nV = vertices.rows();
@@ -148,6 +146,17 @@ vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
     polys->InsertNextCell(3, ids);
   }
   output->SetPolys(polys);
+  return output;
+}
+
+vtkSmartPointer<vtkPolyData> buildOutput(const TriangleMeshInput& source,
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, vtkPolyData* input,
+  const std::vector<developability::Index>* vertexOrigin,
+  const std::vector<developability::Index>* faceOrigin)
+{
+  vtkSmartPointer<vtkPolyData> output = makeTriangleSurface(vertices, faces);
+  const vtkIdType nV = vertices.rows();
+  const vtkIdType nF = faces.rows();
 
   vtkPointData* inPD = source.triangles->GetPointData();
   vtkPointData* outPD = output->GetPointData();

@@ -40,6 +40,11 @@ struct TriangleMeshInput
 /// Never modifies @p input. Throws developability::InvalidInputError on unconvertible input.
 TriangleMeshInput extractTriangleMesh(vtkPolyData* input, bool mergeCoincidentPoints);
 
+/// A new vtkPolyData with double-precision points @p vertices and triangles @p faces, no
+/// attributes.
+vtkSmartPointer<vtkPolyData> makeTriangleSurface(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
+
 /// A new vtkPolyData with points @p vertices and triangles @p faces whose point data are those of
 /// @p source mapped through source.meshToInputPoint (normals dropped: the geometry changed) and
 /// whose cell data are those of source.triangles (same triangle order; cell normals dropped).

@@ -23,31 +23,6 @@ vtkStandardNewMacro(vtkDevelopabilitySubdivideFilter);
 namespace
 {
 
-/// The points (double precision) and triangles of @p mesh, without attributes.
-vtkSmartPointer<vtkPolyData> makeTriangleSurface(const developability::TriangleMesh& mesh)
-{
-  auto surface = vtkSmartPointer<vtkPolyData>::New();
-  const vtkIdType nV = mesh.numberOfVertices();
-  const vtkIdType nF = mesh.numberOfFaces();
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(nV);
-  for (vtkIdType v = 0; v < nV; ++v)
-  {
-    points->SetPoint(v, mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2));
-  }
-  surface->SetPoints(points);
-  vtkNew<vtkCellArray> polys;
-  polys->AllocateExact(nF, 3 * nF);
-  for (vtkIdType f = 0; f < nF; ++f)
-  {
-    const vtkIdType ids[3] = { mesh.faces(f, 0), mesh.faces(f, 1), mesh.faces(f, 2) };
-    polys->InsertNextCell(3, ids);
-  }
-  surface->SetPolys(polys);
-  return surface;
-}
-
 /// The mesh of @p step with the attributes of @p coarse (the parent level, whose points and
 /// triangles are those @p step was computed from): point data copied at the original points and
 /// interpolated halfway along the parent edge at the new ones, cell data copied to the children,
@@ -55,7 +30,8 @@ vtkSmartPointer<vtkPolyData> makeTriangleSurface(const developability::TriangleM
 vtkSmartPointer<vtkPolyData> carryAttributes(
   vtkPolyData* coarse, const developability::SubdivisionStep& step)
 {
-  vtkSmartPointer<vtkPolyData> fine = makeTriangleSurface(step.mesh);
+  vtkSmartPointer<vtkPolyData> fine =
+    vtkDevelopabilityMeshConversion::makeTriangleSurface(step.mesh.vertices, step.mesh.faces);
 
   // Point data: original points first, then the midpoints m = ½(a + b).
   vtkPointData* coarsePD = coarse->GetPointData();
