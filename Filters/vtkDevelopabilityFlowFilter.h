@@ -137,7 +137,8 @@ public:
   /**
    * 0: no subdivision. L > 0: the coarse-to-fine schedule (paper §4.2, §5.2): optimize until
    * the gradient tolerance, stagnation or MaximumIterations, 4-1 subdivide, continue — L times.
-   * Default 0; range [0, 4].
+   * Default 1 (measured: one level raises the share of flat interior vertices from 19–70 % to
+   * 63–87 % on the test meshes for about 10× the time of none; see the README); range [0, 4].
    */
   vtkSetClampMacro(SubdivisionLevels, int, 0, 4);
   vtkGetMacro(SubdivisionLevels, int);
@@ -164,9 +165,10 @@ public:
 
   ///@{
   /**
-   * Weight of a penalty on the squared distance of each vertex to its start position
-   * (area-weighted, in units of the bounding-box diagonal): trades developability for fidelity.
-   * Default 0 (the paper's pure flow); range [0, 1e9].
+   * Weight of a penalty on the squared distance of each vertex to its start position (in units
+   * of the bounding-box diagonal, weighted by the vertex's area relative to the mean, summed over
+   * vertices like the energy): trades developability for fidelity. Default 0 (the paper's pure
+   * flow); range [0, 1e9]; about 10–100 visibly holds the shape.
    */
   vtkSetClampMacro(FidelityWeight, double, 0.0, 1e9);
   vtkGetMacro(FidelityWeight, double);
@@ -202,7 +204,7 @@ protected:
   int MaximumIterations = 200;
   double GradientTolerance = 1e-3;
   double StepSize = 1e-3;
-  int SubdivisionLevels = 0;
+  int SubdivisionLevels = 1;
   bool Remesh = true;
   double SmallAngleThreshold = 0.5;
   double FidelityWeight = 0.0;

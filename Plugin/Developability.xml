@@ -92,13 +92,14 @@
           of the bounding-box diagonal. Default 0.001.
         </Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="SubdivisionLevels" command="SetSubdivisionLevels" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="SubdivisionLevels" command="SetSubdivisionLevels" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="4"/>
         <Documentation>
           0: no subdivision. L greater than 0: the coarse-to-fine schedule of the paper (sections
           4.2, 5.2): optimize until the gradient tolerance, stagnation or MaximumIterations, apply
           regular 4-1 subdivision, continue, L times. Each level multiplies the triangle count by 4.
-          Default 0.
+          Default 1: one level makes many more vertices flat than none, for about ten times the
+          time (measured in the README).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Remesh" command="SetRemesh" number_of_elements="1" default_values="1">
@@ -119,8 +120,10 @@
         <DoubleRangeDomain name="range" min="0" max="1e+09"/>
         <Documentation>
           Weight of a penalty on the squared distance of each vertex to its start position
-          (area-weighted, lengths in units of the bounding-box diagonal), to trade developability
-          for fidelity to the design. Default 0: the paper's pure flow.
+          (lengths in units of the bounding-box diagonal, weighted by the vertex's area relative
+          to the mean, summed over vertices like the energy), to trade developability for
+          fidelity to the design. Default 0: the paper's pure flow; about 10-100 visibly holds
+          the shape.
         </Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="FixedPointsArray" command="SetFixedPointsArray" number_of_elements="1" default_values="">

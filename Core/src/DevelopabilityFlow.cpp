@@ -64,7 +64,8 @@ Eigen::VectorXd vertexAreaShares(const Eigen::MatrixX3d& vertices, const Eigen::
     }
   }
   const double total = shares.sum();
-  return total > 0.0 ? Eigen::VectorXd(shares / total) : shares;
+  const double vertexCount = static_cast<double>(vertices.rows());
+  return total > 0.0 ? Eigen::VectorXd(shares * (vertexCount / total)) : shares;
 }
 
 /// Number of corners whose tip angle is below @p minimumAngle (< π/2), without trigonometry:

@@ -63,10 +63,10 @@ drop=$(energy_drop_percent)
 awk -v d="$drop" 'BEGIN { exit !(d > 50) }' || fail "30 iterations on the noisy sheet lowered the energy by only $drop %"
 grep -q "DevelopabilityEnergy" "$work/sheet.vtp" || fail "sheet.vtp lacks DevelopabilityEnergy"
 grep -q "EnergyHistory" "$work/sheet.vtp" || fail "sheet.vtp lacks EnergyHistory"
-# What we write, we read back (all three formats).
+# What we write, we read back (all three formats; the default SubdivisionLevels 1 made 625 vertices 2401).
 for extension in vtp obj ply; do
   expect_status 0 "read back .$extension" "$cli" flow "$work/sheet.$extension" --maximum-iterations 0
-  grep -q "flow: 625 vertices, 1152 triangles" "$work/stdout" || fail "sheet.$extension did not read back: $(cat "$work/stdout" "$work/stderr" | head -c 300)"
+  grep -q "flow: 2401 vertices, 4608 triangles" "$work/stdout" || fail "sheet.$extension did not read back: $(cat "$work/stdout" "$work/stderr" | head -c 300)"
 done
 
 # Zero iterations: the points are the input points (up to the readers' precision: VTK 9.1's OBJ
@@ -119,7 +119,7 @@ grep -q "no numeric point-data array named 'Nope'" "$work/stderr" || fail "missi
 # A real mesh: 50 iterations lower the covariance energy by at least 20 % (issue 2, "done when").
 real_mesh="$source_dir/../shared/data/bunny.obj"
 if [ -f "$real_mesh" ]; then
-  expect_status 0 "flow on the bunny" "$cli" flow "$real_mesh" --maximum-iterations 50 -o "$work/bunny.vtp"
+  expect_status 0 "flow on the bunny" "$cli" flow "$real_mesh" --maximum-iterations 50 --subdivision-levels 0 -o "$work/bunny.vtp"
   drop=$(energy_drop_percent)
   echo "bunny, 50 iterations: $(grep '^flow:' "$work/stdout")"
   awk -v d="$drop" 'BEGIN { exit !(d >= 20) }' || fail "50 iterations on the bunny lowered the energy by only $drop %"

@@ -224,6 +224,7 @@ TEST(DevelopabilityFlow, RemeshingRemovesANeedleAndKeepsTheMeshValid)
     mesh.vertices.row(neighbour) + 1e-4 * (mesh.vertices.row(0) - mesh.vertices.row(neighbour));
   DevelopabilityFlowOptions options;
   options.maximumIterations = 20;
+  options.subdivisionLevels = 0;
   const DevelopabilityFlowResult remeshed = runDevelopabilityFlow(mesh, options);
   EXPECT_GE(remeshed.collapses + remeshed.flips, 1);
   EXPECT_TRUE(remeshed.connectivityChanged);
@@ -241,6 +242,7 @@ TEST(DevelopabilityFlow, FixedVerticesDoNotMove)
   const TriangleMesh mesh = makeNoisyDevelopableSheet(10, 10, 1.5, 0.3, 4);
   DevelopabilityFlowOptions options;
   options.maximumIterations = 30;
+  options.subdivisionLevels = 0;
   options.fixedVertices.assign(static_cast<size_t>(mesh.numberOfVertices()), 0);
   for (Index v = 0; v < mesh.numberOfVertices(); v += 3)
   {
@@ -265,8 +267,9 @@ TEST(DevelopabilityFlow, FidelityWeightKeepsTheShapeCloser)
   const TriangleMesh mesh = perturbVertices(makeIcosphere(2), 0.02, 9);
   DevelopabilityFlowOptions options;
   options.maximumIterations = 60;
+  options.subdivisionLevels = 0;
   const DevelopabilityFlowResult free = runDevelopabilityFlow(mesh, options);
-  options.fidelityWeight = 1e4;
+  options.fidelityWeight = 100.0;
   const DevelopabilityFlowResult held = runDevelopabilityFlow(mesh, options);
   ASSERT_EQ(free.mesh.numberOfVertices(), mesh.numberOfVertices());
   ASSERT_EQ(held.mesh.numberOfVertices(), mesh.numberOfVertices());

@@ -63,7 +63,7 @@ TEST(DevelopabilityFlowFilter, DefaultsAreTheDocumentedOnes)
   EXPECT_TRUE(filter->GetMergeCoincidentPoints());
   EXPECT_EQ(filter->GetOptimizer(), vtkDevelopabilityFlowFilter::LBFGS);
   EXPECT_DOUBLE_EQ(filter->GetStepSize(), 1e-3);
-  EXPECT_EQ(filter->GetSubdivisionLevels(), 0);
+  EXPECT_EQ(filter->GetSubdivisionLevels(), 1);
   EXPECT_TRUE(filter->GetRemesh());
   EXPECT_DOUBLE_EQ(filter->GetSmallAngleThreshold(), 0.5);
   EXPECT_DOUBLE_EQ(filter->GetFidelityWeight(), 0.0);
@@ -123,6 +123,7 @@ TEST(DevelopabilityFlowFilter, OneTriangle)
   vtkNew<vtkDevelopabilityFlowFilter> filter;
   MessageObserver messages(filter);
   filter->SetInputData(triangle);
+  filter->SetSubdivisionLevels(0);
   filter->Update();
   ASSERT_TRUE(messages.Errors.empty());
   vtkPolyData* out = filter->GetOutput();
@@ -149,6 +150,7 @@ TEST(DevelopabilityFlowFilter, QuadsAreTriangulated)
   MessageObserver messages(filter);
   filter->SetInputConnection(plane->GetOutputPort());
   filter->SetMaximumIterations(5);
+  filter->SetSubdivisionLevels(0);
   filter->Update();
   ASSERT_TRUE(messages.Errors.empty());
   vtkPolyData* out = filter->GetOutput();
@@ -412,6 +414,7 @@ TEST(DevelopabilityFlowFilter, FixedPointsArrayHoldsPointsInPlace)
   MessageObserver messages(filter);
   filter->SetInputData(sphere);
   filter->SetMaximumIterations(30);
+  filter->SetSubdivisionLevels(0);
   filter->SetFixedPointsArray("Mount");
   filter->Update();
   ASSERT_TRUE(messages.Errors.empty()) << messages.Errors[0];

@@ -27,14 +27,15 @@ struct DevelopabilityFlowOptions
   /// Stop a level when |∇E| ≤ gradientTolerance · |∇E| at the start of that level (SPEC §3).
   double gradientTolerance = 1e-3;
   /// L > 0: the coarse-to-fine schedule of §4.2/§5.2, optimize, 4-1 subdivide, optimize, … L times.
-  int subdivisionLevels = 0;
+  int subdivisionLevels = 1;
   /// Flip the longest edge of triangles with two small angles, collapse the short edge of
   /// triangles with one (§4.3), whenever a corner falls below remeshMinimumAngle.
   bool remesh = true;
   double remeshMinimumAngle = 0.01; ///< radians
-  /// Weight w of the fidelity penalty w Σ_i a_i |f_i − f_i⁰|² (a_i: the vertex's share of the
-  /// area, normalized to sum 1; f⁰: the start positions, subdivided with the mesh), in coordinates
-  /// normalized to a unit bounding-box diagonal. 0 = the paper's pure flow.
+  /// Weight w of the fidelity penalty w Σ_i a_i |f_i − f_i⁰|² (a_i: the vertex's area relative to
+  /// the mean vertex area, so the a_i average 1 and the penalty is a sum over vertices like the
+  /// energies; f⁰: the start positions, subdivided with the mesh), in coordinates normalized to a
+  /// unit bounding-box diagonal. 0 = the paper's pure flow; ~10–100 visibly holds the shape.
   double fidelityWeight = 0.0;
   /// Optional, #V or empty: non-zero entries never move (nor are they removed by remeshing).
   std::vector<char> fixedVertices;
