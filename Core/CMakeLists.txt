@@ -12,6 +12,7 @@ add_library(DevelopabilityCore STATIC
   src/Optimizer.cpp
   src/ProceduralMeshes.cpp
   src/Remeshing.cpp
+  src/SeamCut.cpp
   src/Subdivision.cpp
   src/TriangleMesh.cpp)
 add_library(Developability::Core ALIAS DevelopabilityCore)

@@ -244,6 +244,69 @@ TriangleMesh makeCube(int n)
   return mergeCoincidentVertices(fromLists(points, triangles)).mesh;
 }
 
+TriangleMesh makeSlabWithHoles(int holes, int n)
+{
+  if (holes < 0)
+  {
+    throw InvalidInputError("holes must be non-negative");
+  }
+  requirePositive(n, "n");
+  // Unit cubes at (x, y, 0), x < 2·holes + 1, y < 3, without the hole cubes (2k + 1, 1); every
+  // boundary square of the union becomes an (n × n) grid. Lattice points are computed as
+  // integer / n so that shared points are bitwise equal and merge.
+  const int lengthX = 2 * holes + 1;
+  const auto occupied = [&](int x, int y, int z)
+  { return x >= 0 && x < lengthX && y >= 0 && y < 3 && z == 0 && !(y == 1 && x % 2 == 1); };
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Eigen::Vector3i> triangles;
+  for (int x = 0; x < lengthX; ++x)
+  {
+    for (int y = 0; y < 3; ++y)
+    {
+      if (!occupied(x, y, 0))
+      {
+        continue;
+      }
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        for (int sign = -1; sign <= 1; sign += 2)
+        {
+          Eigen::Vector3i neighbour(x, y, 0);
+          neighbour[axis] += sign;
+          if (occupied(neighbour[0], neighbour[1], neighbour[2]))
+          {
+            continue;
+          }
+          // Square at cube coordinate axis = (x, y, 0)[axis] + (sign > 0), spanned by unit
+          // lattice vectors a, b with a × b = sign · e_axis (outward).
+          Eigen::Vector3i corner(x, y, 0);
+          corner[axis] += sign > 0 ? 1 : 0;
+          Eigen::Vector3i a = Eigen::Vector3i::Zero(), b = Eigen::Vector3i::Zero();
+          a[(axis + (sign > 0 ? 1 : 2)) % 3] = 1;
+          b[(axis + (sign > 0 ? 2 : 1)) % 3] = 1;
+          const TriangleMesh grid = makeGrid(n, n, false, false,
+            [&](int i, int j)
+            {
+              const Eigen::Vector3i lattice = corner * n + a * i + b * j;
+              return Eigen::Vector3d(lattice.cast<double>() / static_cast<double>(n));
+            });
+          const int base = static_cast<int>(points.size());
+          for (Index v = 0; v < grid.numberOfVertices(); ++v)
+          {
+            points.push_back(grid.vertices.row(v).transpose());
+          }
+          for (Index f = 0; f < grid.numberOfFaces(); ++f)
+          {
+            triangles.emplace_back(
+              grid.faces(f, 0) + base, grid.faces(f, 1) + base, grid.faces(f, 2) + base);
+          }
+        }
+      }
+    }
+  }
+  return mergeCoincidentVertices(fromLists(points, triangles)).mesh;
+}
+
 TriangleMesh perturbVertices(const TriangleMesh& mesh, double amplitude, std::uint32_t seed)
 {
   TriangleMesh noisy = mesh;

@@ -11,6 +11,7 @@ add_executable(DevelopabilityCoreTests
   TestOptimizer.cpp
   TestProceduralMeshes.cpp
   TestRemeshing.cpp
+  TestSeamCut.cpp
   TestSubdivision.cpp
   TestTriangleMesh.cpp)
 target_link_libraries(DevelopabilityCoreTests PRIVATE Developability::Core GTest::gtest_main)

@@ -43,6 +43,11 @@ TriangleMesh makeTorus(
 /// Axis-aligned cube [−1, 1]³ with an (n × n) grid on each face: V = 6n² + 2, F = 12n².
 TriangleMesh makeCube(int n);
 
+/// The surface of a slab of unit cubes, (2·holes + 1) × 3 × 1, with @p holes square holes
+/// through it: a closed surface of genus @p holes (χ = 2 − 2·holes), each boundary square an
+/// (n × n) grid. holes = 2 is a double torus; 0 is a box.
+TriangleMesh makeSlabWithHoles(int holes, int n);
+
 /// A copy of @p mesh whose vertices are moved by uniform noise in [−amplitude, amplitude]³.
 TriangleMesh perturbVertices(const TriangleMesh& mesh, double amplitude, std::uint32_t seed);
 
