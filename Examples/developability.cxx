@@ -2,16 +2,21 @@
 //
 //   developability flow INPUT [-o OUTPUT] [--energy-type NAME] [--maximum-iterations N]
 //                             [--gradient-tolerance T] [--[no-]merge-coincident-points] [--quiet]
+//   developability subdivide INPUT [-o OUTPUT] [--number-of-subdivisions N] ...
+//   developability cut INPUT [-o OUT.vtp] [--energy-threshold E] [--energy-type NAME]
+//                            [--length-weight W] [--ruling-weight W] ...   (seams: OUT.seams.vtp)
 //
 // Reads .obj .ply .stl .vtp .vtk, writes .vtp .obj .ply. Errors go to stderr with exit code 1
 // (2 for usage errors).
 
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityFlowFilter.h"
+#include "vtkDevelopabilitySeamCutFilter.h"
 #include "vtkDevelopabilitySubdivideFilter.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -61,6 +66,7 @@ const char* const kUsage = R"(usage: developability <command> INPUT [options]
 Commands:
   flow        evolve the mesh toward a piecewise developable surface (Developability Flow)
   subdivide   regular 4-1 midpoint subdivision, no smoothing (Developability Subdivide)
+  cut         cut the mesh open along its seams into disk-like pieces (Developability Seam Cut)
 
 INPUT: a surface mesh (.obj .ply .stl .vtp .vtk). Coincident points split by the reader (e.g. at
 OBJ texture seams) are merged unless --no-merge-coincident-points is given.
@@ -92,9 +98,24 @@ Options of `flow` (defaults equal those of the Developability Flow filter):
 Options of `subdivide`:
   --number-of-subdivisions N      levels of 4-1 subdivision (default 1)
 
+Options of `cut` (defaults equal those of the Developability Seam Cut filter):
+  --energy-threshold E            interior points with DevelopabilityEnergy > E are punctures the
+                                  cut passes through (the paper's epsilon; default 0.001)
+  --energy-type NAME              energy computed when INPUT has no DevelopabilityEnergy point
+                                  array (e.g. not a flow output): Covariance (default),
+                                  CovarianceMax, Combinatorial, CombinatorialMax,
+                                  IntrinsicCovariance, IntrinsicMaxWidth
+  --length-weight W               weight of the edge length in the cut's edge weight (default 1)
+  --ruling-weight W               weight of the misalignment with the rulings (default 1); the
+                                  two weights may not both be 0
+  With -o OUT.vtp (or .obj, .ply) the cut mesh goes to OUT.vtp and the seam polylines to
+  OUT.seams.vtp (always .vtp).
+
 The flow output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and
-field data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). OMP_NUM_THREADS sets the
-number of threads; results do not depend on it.
+field data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). The cut mesh carries
+point data vtkOriginalPointIds, cell data PatchId and field data NumberOfPieces, SeamLength; the
+seams carry cell data Length. OMP_NUM_THREADS sets the number of threads; results do not depend
+on it.
 
 Exit status: 0 on success, 1 when reading, validating, computing or writing fails, 2 on usage
 errors.
@@ -334,6 +355,19 @@ double parseNumber(const std::string& option, const std::string& text, double lo
   return value;
 }
 
+/// The EnergyType value of an --energy-type text (the XML entry texts, SPEC §3).
+int parseEnergyType(const std::string& name)
+{
+  const int type = vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(name.c_str());
+  if (type < 0)
+  {
+    throw UsageError{ "unknown or unavailable --energy-type '" + name +
+      "' (available: Covariance, CovarianceMax, Combinatorial, CombinatorialMax, "
+      "IntrinsicCovariance, IntrinsicMaxWidth)" };
+  }
+  return type;
+}
+
 double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple)
 {
   vtkDataArray* array = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
@@ -458,15 +492,7 @@ int runFlow(const std::vector<std::string>& arguments)
     {
       if (a == "--energy-type")
       {
-        const std::string name = value();
-        const int type = vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(name.c_str());
-        if (type < 0)
-        {
-          throw UsageError{ "unknown or unavailable --energy-type '" + name +
-            "' (available: Covariance, CovarianceMax, Combinatorial, CombinatorialMax, "
-            "IntrinsicCovariance, IntrinsicMaxWidth)" };
-        }
-        flow->SetEnergyType(type);
+        flow->SetEnergyType(parseEnergyType(value()));
       }
       else if (a == "--maximum-iterations")
       {
@@ -589,6 +615,92 @@ int runSubdivide(const std::vector<std::string>& arguments)
   return 0;
 }
 
+/// The seams file of a cut written to @p output: OUT.seams.vtp for OUT.vtp, OUT.obj or OUT.ply.
+std::string seamsPath(const std::string& output)
+{
+  const std::string extension = lowerExtension(output);
+  return output.substr(0, output.size() - extension.size()) + ".seams.vtp";
+}
+
+int runCut(const std::vector<std::string>& arguments)
+{
+  vtkNew<vtkDevelopabilitySeamCutFilter> cut;
+  const CommonArguments common = parseArguments("cut", arguments, cut.Get(),
+    [&cut](const std::string& a, const auto& value)
+    {
+      if (a == "--energy-threshold")
+      {
+        cut->SetEnergyThreshold(parseNumber(a, value(), 0.0, 1e9));
+      }
+      else if (a == "--energy-type")
+      {
+        cut->SetEnergyType(parseEnergyType(value()));
+      }
+      else if (a == "--length-weight")
+      {
+        cut->SetLengthWeight(parseNumber(a, value(), 0.0, 1e9));
+      }
+      else if (a == "--ruling-weight")
+      {
+        cut->SetRulingWeight(parseNumber(a, value(), 0.0, 1e9));
+      }
+      else
+      {
+        return false;
+      }
+      return true;
+    });
+  if (common.help)
+  {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (cut->GetLengthWeight() == 0.0 && cut->GetRulingWeight() == 0.0)
+  {
+    throw UsageError{ "--length-weight and --ruling-weight may not both be 0" };
+  }
+  const double seconds = runFilter(cut, common, "cut");
+  const std::string seamsFile = common.output.empty() ? std::string() : seamsPath(common.output);
+  if (!seamsFile.empty())
+  {
+    writeSurface(cut->GetOutput(1), seamsFile);
+  }
+  if (common.quiet)
+  {
+    return 0;
+  }
+  vtkPolyData* result = cut->GetOutput(0);
+  vtkPolyData* seams = cut->GetOutput(1);
+  // Every cut edge lies in exactly one seam polyline: a polyline of n points has n - 1 of them.
+  vtkIdType cutEdges = 0;
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* lines = seams->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
+  {
+    cutEdges += count > 0 ? count - 1 : 0;
+  }
+  std::ostringstream summary;
+  summary.precision(6);
+  summary << "cut: " << result->GetNumberOfPoints() << " vertices, " << result->GetNumberOfPolys()
+          << " triangles, "
+          << static_cast<long>(
+               fieldValue(result, vtkDevelopabilityArrayNames::NumberOfPunctures, 0))
+          << " punctures, "
+          << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::NumberOfPieces, 0))
+          << " pieces, seam length "
+          << fieldValue(result, vtkDevelopabilityArrayNames::SeamLength, 0) << " (" << cutEdges
+          << " cut edges)";
+  summary.precision(3);
+  summary << ", " << seconds << " s";
+  if (!common.output.empty())
+  {
+    summary << ", wrote " << common.output << " and " << seamsFile;
+  }
+  std::cout << summary.str() << std::endl;
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -612,7 +724,11 @@ int main(int argc, char* argv[])
     {
       return runSubdivide(arguments);
     }
-    throw UsageError{ "unknown command '" + command + "' (available: flow, subdivide)" };
+    if (command == "cut")
+    {
+      return runCut(arguments);
+    }
+    throw UsageError{ "unknown command '" + command + "' (available: flow, subdivide, cut)" };
   }
   catch (const UsageError& error)
   {

@@ -1,6 +1,7 @@
 # One VTK module, no ParaView calls: it builds against ParaView's VTK 9.2 and Debian's VTK 9.1.
 set(classes
   vtkDevelopabilityFlowFilter
+  vtkDevelopabilitySeamCutFilter
   vtkDevelopabilitySubdivideFilter)
 
 vtk_module_add_module(Developability::Filters

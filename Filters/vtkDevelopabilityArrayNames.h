@@ -16,6 +16,13 @@ constexpr const char* RulingDirection = "RulingDirection";
 constexpr const char* TotalEnergy = "TotalEnergy";
 constexpr const char* EnergyHistory = "EnergyHistory";
 constexpr const char* Iterations = "Iterations";
+// Seam Cut output: point data (both ports), cell data (port 0; Length on port 1), field data.
+constexpr const char* vtkOriginalPointIds = "vtkOriginalPointIds";
+constexpr const char* PatchId = "PatchId";
+constexpr const char* Length = "Length";
+constexpr const char* NumberOfPieces = "NumberOfPieces";
+constexpr const char* SeamLength = "SeamLength";
+constexpr const char* NumberOfPunctures = "NumberOfPunctures";
 } // namespace vtkDevelopabilityArrayNames
 
 #endif

@@ -7,6 +7,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -231,27 +232,49 @@ void setPointArray(vtkPolyData* output, const char* name, const Eigen::MatrixX3d
   output->GetPointData()->AddArray(array);
 }
 
-void setFieldArray(vtkPolyData* output, const char* name, const std::vector<double>& values)
+namespace
 {
-  vtkNew<vtkDoubleArray> array;
+/// A one-component array of type ArrayType holding @p values, replacing any array of the same
+/// name in @p attributes.
+template <typename ArrayType, typename Values>
+void replaceArray(vtkFieldData* attributes, const char* name, const Values& values)
+{
+  vtkNew<ArrayType> array;
   array->SetName(name);
   array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
   for (size_t k = 0; k < values.size(); ++k)
   {
     array->SetValue(static_cast<vtkIdType>(k), values[k]);
   }
-  output->GetFieldData()->RemoveArray(name);
-  output->GetFieldData()->AddArray(array);
+  attributes->RemoveArray(name);
+  attributes->AddArray(array);
+}
+} // namespace
+
+void setPointIdArray(vtkPolyData* output, const char* name, const std::vector<vtkIdType>& values)
+{
+  replaceArray<vtkIdTypeArray>(output->GetPointData(), name, values);
+}
+
+void setCellArray(
+  vtkPolyData* output, const char* name, const std::vector<developability::Index>& values)
+{
+  replaceArray<vtkIntArray>(output->GetCellData(), name, values);
+}
+
+void setCellArray(vtkPolyData* output, const char* name, const std::vector<double>& values)
+{
+  replaceArray<vtkDoubleArray>(output->GetCellData(), name, values);
+}
+
+void setFieldArray(vtkPolyData* output, const char* name, const std::vector<double>& values)
+{
+  replaceArray<vtkDoubleArray>(output->GetFieldData(), name, values);
 }
 
 void setFieldArray(vtkPolyData* output, const char* name, int value)
 {
-  vtkNew<vtkIntArray> array;
-  array->SetName(name);
-  array->SetNumberOfTuples(1);
-  array->SetValue(0, value);
-  output->GetFieldData()->RemoveArray(name);
-  output->GetFieldData()->AddArray(array);
+  replaceArray<vtkIntArray>(output->GetFieldData(), name, std::vector<int>{ value });
 }
 
 } // namespace vtkDevelopabilityMeshConversion

@@ -65,6 +65,15 @@ std::vector<char> markedVertices(const TriangleMeshInput& source, const std::str
 void setPointArray(vtkPolyData* output, const char* name, const Eigen::VectorXd& values);
 void setPointArray(vtkPolyData* output, const char* name, const Eigen::MatrixX3d& values);
 
+/// Adds (replacing any array of the same name) a 1-component vtkIdTypeArray to the point data.
+void setPointIdArray(vtkPolyData* output, const char* name, const std::vector<vtkIdType>& values);
+
+/// Adds (replacing any array of the same name) a 1-component cell-data array: vtkIntArray or
+/// vtkDoubleArray.
+void setCellArray(
+  vtkPolyData* output, const char* name, const std::vector<developability::Index>& values);
+void setCellArray(vtkPolyData* output, const char* name, const std::vector<double>& values);
+
 /// Adds (replacing) field-data arrays.
 void setFieldArray(vtkPolyData* output, const char* name, const std::vector<double>& values);
 void setFieldArray(vtkPolyData* output, const char* name, int value);

@@ -187,5 +187,92 @@
         <ShowInMenu category="Developability"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="DevelopabilitySeamCut" class="vtkDevelopabilitySeamCutFilter" label="Developability Seam Cut">
+      <Documentation
+        short_help="Cut a piecewise developable surface open along its seams into disk-like pieces."
+        long_help="Cuts the mesh along a cut graph through every vertex whose developability energy exceeds EnergyThreshold (Stein, Grinspun, Crane: Developability of Triangle Meshes, SIGGRAPH 2018, section 4.4), through every boundary loop and, on surfaces with handles, around them, so that every piece is a topological disk ready for flattening.">
+        Developability Seam Cut makes every interior vertex whose energy exceeds EnergyThreshold (the
+        paper's epsilon) a puncture and joins all punctures and boundary loops by shortest paths
+        (plus a system of loops around the handles of a surface of genus g greater than 0), so that
+        every resulting piece is a topological disk. Paths minimize the edge weight |e| (LengthWeight
+        + RulingWeight (1 - a_e)), a_e in [0, 1] the alignment of the edge with the ruling directions
+        at its ends, so that seams follow the rulings. A closed component without a puncture is cut
+        from its vertex of largest energy. The energy is the input's point array
+        DevelopabilityEnergy (the output of Developability Flow) when present, otherwise it is
+        computed with EnergyType (as Developability Flow with MaximumIterations 0 computes it); the
+        rulings are the input's RulingDirection when present, otherwise computed the same way.
+        Polygons and strips are triangulated; lines and vertices are ignored with a warning. The
+        mesh must be manifold, consistently oriented and finite (and free of zero-area triangles
+        when the energy has to be computed); otherwise the filter reports the problem and its
+        count. Output port 0 (Cut Mesh): the same triangles and positions with the points on the
+        cut duplicated once per wedge; point data: the input's, copied from the point each copy
+        comes from, and vtkOriginalPointIds (that input point id); cell data: the input's and
+        PatchId (the piece); field data: NumberOfPieces, SeamLength (total length of the cut
+        edges), NumberOfPunctures. Output port 1 (Seams): one polyline per cut path between branch
+        points, end points and boundary points (every cut edge exactly once), at the input
+        positions, with point data vtkOriginalPointIds and cell data Length. The input is never
+        modified.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A surface mesh (vtkPolyData with triangles, polygons or strips), typically the output of Developability Flow.</Documentation>
+      </InputProperty>
+      <OutputPort name="Cut Mesh" index="0"/>
+      <OutputPort name="Seams" index="1"/>
+      <DoubleVectorProperty name="EnergyThreshold" command="SetEnergyThreshold" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <Documentation>
+          The paper's epsilon (section 4.4): interior points whose DevelopabilityEnergy exceeds it
+          are punctures that the cut passes through; boundary points never are. The paper's
+          Fig. 20 uses 0.01 to 0.001. Default 0.001; range [0, 1e9].
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="EnergyType" command="SetEnergyType" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Covariance"/>
+          <Entry value="1" text="CovarianceMax"/>
+          <Entry value="2" text="Combinatorial"/>
+          <Entry value="3" text="CombinatorialMax"/>
+          <Entry value="4" text="IntrinsicCovariance"/>
+          <Entry value="5" text="IntrinsicMaxWidth"/>
+        </EnumerationDomain>
+        <Documentation>
+          The developability energy computed when the input has no point array
+          DevelopabilityEnergy (ignored otherwise), with the same entries and definitions as the
+          EnergyType of Developability Flow. Default Covariance.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <Documentation>
+          Weight of the edge length in the cut's edge weight |e| (LengthWeight + RulingWeight
+          (1 - a_e)). LengthWeight and RulingWeight may not both be 0. Default 1; range [0, 1e9].
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RulingWeight" command="SetRulingWeight" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <Documentation>
+          Weight of the misalignment 1 - a_e of an edge with the ruling directions at its two ends
+          (times its length) in the cut's edge weight: larger values make the seams follow the
+          rulings. Default 1; range [0, 1e9].
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Merge points with identical coordinates before building the connectivity (readers such
+          as OBJ split points at texture seams, which would leave cracks). Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Developability"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

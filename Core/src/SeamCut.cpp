@@ -9,6 +9,7 @@
 #include <limits>
 #include <numeric>
 #include <queue>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -471,7 +472,7 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
     result.patchId[f] = pieceOfRoot[root];
   }
   {
-    const HalfedgeMesh cut(result.mesh.faces, nOut); // throws if the cut broke the manifold
+    const HalfedgeMesh cut(result.mesh.faces, nOut); // cannot fail: wedges are manifold fans
     const Index pieces = result.numberOfPieces;
     std::vector<Index> euler(static_cast<size_t>(pieces), 0), loops(static_cast<size_t>(pieces), 0);
     for (Index f = 0; f < nF; ++f)
@@ -508,9 +509,9 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
     {
       if (euler[p] != 1 || loops[p] != 1)
       {
-        throw TopologyError("seam cut: piece " + std::to_string(p) +
+        throw std::logic_error("internal error: seam cut piece " + std::to_string(p) +
           " is not a disk (Euler characteristic " + std::to_string(euler[p]) + ", " +
-          std::to_string(loops[p]) + " boundary loops)");
+          std::to_string(loops[p]) + " boundary loops); please report this mesh");
       }
     }
   }

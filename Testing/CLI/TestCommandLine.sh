@@ -101,6 +101,75 @@ expect_status 2 "subdivide bad level" "$cli" subdivide "$source_dir/Data/cube.ob
 expect_status 1 "subdivide non-manifold" "$cli" subdivide "$work/fin.obj" -q
 grep -q "1 non-manifold edge" "$work/stderr" || fail "subdivide: non-manifold edge not reported"
 
+# Cut: both ports written (OUT.vtp and OUT.seams.vtp), summary, usage and input errors.
+summary_field() { # summary_field WORD: the number before WORD in the `cut:` summary line of stdout
+  sed -n "s/^cut: .* \([0-9][0-9]*\) $1.*/\1/p" "$work/stdout"
+}
+expect_status 0 "cut --help" "$cli" cut --help
+for option in --energy-threshold --energy-type --length-weight --ruling-weight; do
+  grep -q -- "$option" "$work/stdout" || fail "--help does not document cut's $option"
+done
+rm -f "$work/torus-cut.vtp" "$work/torus-cut.seams.vtp"
+expect_status 0 "cut torus" "$cli" cut "$source_dir/Data/torus.obj" -o "$work/torus-cut.vtp"
+[ -s "$work/torus-cut.vtp" ] || fail "cut did not write torus-cut.vtp"
+[ -s "$work/torus-cut.seams.vtp" ] || fail "cut did not write torus-cut.seams.vtp"
+grep -q "^cut: [0-9]* vertices, 1024 triangles, [0-9]* punctures, 1 pieces, seam length [0-9.e+-]* ([0-9]* cut edges), .*, wrote $work/torus-cut.vtp and $work/torus-cut.seams.vtp" "$work/stdout" ||
+  fail "cut summary on the torus: $(cat "$work/stdout")"
+for name in PatchId vtkOriginalPointIds NumberOfPieces SeamLength; do
+  grep -q "Name=\"$name\"" "$work/torus-cut.vtp" || fail "torus-cut.vtp lacks $name"
+done
+for name in Length vtkOriginalPointIds SeamLength; do
+  grep -q "Name=\"$name\"" "$work/torus-cut.seams.vtp" || fail "torus-cut.seams.vtp lacks $name"
+done
+grep -q "<Lines" "$work/torus-cut.seams.vtp" || fail "torus-cut.seams.vtp has no polylines"
+# Written files read back: the cut mesh keeps its triangles (and, split along the seams, more points).
+expect_status 0 "flow reads the cut back" "$cli" flow "$work/torus-cut.vtp" --maximum-iterations 0 --no-merge-coincident-points
+grep -q "flow: [0-9]* vertices, 1024 triangles" "$work/stdout" || fail "torus-cut.vtp did not read back: $(cat "$work/stdout" "$work/stderr" | head -c 300)"
+# .obj and .ply outputs: the seams still go to OUT.seams.vtp.
+for extension in obj ply; do
+  rm -f "$work/sphere-cut.$extension" "$work/sphere-cut.seams.vtp"
+  expect_status 0 "cut -> .$extension" "$cli" cut "$source_dir/Data/bumpy_icosphere.obj" --energy-threshold 0.01 \
+    --ruling-weight 2 --length-weight 0.5 --energy-type CovarianceMax -o "$work/sphere-cut.$extension"
+  [ -s "$work/sphere-cut.$extension" ] || fail "cut did not write sphere-cut.$extension"
+  [ -s "$work/sphere-cut.seams.vtp" ] || fail "cut -o sphere-cut.$extension did not write sphere-cut.seams.vtp"
+done
+grep -q "pieces" "$work/stdout" || fail "cut summary does not mention pieces: $(cat "$work/stdout")"
+expect_status 0 "cut quiet" "$cli" cut "$source_dir/Data/cube.obj" -q
+[ ! -s "$work/stdout" ] || fail "cut -q printed: $(cat "$work/stdout")"
+expect_status 2 "cut unknown option" "$cli" cut "$source_dir/Data/cube.obj" --bogus
+grep -q "unknown option '--bogus' for cut" "$work/stderr" || fail "cut: unknown option not named"
+expect_status 2 "cut bad threshold" "$cli" cut "$source_dir/Data/cube.obj" --energy-threshold -1
+expect_status 2 "cut missing threshold value" "$cli" cut "$source_dir/Data/cube.obj" --energy-threshold
+expect_status 2 "cut unavailable energy" "$cli" cut "$source_dir/Data/cube.obj" --energy-type Nonsense
+expect_status 2 "cut zero weights" "$cli" cut "$source_dir/Data/cube.obj" --length-weight 0 --ruling-weight 0
+expect_status 2 "cut without input" "$cli" cut
+expect_status 2 "cut unsupported output format" "$cli" cut "$source_dir/Data/cube.obj" -o "$work/cut.xyz"
+expect_status 1 "cut missing input" "$cli" cut "$work/does-not-exist.obj"
+grep -q "cannot open input file" "$work/stderr" || fail "cut: missing input not reported"
+expect_status 1 "cut non-manifold" "$cli" cut "$work/fin.obj" -q
+grep -q "1 non-manifold edge" "$work/stderr" || fail "cut: non-manifold edge not reported: $(cat "$work/stderr")"
+expect_status 1 "cut split square without merging" "$cli" cut "$work/split.obj" --no-merge-coincident-points -q
+expect_status 0 "cut split square" "$cli" cut "$work/split.obj"
+grep -q "^cut: 4 vertices, 2 triangles, 0 punctures, 1 pieces, seam length 0 (0 cut edges)" "$work/stdout" ||
+  fail "cut of the (merged) split square: $(cat "$work/stdout")"
+# The chain flow -> cut: the cut takes the flow's DevelopabilityEnergy; the flow lowered the
+# energy, so fewer vertices exceed the threshold than on the raw mesh.
+expect_status 0 "cut raw icosphere" "$cli" cut "$source_dir/Data/bumpy_icosphere.obj"
+raw_punctures=$(summary_field punctures)
+expect_status 0 "flow before cut" "$cli" flow "$source_dir/Data/bumpy_icosphere.obj" --maximum-iterations 30 \
+  --subdivision-levels 0 -o "$work/flowed.vtp"
+rm -f "$work/flowed-cut.vtp" "$work/flowed-cut.seams.vtp"
+expect_status 0 "cut after flow" "$cli" cut "$work/flowed.vtp" -o "$work/flowed-cut.vtp"
+[ -s "$work/flowed-cut.vtp" ] && [ -s "$work/flowed-cut.seams.vtp" ] || fail "flow -> cut did not write both files"
+flowed_punctures=$(summary_field punctures)
+pieces=$(summary_field pieces)
+cut_edges=$(sed -n 's/^cut: .*(\([0-9]*\) cut edges).*/\1/p' "$work/stdout")
+echo "flow -> cut on bumpy_icosphere: $(grep '^cut:' "$work/stdout") (raw mesh: $raw_punctures punctures)"
+[ "${pieces:-0}" -ge 1 ] || fail "flow -> cut: no pieces: $(cat "$work/stdout")"
+[ "${cut_edges:-0}" -ge 2 ] || fail "flow -> cut: the closed sphere was not cut: $(cat "$work/stdout")"
+[ "${flowed_punctures:-999999}" -lt "${raw_punctures:-0}" ] ||
+  fail "flow -> cut: $flowed_punctures punctures after the flow, not fewer than the raw mesh's $raw_punctures"
+
 # The flow's schedule and optimizers from the command line.
 expect_status 0 "flow with subdivision" "$cli" flow "$source_dir/Data/bumpy_icosphere.obj" \
   --subdivision-levels 1 --maximum-iterations 10 -o "$work/levels.vtp"

@@ -1,6 +1,7 @@
 # Filter tests: GoogleTest + VTK (the unit-test pattern of VTK's own filters).
 add_executable(DevelopabilityFilterTests
   TestDevelopabilityFlowFilter.cxx
+  TestDevelopabilitySeamCutFilter.cxx
   TestDevelopabilitySubdivideFilter.cxx)
 target_link_libraries(DevelopabilityFilterTests PRIVATE
   Developability::Filters GTest::gtest_main

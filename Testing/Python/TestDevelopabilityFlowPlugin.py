@@ -6,6 +6,7 @@ numpy, independently of the C++ code.
 usage: pvpython TestDevelopabilityFlowPlugin.py PLUGIN.so Developability.xml
 """
 import os
+import re
 import sys
 import xml.etree.ElementTree as ElementTree
 
@@ -233,6 +234,154 @@ for name in ("GradientDescent", "FixedStep"):
     check(history[-1] < history[0], "Optimizer %s did not lower the energy" % name)
 Delete(chain)
 Delete(subdivide)
+
+# 5. Developability Seam Cut: by its pvpython name, defaults equal to the C++ ones (the ivar
+# initializers of the header, as the proxy gets no Python-wrapped object), then the chain
+# DevelopabilityFlow -> DevelopabilitySeamCut on a closed and an open mesh: every piece is a disk,
+# every puncture lies on the seams, the seams hold every cut edge once.
+check("DevelopabilitySeamCut" in globals(), "LoadPlugin did not define DevelopabilitySeamCut()")
+DevelopabilitySeamCut = globals()["DevelopabilitySeamCut"]
+cut_xml = root.find(".//SourceProxy[@name='DevelopabilitySeamCut']")
+check(cut_xml is not None and cut_xml.get("label") == "Developability Seam Cut",
+      "label is not 'Developability Seam Cut'")
+header = os.path.join(os.path.dirname(os.path.abspath(xml_file)), "..", "Filters",
+                      "vtkDevelopabilitySeamCutFilter.h")
+with open(header) as stream:
+    header_text = stream.read()
+enum_values = dict(re.findall(r"^\s*([A-Z_]+) = (\d+),?", header_text, re.M))
+cxx_defaults = {}
+for kind, name, value in re.findall(r"^\s*(double|int|bool) (\w+) = ([^;]+);", header_text, re.M):
+    if kind == "double":
+        cxx_defaults[name] = float(value)
+    elif kind == "bool":
+        cxx_defaults[name] = 1 if value == "true" else 0
+    else:
+        cxx_defaults[name] = int(enum_values.get(value, value))
+check(sorted(cxx_defaults) == ["EnergyThreshold", "EnergyType", "LengthWeight", "MergeCoincidentPoints", "RulingWeight"],
+      "unexpected ivars in the Seam Cut header: %r" % sorted(cxx_defaults))
+expected_cut = {"EnergyThreshold": 1e-3, "EnergyType": 0, "LengthWeight": 1.0, "RulingWeight": 1.0,
+                "MergeCoincidentPoints": 1}
+check(cxx_defaults == expected_cut, "C++ defaults of Seam Cut %r, documented %r" % (cxx_defaults, expected_cut))
+flow_on_sphere = DevelopabilityFlow(Input=sphere, MaximumIterations=30, SubdivisionLevels=0)
+seam_cut = DevelopabilitySeamCut(Input=flow_on_sphere)
+for name, value in expected_cut.items():
+    actual = seam_cut.GetPropertyValue(name)
+    if name == "EnergyType":  # the proxy gives the entry text
+        actual = int(dict((text, value) for value, text in entries).get(seam_cut.GetProperty(name).GetData(), -1))
+    check(actual == value, "Seam Cut default of %s is %r, expected %r" % (name, actual, value))
+    xml_default = cut_xml.find(".//*[@name='%s']" % name).get("default_values")
+    check(float(xml_default) == float(value), "Seam Cut XML default of %s is %s, expected %r" % (name, xml_default, value))
+cut_entries = [(e.get("value"), e.get("text")) for e in cut_xml.findall(".//IntVectorProperty[@name='EnergyType']//Entry")]
+check(cut_entries == entries, "Seam Cut EnergyType entries differ from the flow's: %r" % cut_entries)
+check(seam_cut.SMProxy.GetNumberOfOutputPorts() == 2, "Seam Cut does not have two output ports")
+check([seam_cut.SMProxy.GetOutputPortName(k) for k in range(2)] == ["Cut Mesh", "Seams"],
+      "Seam Cut output port names: %r" % [seam_cut.SMProxy.GetOutputPortName(k) for k in range(2)])
+
+
+def pieces_are_disks(cut_faces, patch_id, label):
+    """V - E + F = 1 and exactly one boundary loop for every PatchId."""
+    for piece in np.unique(patch_id):
+        faces = cut_faces[patch_id == piece]
+        edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+        unique_edges, counts = np.unique(edges, axis=0, return_counts=True)
+        chi = len(np.unique(faces)) - len(unique_edges) + len(faces)
+        boundary = unique_edges[counts == 1]
+        parent = {v: v for v in np.unique(boundary)}
+
+        def find(v):
+            while parent[v] != v:
+                parent[v] = parent[parent[v]]
+                v = parent[v]
+            return v
+        for a, b in boundary:
+            parent[find(a)] = find(b)
+        loops = len({find(v) for v in parent})
+        degrees = np.bincount(boundary.ravel())
+        check(chi == 1, "%s: piece %d has Euler characteristic %d, not 1" % (label, piece, chi))
+        check(loops == 1, "%s: piece %d has %d boundary loops, not 1" % (label, piece, loops))
+        check(np.all(degrees[degrees > 0] == 2), "%s: piece %d has a non-simple boundary" % (label, piece))
+
+
+def check_seam_cut(cut_proxy, flowed_proxy, label):
+    flowed = servermanager.Fetch(flowed_proxy)
+    flowed_points, flowed_faces = mesh_arrays(flowed)
+    cut_mesh = servermanager.Fetch(cut_proxy, idx=0)
+    seams = servermanager.Fetch(cut_proxy, idx=1)
+    points, faces = mesh_arrays(cut_mesh)
+    pd, cd, fd = cut_mesh.GetPointData(), cut_mesh.GetCellData(), cut_mesh.GetFieldData()
+    check(pd.GetArray("vtkOriginalPointIds") is not None, label + ": port 0 lacks vtkOriginalPointIds")
+    check(cd.GetArray("PatchId") is not None, label + ": port 0 lacks PatchId")
+    if pd.GetArray("vtkOriginalPointIds") is None or cd.GetArray("PatchId") is None:
+        return
+    check(pd.GetArray("vtkOriginalPointIds").GetDataType() == vtk.VTK_ID_TYPE, label + ": vtkOriginalPointIds is not vtkIdType")
+    check(cd.GetArray("PatchId").GetDataType() == vtk.VTK_INT, label + ": PatchId is not int")
+    original = vtk_to_numpy(pd.GetArray("vtkOriginalPointIds"))
+    patch_id = vtk_to_numpy(cd.GetArray("PatchId"))
+    pieces = fd.GetArray("NumberOfPieces").GetValue(0)
+    seam_length = fd.GetArray("SeamLength").GetValue(0)
+    check(len(faces) == len(flowed_faces), label + ": the cut changed the number of triangles")
+    check(np.array_equal(original[faces], flowed_faces), label + ": cut triangle c is not input triangle c")
+    check(np.array_equal(points, flowed_points[original]), label + ": copies are not at their input points")
+    check(len(np.unique(patch_id)) == pieces and patch_id.min() == 0 and patch_id.max() == pieces - 1,
+          label + ": PatchId does not run over 0 .. NumberOfPieces - 1")
+    pieces_are_disks(faces, patch_id, label)
+    # Port 1: polylines with Length, summing to SeamLength; every cut edge exactly once.
+    check(seams.GetNumberOfLines() > 0 and seams.GetNumberOfPolys() == 0, label + ": port 1 has no polylines")
+    length = seams.GetCellData().GetArray("Length")
+    check(length is not None and length.GetNumberOfTuples() == seams.GetNumberOfLines(), label + ": port 1 lacks Length")
+    if length is None:
+        return
+    check(abs(vtk_to_numpy(length).sum() - seam_length) <= 1e-9 * max(1.0, seam_length),
+          label + ": the seams' Length does not sum to SeamLength")
+    seam_original = vtk_to_numpy(seams.GetPointData().GetArray("vtkOriginalPointIds"))
+    connectivity = vtk_to_numpy(seams.GetLines().GetConnectivityArray())
+    offsets = vtk_to_numpy(seams.GetLines().GetOffsetsArray())
+    seam_edges = []
+    for k in range(len(offsets) - 1):
+        line = seam_original[connectivity[offsets[k]:offsets[k + 1]]]
+        seam_edges += [tuple(sorted(e)) for e in zip(line[:-1], line[1:])]
+    copies = {}
+    for f in faces:
+        for k in range(3):
+            a, b = f[k], f[(k + 1) % 3]
+            copies.setdefault(tuple(sorted((original[a], original[b]))), []).append(tuple(sorted((a, b))))
+    cut_edges = {e for e, c in copies.items() if len(c) == 2 and c[0] != c[1]}
+    check(len(seam_edges) == len(set(seam_edges)), label + ": a cut edge is in two seams")
+    check(set(seam_edges) == cut_edges, label + ": the seams are not the cut edges")
+    # Every puncture (interior vertex with E_i > EnergyThreshold) lies on the seams.
+    energy = vtk_to_numpy(flowed.GetPointData().GetArray("DevelopabilityEnergy"))
+    _, _, _, has_term, _ = reference_terms(flowed_points, flowed_faces)
+    punctures = np.nonzero(has_term & (energy > cut_proxy.EnergyThreshold))[0]
+    check(fd.GetArray("NumberOfPunctures").GetValue(0) == len(punctures), label + ": NumberOfPunctures")
+    check(set(punctures) <= set(seam_original), label + ": a puncture is not on the seams")
+    print("%s: %d pieces, %d punctures, %d cut edges, seam length %.4g" % (
+        label, pieces, len(punctures), len(cut_edges), seam_length))
+
+
+check_seam_cut(seam_cut, flow_on_sphere, "flow -> cut, sphere")
+flow_on_sheet = DevelopabilityFlow(Input=producer, MaximumIterations=30, SubdivisionLevels=0)
+sheet_cut = DevelopabilitySeamCut(Input=flow_on_sheet, EnergyThreshold=1e-4, RulingWeight=2.0)
+check_seam_cut(sheet_cut, flow_on_sheet, "flow -> cut, noisy sheet")
+for proxy in (sheet_cut, flow_on_sheet, seam_cut, flow_on_sphere):
+    Delete(proxy)
+
+# 5b. Real meshes after the flow: hand_lowres (a hole) and the torus (genus 1) appended into one
+# input of two components -> Flow -> Seam Cut: every piece a disk, one per component.
+hand_path, torus_path = (os.path.join(shared_data, n + ".obj") for n in ("hand_lowres", "torus"))
+if shared_data and os.path.exists(hand_path) and os.path.exists(torus_path):
+    hand, torus = OpenDataFile(hand_path), OpenDataFile(torus_path)
+    moved_torus = Transform(Input=torus)
+    moved_torus.Transform.Translate = [3.0, 0.0, 0.0]
+    both = AppendGeometry(Input=[hand, moved_torus])
+    real_flow = DevelopabilityFlow(Input=both, MaximumIterations=50, SubdivisionLevels=1)
+    real_cut = DevelopabilitySeamCut(Input=real_flow)
+    check_seam_cut(real_cut, real_flow, "flow -> cut, hand_lowres + torus")
+    check(servermanager.Fetch(real_cut, idx=0).GetFieldData().GetArray("NumberOfPieces").GetValue(0) == 2,
+          "hand_lowres + torus: expected one piece per component")
+    for proxy in (real_cut, real_flow, both, moved_torus, torus, hand):
+        Delete(proxy)
+else:
+    print("skipped the real-mesh seam cut check: %s or %s not present" % (hand_path, torus_path))
 
 for proxy in (sheet_flow, producer, flow, sphere):
     Delete(proxy)

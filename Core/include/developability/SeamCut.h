@@ -25,6 +25,9 @@
 ///    can represent.
 /// 5. Vertices on the cut are duplicated once per wedge (maximal fan of faces between two cut or
 ///    boundary edges); every piece is then checked to be a disk (χ = 1, one boundary loop).
+///
+/// The dual tree C keeps all faces of a component connected, so each component becomes exactly
+/// one piece: a disk slit along the seams (splitting it further is Flatten's business).
 
 #include "developability/TriangleMesh.h"
 
@@ -63,7 +66,8 @@ struct SeamCutResult
   std::vector<double> seamLengths; ///< length of each polyline, in the input's units
   double seamLength = 0.0;         ///< total length of the cut edges
   Index cutEdges = 0;              ///< number of (input) edges on the cut
-  /// Input vertices with E_i > ε, ascending; every one lies on the cut.
+  /// Input vertices with E_i > ε, ascending; every one lies on the cut. (The root a closed
+  /// component without punctures gets is not listed.)
   std::vector<Index> punctures;
 };
 
@@ -75,7 +79,9 @@ struct SeamCutResult
 /// Throws InvalidInputError for bad indices, non-finite coordinates, energies or rulings, wrong
 /// array sizes and bad weights, and TopologyError for non-manifold or inconsistently oriented
 /// input (requireValidTriangleMesh(), zero-area faces allowed). Isolated vertices are kept (not
-/// cut, in no piece). A mesh without faces gives an empty result.
+/// cut, in no piece). A mesh without faces gives an empty result. Should a piece ever fail the disk
+/// check, std::logic_error reports the internal error (never observed; the tests check every
+/// piece independently).
 SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy,
   const Eigen::MatrixX3d& rulingDirection, const SeamCutOptions& options = {});
 

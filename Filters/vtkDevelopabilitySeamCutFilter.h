@@ -1,0 +1,149 @@
+/**
+ * @class   vtkDevelopabilitySeamCutFilter
+ * @brief   Cuts a piecewise developable surface open along its seams into disk-like pieces.
+ *
+ * Stein, Grinspun and Crane, "Developability of Triangle Meshes" (SIGGRAPH 2018), §4.4: every
+ * interior vertex whose developability energy exceeds EnergyThreshold (the paper's ε) becomes a
+ * puncture, and a cut graph through all punctures, all boundary loops and, on surfaces of genus
+ * g > 0, a system of 2g loops makes every piece a topological disk, ready for flattening. Cut
+ * paths are shortest paths for the edge weight |e| · (LengthWeight + RulingWeight · (1 − a_e)),
+ * a_e ∈ [0, 1] the alignment of the edge with the ruling directions at its ends, so that seams
+ * prefer to follow the rulings. A closed component without a puncture is cut from its vertex of
+ * largest energy; a closed component whose cut would have fewer than two edges is cut along the
+ * cheapest path of two edges (the least a vertex–face mesh can represent).
+ *
+ * Input: vtkPolyData, typically the output of Developability Flow. The per-vertex energy is the
+ * input's point array DevelopabilityEnergy (1 component) when present; otherwise it is computed
+ * with EnergyType, exactly as Developability Flow with MaximumIterations = 0 computes it. The
+ * ruling directions are the input's point array RulingDirection (3 components) when present,
+ * otherwise computed the same way. Polygons and strips are triangulated; lines and vertices are
+ * ignored with a warning; coincident points are merged when MergeCoincidentPoints is on. The mesh
+ * must be manifold, consistently oriented and finite (and, when the energy has to be computed,
+ * free of zero-area triangles), otherwise the filter reports the problem and its count and fails.
+ * The input is never modified.
+ *
+ * Output port 0, the cut mesh: the same triangles (cell c = triangle c of the triangulated input)
+ * and the same positions, with every point on the cut duplicated once per wedge (maximal fan of
+ * triangles between two cut or boundary edges). Point data: the input's point arrays copied from
+ * the point each copy comes from, vtkOriginalPointIds (vtkIdType: that input point id), and the
+ * computed DevelopabilityEnergy, GaussianCurvature and RulingDirection when the input lacks them
+ * and they were computed. Cell data: the input's cell arrays and PatchId (int, the piece
+ * 0 … NumberOfPieces − 1, pieces numbered by their smallest triangle). Field data: the input's,
+ * NumberOfPieces (int), SeamLength (double, total length of the cut edges) and NumberOfPunctures
+ * (int).
+ *
+ * Output port 1, the seams: one polyline per maximal cut path between branch points, end points
+ * and boundary points (a closed loop repeats its first point last); every cut edge lies in
+ * exactly one polyline. Points: the input points on the cut, each once, at their input positions.
+ * Point data: the input's point arrays (normals dropped) and vtkOriginalPointIds. Cell data:
+ * Length (double). Field data: NumberOfPieces, SeamLength and NumberOfPunctures.
+ *
+ * Progress is reported from 0 to 1; the abort flag is checked before the cut (an aborted run gives
+ * empty outputs).
+ */
+#ifndef vtkDevelopabilitySeamCutFilter_h
+#define vtkDevelopabilitySeamCutFilter_h
+
+#include "DevelopabilityFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilitySeamCutFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkDevelopabilitySeamCutFilter* New();
+  vtkTypeMacro(vtkDevelopabilitySeamCutFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * ε of §4.4: interior points whose DevelopabilityEnergy exceeds it are punctures, which the
+   * cut passes through (boundary points never are). The paper's Fig. 20 uses 0.01 … 0.001.
+   * Default 1e-3; range [0, 1e9].
+   */
+  vtkSetClampMacro(EnergyThreshold, double, 0.0, 1e9);
+  vtkGetMacro(EnergyThreshold, double);
+  ///@}
+
+  /// Values of EnergyType (SPEC §3; the same as vtkDevelopabilityFlowFilter::EnergyTypes).
+  enum EnergyTypes
+  {
+    COVARIANCE = 0,           ///< E^λ: λ_min of A_i = Σ θ N Nᵀ (eq. 3–4)
+    COVARIANCE_MAX = 1,       ///< λ^max = min_|u|=1 max_f ⟨u, N_f⟩² (eq. 6, App. B.4)
+    COMBINATORIAL = 2,        ///< E^P: min over two contiguous arcs of π(P) (eq. 1–2)
+    COMBINATORIAL_MAX = 3,    ///< min over the same arcs of π^max(P) (eq. 5)
+    INTRINSIC_COVARIANCE = 4, ///< λ_min of Ã_i = Σ θ Ñ Ñᵀ, Ñ log-mapped normals (App. B.5)
+    INTRINSIC_MAX_WIDTH = 5   ///< squared minimum width of the hull of {Ñ} (App. B.5.1)
+  };
+
+  ///@{
+  /**
+   * The energy computed when the input has no point array DevelopabilityEnergy (ignored
+   * otherwise). Default COVARIANCE (0); range [0, 5].
+   */
+  vtkSetClampMacro(EnergyType, int, COVARIANCE, INTRINSIC_MAX_WIDTH);
+  vtkGetMacro(EnergyType, int);
+  void SetEnergyTypeToCovariance() { this->SetEnergyType(COVARIANCE); }
+  void SetEnergyTypeToCovarianceMax() { this->SetEnergyType(COVARIANCE_MAX); }
+  void SetEnergyTypeToCombinatorial() { this->SetEnergyType(COMBINATORIAL); }
+  void SetEnergyTypeToCombinatorialMax() { this->SetEnergyType(COMBINATORIAL_MAX); }
+  void SetEnergyTypeToIntrinsicCovariance() { this->SetEnergyType(INTRINSIC_COVARIANCE); }
+  void SetEnergyTypeToIntrinsicMaxWidth() { this->SetEnergyType(INTRINSIC_MAX_WIDTH); }
+  ///@}
+
+  /**
+   * The enumeration text of an EnergyType value ("Covariance", ...), as in the plugin XML and the
+   * CLI; "Unknown" outside the enumeration.
+   */
+  static const char* GetEnergyTypeName(int energyType);
+  /**
+   * The EnergyType value of an enumeration text available in this version, or -1.
+   */
+  static int GetEnergyTypeFromName(const char* name);
+
+  ///@{
+  /**
+   * Weight of the edge length in the cut's edge weight |e| · (LengthWeight + RulingWeight ·
+   * (1 − a_e)). LengthWeight and RulingWeight may not both be 0. Default 1; range [0, 1e9].
+   */
+  vtkSetClampMacro(LengthWeight, double, 0.0, 1e9);
+  vtkGetMacro(LengthWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Weight of the misalignment 1 − a_e of an edge with the ruling directions at its two ends
+   * (times its length) in the cut's edge weight: larger values make seams follow the rulings.
+   * Default 1; range [0, 1e9].
+   */
+  vtkSetClampMacro(RulingWeight, double, 0.0, 1e9);
+  vtkGetMacro(RulingWeight, double);
+  ///@}
+
+  ///@{
+  /**
+   * Merge points with identical coordinates before building connectivity (readers such as OBJ
+   * split points at texture seams, which would leave cracks). Default on.
+   */
+  vtkSetMacro(MergeCoincidentPoints, bool);
+  vtkGetMacro(MergeCoincidentPoints, bool);
+  vtkBooleanMacro(MergeCoincidentPoints, bool);
+  ///@}
+
+protected:
+  vtkDevelopabilitySeamCutFilter();
+  ~vtkDevelopabilitySeamCutFilter() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double EnergyThreshold = 1e-3;
+  int EnergyType = COVARIANCE;
+  double LengthWeight = 1.0;
+  double RulingWeight = 1.0;
+  bool MergeCoincidentPoints = true;
+
+private:
+  vtkDevelopabilitySeamCutFilter(const vtkDevelopabilitySeamCutFilter&) = delete;
+  void operator=(const vtkDevelopabilitySeamCutFilter&) = delete;
+};
+
+#endif
