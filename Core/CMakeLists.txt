@@ -5,6 +5,7 @@ add_library(DevelopabilityCore STATIC
   src/CovarianceMaxEnergy.cpp
   src/DevelopabilityFlow.cpp
   src/EnergyAssembly.cpp
+  src/Flatten.cpp
   src/Energy.cpp
   src/HalfedgeMesh.cpp
   src/IntrinsicEnergy.cpp

@@ -5,6 +5,7 @@ add_executable(DevelopabilityCoreTests
   TestCovarianceMaxEnergy.cpp
   TestDevelopabilityFlow.cpp
   TestEnergyAssembly.cpp
+  TestFlatten.cpp
   TestHalfedgeMesh.cpp
   TestIntrinsicEnergy.cpp
   TestMeshGeometry.cpp
