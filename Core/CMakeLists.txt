@@ -9,6 +9,7 @@ add_library(DevelopabilityCore STATIC
   src/Energy.cpp
   src/HalfedgeMesh.cpp
   src/IntrinsicEnergy.cpp
+  src/MeshCut.cpp
   src/MeshGeometry.cpp
   src/Optimizer.cpp
   src/ProceduralMeshes.cpp

@@ -1,5 +1,5 @@
 # The `developability` command-line program: a VTK application around the filters.
-add_executable(developability developability.cxx)
+add_executable(developability developability.cxx CuttingPattern.cxx CuttingPattern.h)
 target_link_libraries(developability PRIVATE
   Developability::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel

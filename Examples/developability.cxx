@@ -3,13 +3,19 @@
 //   developability flow INPUT [-o OUTPUT] [--energy-type NAME] [--maximum-iterations N]
 //                             [--gradient-tolerance T] [--[no-]merge-coincident-points] [--quiet]
 //   developability subdivide INPUT [-o OUTPUT] [--number-of-subdivisions N] ...
-//   developability cut INPUT [-o OUT.vtp] [--energy-threshold E] [--energy-type NAME]
+//   developability cut INPUT [-o OUT.vtp] [--energy-threshold E] [--angle-defect-threshold A]
+//                            [--energy-type NAME]
 //                            [--length-weight W] [--ruling-weight W] ...   (seams: OUT.seams.vtp)
+//   developability flatten INPUT [-o OUT.vtp] [--piece-margin M] [--[no-]resolve-overlaps]
+//                                [--svg FILE] [--units U] [-q]     (layout: OUT.layout.vtp)
 //
 // Reads .obj .ply .stl .vtp .vtk, writes .vtp .obj .ply. Errors go to stderr with exit code 1
 // (2 for usage errors).
 
+#include "CuttingPattern.h"
+
 #include "vtkDevelopabilityArrayNames.h"
+#include "vtkDevelopabilityFlattenFilter.h"
 #include "vtkDevelopabilityFlowFilter.h"
 #include "vtkDevelopabilitySeamCutFilter.h"
 #include "vtkDevelopabilitySubdivideFilter.h"
@@ -17,6 +23,7 @@
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
@@ -25,6 +32,8 @@
 #include "vtkOBJWriter.h"
 #include "vtkPLYReader.h"
 #include "vtkPLYWriter.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataReader.h"
@@ -36,6 +45,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <chrono>
 #include <cstdio>
@@ -43,6 +53,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -67,15 +78,17 @@ Commands:
   flow        evolve the mesh toward a piecewise developable surface (Developability Flow)
   subdivide   regular 4-1 midpoint subdivision, no smoothing (Developability Subdivide)
   cut         cut the mesh open along its seams into disk-like pieces (Developability Seam Cut)
+  flatten     flatten disk-like pieces into a true-scale layout (Developability Flatten)
 
 INPUT: a surface mesh (.obj .ply .stl .vtp .vtk). Coincident points split by the reader (e.g. at
-OBJ texture seams) are merged unless --no-merge-coincident-points is given.
+OBJ texture seams) are merged unless --no-merge-coincident-points is given (flow, subdivide,
+cut); flatten never merges them.
 
 Options of every command:
   -o, --output FILE               write the result (.vtp .obj .ply); without it only the summary
                                   is printed
-  --merge-coincident-points       merge points with identical coordinates (default)
-  --no-merge-coincident-points    keep coincident points apart
+  --merge-coincident-points       merge points with identical coordinates (default; not flatten)
+  --no-merge-coincident-points    keep coincident points apart (not flatten)
   -q, --quiet                     no progress bar, no summary
   -h, --help                      show this help
 
@@ -101,6 +114,8 @@ Options of `subdivide`:
 Options of `cut` (defaults equal those of the Developability Seam Cut filter):
   --energy-threshold E            interior points with DevelopabilityEnergy > E are punctures the
                                   cut passes through (the paper's epsilon; default 0.001)
+  --angle-defect-threshold A      interior points with |GaussianCurvature| > A radians are
+                                  punctures too (cone points; default 0.05)
   --energy-type NAME              energy computed when INPUT has no DevelopabilityEnergy point
                                   array (e.g. not a flow output): Covariance (default),
                                   CovarianceMax, Combinatorial, CombinatorialMax,
@@ -111,11 +126,34 @@ Options of `cut` (defaults equal those of the Developability Seam Cut filter):
   With -o OUT.vtp (or .obj, .ply) the cut mesh goes to OUT.vtp and the seam polylines to
   OUT.seams.vtp (always .vtp).
 
+Options of `flatten` (defaults equal those of the Developability Flatten filter):
+  INPUT is a mesh whose connected components are topological disks, typically the output of
+  `cut` (.vtp keeps its vtkOriginalPointIds). Coincident points are never merged: the duplicated
+  points along the seams are the cut (an .stl stores every triangle apart and flattens triangle
+  by triangle). A piece that is not a disk is an error naming the piece.
+  --piece-margin M                gap between the pieces of the layout, as a fraction of the
+                                  largest piece's extent, in [0, 10] (default 0.05)
+  --resolve-overlaps              split pieces whose layout overlaps itself between the crossing
+                                  boundary segments and flatten again (default)
+  --no-resolve-overlaps           keep overlapping pieces whole (a warning names their number)
+  --svg FILE                      also write the cutting pattern as SVG: one outline per piece,
+                                  a label P<k> per piece, the same label a<n> on both sides of
+                                  every seam (sides found by vtkOriginalPointIds, or by equal 3D
+                                  positions when INPUT lacks that array)
+  --units U                       what one input length unit is in the SVG: mm (default), cm, m,
+                                  in or px (true scale; needs --svg)
+  With -o OUT.vtp (or .obj, .ply) the 3D mesh with its texture coordinates goes to OUT.vtp and
+  the flat layout (z = 0) to OUT.layout.vtp (always .vtp).
+
 The flow output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and
 field data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). The cut mesh carries
 point data vtkOriginalPointIds, cell data PatchId and field data NumberOfPieces, SeamLength; the
-seams carry cell data Length. OMP_NUM_THREADS sets the number of threads; results do not depend
-on it.
+seams carry cell data Length. The flattened mesh and the layout carry the texture coordinates
+"Texture Coordinates" (true scale), point data LogConformalFactor, cell data
+QuasiConformalDistortion, AreaDistortion, PatchId and field data MeanAbsLogConformalFactor,
+MaxAbsLogConformalFactor, MaxQuasiConformalDistortion, FlippedTriangles, NumberOfPieces,
+OverlappingPieces, OverlapSplits.
+OMP_NUM_THREADS sets the number of threads; results do not depend on it.
 
 Exit status: 0 on success, 1 when reading, validating, computing or writing fails, 2 on usage
 errors.
@@ -374,6 +412,21 @@ double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple)
   return array && tuple < array->GetNumberOfTuples() ? array->GetComponent(tuple, 0) : 0.0;
 }
 
+/// Sets MergeCoincidentPoints of @p filter (flow, subdivide, cut). Returns true.
+template <class Filter>
+bool setMergeCoincidentPoints(Filter* filter, bool merge)
+{
+  filter->SetMergeCoincidentPoints(merge);
+  return true;
+}
+
+/// Flatten has no MergeCoincidentPoints: it never merges (SPEC §3). Returns false, so that the
+/// option goes to the command's own handler.
+bool setMergeCoincidentPoints(vtkDevelopabilityFlattenFilter*, bool)
+{
+  return false;
+}
+
 /// What every command shares: INPUT, -o, -q, the merge flags, --help.
 struct CommonArguments
 {
@@ -410,13 +463,10 @@ CommonArguments parseArguments(const std::string& command,
     {
       common.output = value();
     }
-    else if (a == "--merge-coincident-points")
+    else if ((a == "--merge-coincident-points" || a == "--no-merge-coincident-points") &&
+      setMergeCoincidentPoints(filter, a == "--merge-coincident-points"))
     {
-      filter->MergeCoincidentPointsOn();
-    }
-    else if (a == "--no-merge-coincident-points")
-    {
-      filter->MergeCoincidentPointsOff();
+      continue;
     }
     else if (a == "-q" || a == "--quiet")
     {
@@ -632,6 +682,10 @@ int runCut(const std::vector<std::string>& arguments)
       {
         cut->SetEnergyThreshold(parseNumber(a, value(), 0.0, 1e9));
       }
+      else if (a == "--angle-defect-threshold")
+      {
+        cut->SetAngleDefectThreshold(parseNumber(a, value(), 0.0, 1e9));
+      }
       else if (a == "--energy-type")
       {
         cut->SetEnergyType(parseEnergyType(value()));
@@ -701,6 +755,187 @@ int runCut(const std::vector<std::string>& arguments)
   return 0;
 }
 
+/// The layout file of a flatten written to @p output: OUT.layout.vtp for OUT.vtp, OUT.obj or
+/// OUT.ply.
+std::string layoutPath(const std::string& output)
+{
+  const std::string extension = lowerExtension(output);
+  return output.substr(0, output.size() - extension.size()) + ".layout.vtp";
+}
+
+/// The cutting pattern's input from Flatten's outputs: layout = the texture coordinates, the
+/// triangles, PatchId, and as original ids the mesh's vtkOriginalPointIds or, without them, one
+/// id per distinct 3D position (so that a cut mesh that lost the array still gets seam labels).
+developability::CuttingPatternInput cuttingPatternInput(vtkPolyData* mesh)
+{
+  developability::CuttingPatternInput pattern;
+  vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
+  vtkDataArray* patchId = mesh->GetCellData()->GetArray(vtkDevelopabilityArrayNames::PatchId);
+  const vtkIdType nPoints = mesh->GetNumberOfPoints();
+  if (!uv || uv->GetNumberOfComponents() != 2 || uv->GetNumberOfTuples() != nPoints || !patchId)
+  {
+    throw RunError{ "the flattened mesh lacks its texture coordinates or PatchId" };
+  }
+  pattern.layout.resize(static_cast<size_t>(nPoints));
+  for (vtkIdType p = 0; p < nPoints; ++p)
+  {
+    pattern.layout[p] = { uv->GetComponent(p, 0), uv->GetComponent(p, 1) };
+  }
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  vtkIdType cell = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids); ++cell)
+  {
+    if (count == 3)
+    {
+      pattern.triangles.push_back({ ids[0], ids[1], ids[2] });
+      pattern.patchId.push_back(static_cast<int>(patchId->GetComponent(cell, 0)));
+    }
+  }
+  pattern.originalPointIds.resize(static_cast<size_t>(nPoints));
+  vtkDataArray* original =
+    mesh->GetPointData()->GetArray(vtkDevelopabilityArrayNames::vtkOriginalPointIds);
+  if (original && original->GetNumberOfTuples() == nPoints)
+  {
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      pattern.originalPointIds[p] = static_cast<long long>(original->GetComponent(p, 0));
+    }
+  }
+  else
+  {
+    std::map<std::array<double, 3>, long long> idOfPosition;
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      std::array<double, 3> x;
+      mesh->GetPoint(p, x.data());
+      pattern.originalPointIds[p] = idOfPosition.emplace(x, p).first->second;
+    }
+  }
+  return pattern;
+}
+
+int runFlatten(const std::vector<std::string>& arguments)
+{
+  vtkNew<vtkDevelopabilityFlattenFilter> flatten;
+  std::string svgFile;
+  std::string units;
+  const CommonArguments common = parseArguments("flatten", arguments, flatten.Get(),
+    [&](const std::string& a, const auto& value)
+    {
+      if (a == "--piece-margin")
+      {
+        flatten->SetPieceMargin(parseNumber(a, value(), 0.0, 10.0));
+      }
+      else if (a == "--resolve-overlaps")
+      {
+        flatten->ResolveOverlapsOn();
+      }
+      else if (a == "--no-resolve-overlaps")
+      {
+        flatten->ResolveOverlapsOff();
+      }
+      else if (a == "--svg")
+      {
+        svgFile = value();
+      }
+      else if (a == "--units")
+      {
+        units = value();
+        if (!developability::isCuttingPatternUnit(units))
+        {
+          throw UsageError{ "unknown --units '" + units + "' (available: mm, cm, m, in, px)" };
+        }
+      }
+      else if (a == "--merge-coincident-points" || a == "--no-merge-coincident-points")
+      {
+        throw UsageError{ "flatten never merges coincident points (the duplicated seam points "
+                          "of a cut mesh are the cut): " +
+          a + " does not apply" };
+      }
+      else
+      {
+        return false;
+      }
+      return true;
+    });
+  if (common.help)
+  {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!units.empty() && svgFile.empty())
+  {
+    throw UsageError{ "--units sets the size of the cutting pattern: it needs --svg FILE" };
+  }
+  const double seconds = runFilter(flatten, common, "flatten");
+  vtkPolyData* result = flatten->GetOutput(0);
+  const std::string layoutFile = common.output.empty() ? std::string() : layoutPath(common.output);
+  if (!layoutFile.empty())
+  {
+    writeSurface(flatten->GetOutput(1), layoutFile);
+  }
+  if (!svgFile.empty())
+  {
+    developability::CuttingPatternOptions options;
+    if (!units.empty())
+    {
+      options.units = units;
+    }
+    std::ofstream svg(svgFile);
+    if (!svg)
+    {
+      throw RunError{ "cannot write '" + svgFile + "'" };
+    }
+    developability::writeCuttingPatternSvg(cuttingPatternInput(result), options, svg);
+    svg.close();
+    if (!svg)
+    {
+      throw RunError{ "cannot write '" + svgFile + "'" };
+    }
+  }
+  if (common.quiet)
+  {
+    return 0;
+  }
+  std::vector<std::string> written;
+  if (!common.output.empty())
+  {
+    written = { common.output, layoutFile };
+  }
+  if (!svgFile.empty())
+  {
+    written.push_back(svgFile);
+  }
+  std::ostringstream summary;
+  summary.precision(4);
+  summary << "flatten: " << result->GetNumberOfPoints() << " vertices, "
+          << result->GetNumberOfPolys() << " triangles, "
+          << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::NumberOfPieces, 0))
+          << " pieces, flipped "
+          << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::FlippedTriangles, 0))
+          << ", mean |log σ| "
+          << fieldValue(result, vtkDevelopabilityArrayNames::MeanAbsLogConformalFactor, 0)
+          << ", max |log σ| "
+          << fieldValue(result, vtkDevelopabilityArrayNames::MaxAbsLogConformalFactor, 0)
+          << ", max QC "
+          << fieldValue(result, vtkDevelopabilityArrayNames::MaxQuasiConformalDistortion, 0) << ", "
+          << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::OverlapSplits, 0))
+          << " overlap splits, "
+          << static_cast<long>(
+               fieldValue(result, vtkDevelopabilityArrayNames::OverlappingPieces, 0))
+          << " overlapping";
+  summary.precision(3);
+  summary << ", " << seconds << " s";
+  for (size_t k = 0; k < written.size(); ++k)
+  {
+    summary << (k == 0 ? ", wrote " : k + 1 == written.size() ? " and " : ", ") << written[k];
+  }
+  std::cout << summary.str() << std::endl;
+  return 0;
+}
+
 } // namespace
 
 int main(int argc, char* argv[])
@@ -728,7 +963,12 @@ int main(int argc, char* argv[])
     {
       return runCut(arguments);
     }
-    throw UsageError{ "unknown command '" + command + "' (available: flow, subdivide, cut)" };
+    if (command == "flatten")
+    {
+      return runFlatten(arguments);
+    }
+    throw UsageError{ "unknown command '" + command +
+      "' (available: flow, subdivide, cut, flatten)" };
   }
   catch (const UsageError& error)
   {

@@ -1,5 +1,6 @@
 # One VTK module, no ParaView calls: it builds against ParaView's VTK 9.2 and Debian's VTK 9.1.
 set(classes
+  vtkDevelopabilityFlattenFilter
   vtkDevelopabilityFlowFilter
   vtkDevelopabilitySeamCutFilter
   vtkDevelopabilitySubdivideFilter)

@@ -23,6 +23,18 @@ constexpr const char* Length = "Length";
 constexpr const char* NumberOfPieces = "NumberOfPieces";
 constexpr const char* SeamLength = "SeamLength";
 constexpr const char* NumberOfPunctures = "NumberOfPunctures";
+// Flatten output: active texture coordinates and point data (both ports), cell data (PatchId as
+// above), field data (NumberOfPieces as above).
+constexpr const char* TextureCoordinates = "Texture Coordinates";
+constexpr const char* LogConformalFactor = "LogConformalFactor";
+constexpr const char* QuasiConformalDistortion = "QuasiConformalDistortion";
+constexpr const char* AreaDistortion = "AreaDistortion";
+constexpr const char* MeanAbsLogConformalFactor = "MeanAbsLogConformalFactor";
+constexpr const char* MaxAbsLogConformalFactor = "MaxAbsLogConformalFactor";
+constexpr const char* MaxQuasiConformalDistortion = "MaxQuasiConformalDistortion";
+constexpr const char* FlippedTriangles = "FlippedTriangles";
+constexpr const char* OverlappingPieces = "OverlappingPieces";
+constexpr const char* OverlapSplits = "OverlapSplits";
 } // namespace vtkDevelopabilityArrayNames
 
 #endif

@@ -247,6 +247,7 @@ void vtkDevelopabilitySeamCutFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "EnergyThreshold: " << this->EnergyThreshold << "\n";
+  os << indent << "AngleDefectThreshold: " << this->AngleDefectThreshold << "\n";
   os << indent << "EnergyType: " << this->EnergyType << " (" << GetEnergyTypeName(this->EnergyType)
      << ", used when the input has no " << vtkDevelopabilityArrayNames::DevelopabilityEnergy
      << ")\n";
@@ -360,6 +361,7 @@ int vtkDevelopabilitySeamCutFilter::RequestData(vtkInformation* vtkNotUsed(reque
 
     developability::SeamCutOptions options;
     options.energyThreshold = this->EnergyThreshold;
+    options.angleDefectThreshold = this->AngleDefectThreshold;
     options.lengthWeight = this->LengthWeight;
     options.rulingWeight = this->RulingWeight;
     const developability::SeamCutResult result = developability::cutAlongSeams(

@@ -233,6 +233,15 @@
           Fig. 20 uses 0.01 to 0.001. Default 0.001; range [0, 1e9].
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="AngleDefectThreshold" command="SetAngleDefectThreshold" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <Documentation>
+          Interior points whose angle defect |GaussianCurvature| (radians) exceeds it are
+          punctures too: cone points cannot be flattened without distortion, and the covariance
+          energy misses spike-like vertices (paper section 4.1, Fig. 9). Default 0.05; range
+          [0, 1e9] (a large value disables the test).
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="EnergyType" command="SetEnergyType" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Covariance"/>
@@ -268,6 +277,66 @@
         <Documentation>
           Merge points with identical coordinates before building the connectivity (readers such
           as OBJ split points at texture seams, which would leave cracks). Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ShowInMenu category="Developability"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="DevelopabilityFlatten" class="vtkDevelopabilityFlattenFilter" label="Developability Flatten">
+      <Documentation
+        short_help="Flatten disk-shaped pieces into a true-scale layout: texture coordinates and a flat mesh."
+        long_help="Flattens every piece of a cut, piecewise developable surface (Stein, Grinspun, Crane: Developability of Triangle Meshes, SIGGRAPH 2018, section 4.4) by boundary first flattening (Sawhney, Crane 2017) with zero scale factor on the boundary, at true scale, and lays the pieces out side by side.">
+        Developability Flatten flattens every connected component (piece) of its input by boundary
+        first flattening with zero log scale factor on the boundary: the map is conformal, keeps the
+        boundary lengths and is an isometry on exactly developable pieces. The layout is at true
+        scale (the input's length units, not normalized); the pieces are laid out side by side
+        without touching, each turned so that its principal axis is horizontal. With
+        ResolveOverlaps, a piece whose layout overlaps itself is split between the crossing
+        boundary segments and flattened again, until no piece overlaps. The input is
+        typically the Cut Mesh of Developability Seam Cut, or any mesh whose components are
+        topological disks. Coincident points are never merged: the duplicated points along the
+        seams are the cut. Polygons and strips are triangulated; lines and vertices are ignored with
+        a warning. The mesh must be manifold, consistently oriented, finite and free of zero-area
+        triangles, and every piece must be a disk; otherwise the filter reports the problem (a
+        piece that is not a disk by its number, Euler characteristic and boundary loops). Output
+        port 0 (Flattened Mesh): the input points and triangles with the input's arrays, the active
+        texture coordinates "Texture Coordinates" (2 components, the layout position), point data
+        LogConformalFactor (half the log of the layout-to-3D area ratio around the point), cell
+        data QuasiConformalDistortion (sigma_max/sigma_min of the map, 1 = conformal),
+        AreaDistortion (signed area ratio, negative when flipped) and PatchId (the piece), field
+        data MeanAbsLogConformalFactor, MaxAbsLogConformalFactor, MaxQuasiConformalDistortion,
+        FlippedTriangles, NumberOfPieces, OverlappingPieces and OverlapSplits. Points on the paths
+        that split overlapping pieces are duplicated (with vtkOriginalPointIds, the input point of
+        each point, when the input has none). Output port 1 (Layout): the same triangles and
+        arrays with the points at (u, v, 0); normals are dropped. The input is never modified.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A surface mesh whose connected components are topological disks, typically the Cut Mesh of Developability Seam Cut.</Documentation>
+      </InputProperty>
+      <OutputPort name="Flattened Mesh" index="0"/>
+      <OutputPort name="Layout" index="1"/>
+      <DoubleVectorProperty name="PieceMargin" command="SetPieceMargin" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>
+          Gap between neighbouring pieces in the layout, as a fraction of the largest piece's
+          extent. Default 0.05; range [0, 10].
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ResolveOverlaps" command="SetResolveOverlaps" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Split pieces whose layout overlaps itself (two boundary segments cross) along a short
+          interior path between the crossing segments and flatten the parts again, until none
+          overlaps (the paper split such layouts by hand). Off: such pieces stay whole and are
+          counted in OverlappingPieces, with a warning. Default on.
         </Documentation>
       </IntVectorProperty>
       <Hints>

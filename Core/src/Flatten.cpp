@@ -2,6 +2,7 @@
 
 #include "developability/Errors.h"
 #include "developability/HalfedgeMesh.h"
+#include "developability/MeshCut.h"
 #include "developability/MeshGeometry.h"
 
 #include <Eigen/Eigenvalues>
@@ -12,7 +13,9 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <queue>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace developability
@@ -199,6 +202,101 @@ double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, cons
   return correction;
 }
 
+/// Twice the signed area of (a, b, c).
+double orientation(
+  const Eigen::RowVector2d& a, const Eigen::RowVector2d& b, const Eigen::RowVector2d& c)
+{
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+
+/// Whether segments ab and cd cross properly: each separates the other's ends by more than a
+/// rounding-level margin. Segments that only touch or lie on each other (the two sides of a slit
+/// whose layout closed up, a crack) do not count: the pattern can still be cut out.
+bool segmentsCross(const Eigen::RowVector2d& a, const Eigen::RowVector2d& b,
+  const Eigen::RowVector2d& c, const Eigen::RowVector2d& d)
+{
+  if (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) ||
+    std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+    std::max(a.y(), b.y()) < std::min(c.y(), d.y()) ||
+    std::max(c.y(), d.y()) < std::min(a.y(), b.y()))
+  {
+    return false;
+  }
+  const double tolerance = 1e-9 * (b - a).norm() * (d - c).norm();
+  const double d1 = orientation(a, b, c), d2 = orientation(a, b, d);
+  const double d3 = orientation(c, d, a), d4 = orientation(c, d, b);
+  return ((d1 > tolerance && d2 < -tolerance) || (d1 < -tolerance && d2 > tolerance)) &&
+    ((d3 > tolerance && d4 < -tolerance) || (d3 < -tolerance && d4 > tolerance));
+}
+
+/// The pairs (s < t) of non-consecutive boundary segments of a piece (segment m runs from loop[m]
+/// to loop[m+1]) that cross in the layout. None: the boundary is a simple curve up to closed-up
+/// slits, so a flip-free layout does not overlap itself.
+/// Segments are bucketed in a uniform grid of about one segment per cell.
+std::vector<std::pair<Index, Index>> boundaryCrossings(
+  const std::vector<Index>& loop, const Eigen::MatrixX2d& layout)
+{
+  const Index n = static_cast<Index>(loop.size());
+  if (n < 4)
+  {
+    return {};
+  }
+  Eigen::RowVector2d lower = layout.row(loop[0]), upper = lower;
+  double totalLength = 0.0;
+  for (Index m = 0; m < n; ++m)
+  {
+    lower = lower.cwiseMin(layout.row(loop[m]));
+    upper = upper.cwiseMax(layout.row(loop[m]));
+    totalLength += (layout.row(loop[(m + 1) % n]) - layout.row(loop[m])).norm();
+  }
+  const double cell = std::max(totalLength / n, 1e-300);
+  const Index columns = std::max<Index>(
+    1, std::min<Index>(4 * n, static_cast<Index>((upper.x() - lower.x()) / cell) + 1));
+  const Index rows = std::max<Index>(
+    1, std::min<Index>(4 * n, static_cast<Index>((upper.y() - lower.y()) / cell) + 1));
+  const double cellX = std::max((upper.x() - lower.x()) / columns, 1e-300);
+  const double cellY = std::max((upper.y() - lower.y()) / rows, 1e-300);
+  const auto column = [&](double x)
+  { return std::clamp<Index>(static_cast<Index>((x - lower.x()) / cellX), 0, columns - 1); };
+  const auto row = [&](double y)
+  { return std::clamp<Index>(static_cast<Index>((y - lower.y()) / cellY), 0, rows - 1); };
+  std::vector<std::vector<Index>> buckets(static_cast<size_t>(columns * rows));
+  for (Index m = 0; m < n; ++m)
+  {
+    const Eigen::RowVector2d a = layout.row(loop[m]), b = layout.row(loop[(m + 1) % n]);
+    for (Index i = column(std::min(a.x(), b.x())); i <= column(std::max(a.x(), b.x())); ++i)
+    {
+      for (Index j = row(std::min(a.y(), b.y())); j <= row(std::max(a.y(), b.y())); ++j)
+      {
+        buckets[j * columns + i].push_back(m);
+      }
+    }
+  }
+  std::vector<std::pair<Index, Index>> crossings;
+  for (const std::vector<Index>& bucket : buckets)
+  {
+    for (size_t p = 0; p < bucket.size(); ++p)
+    {
+      for (size_t q = p + 1; q < bucket.size(); ++q)
+      {
+        const Index s = std::min(bucket[p], bucket[q]), t = std::max(bucket[p], bucket[q]);
+        if (t == s + 1 || (s == 0 && t == n - 1))
+        {
+          continue; // consecutive segments share a vertex
+        }
+        if (segmentsCross(layout.row(loop[s]), layout.row(loop[(s + 1) % n]), layout.row(loop[t]),
+              layout.row(loop[(t + 1) % n])))
+        {
+          crossings.emplace_back(s, t);
+        }
+      }
+    }
+  }
+  std::sort(crossings.begin(), crossings.end());
+  crossings.erase(std::unique(crossings.begin(), crossings.end()), crossings.end());
+  return crossings;
+}
+
 /// Turns the piece so that its principal axis is horizontal and moves its bounding box to the
 /// origin; returns the box size.
 Eigen::Vector2d normalizePlacement(const std::vector<Index>& vertices, Eigen::MatrixX2d& layout)
@@ -242,28 +340,23 @@ Eigen::Vector2d normalizePlacement(const std::vector<Index>& vertices, Eigen::Ma
 
 } // namespace
 
-FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& options)
+namespace
 {
-  requireValidTriangleMesh(mesh);
-  if (!std::isfinite(options.pieceMargin) || options.pieceMargin < 0.0)
-  {
-    throw InvalidInputError("pieceMargin must be finite and non-negative");
-  }
+
+/// The pieces of a mesh (connected components through shared vertices, numbered by their
+/// smallest face), each checked to be a disk, with its counter-clockwise boundary loop.
+struct PieceSet
+{
+  std::vector<Piece> pieces;
+  std::vector<Index> patchId;       ///< per face
+  std::vector<Index> pieceOfVertex; ///< per vertex, −1 when isolated
+};
+
+PieceSet findPieces(const TriangleMesh& mesh, const HalfedgeMesh& connectivity)
+{
   const Index nV = mesh.numberOfVertices();
   const Index nF = mesh.numberOfFaces();
-  FlattenResult result;
-  result.layout = Eigen::MatrixX2d::Zero(nV, 2);
-  result.logConformalFactor = Eigen::VectorXd::Zero(nV);
-  result.quasiConformalDistortion = Eigen::VectorXd::Ones(nF);
-  result.areaDistortion = Eigen::VectorXd::Ones(nF);
-  if (nF == 0)
-  {
-    return result;
-  }
-  const HalfedgeMesh connectivity(mesh.faces, nV);
-  const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
-
-  // --- pieces: connected components through shared vertices ---------------------------------
+  PieceSet set;
   DisjointSets vertexSets(nV);
   for (Index f = 0; f < nF; ++f)
   {
@@ -271,40 +364,43 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
     vertexSets.unite(mesh.faces(f, 0), mesh.faces(f, 2));
   }
   std::vector<Index> pieceOfRoot(static_cast<size_t>(nV), -1);
-  result.patchId.resize(static_cast<size_t>(nF));
-  std::vector<Piece> pieces;
+  set.patchId.resize(static_cast<size_t>(nF));
   for (Index f = 0; f < nF; ++f)
   {
     const Index root = vertexSets.find(mesh.faces(f, 0));
     if (pieceOfRoot[root] < 0)
     {
-      pieceOfRoot[root] = static_cast<Index>(pieces.size());
-      pieces.emplace_back();
+      pieceOfRoot[root] = static_cast<Index>(set.pieces.size());
+      set.pieces.emplace_back();
     }
-    result.patchId[f] = pieceOfRoot[root];
-    pieces[pieceOfRoot[root]].faces.push_back(f);
+    set.patchId[f] = pieceOfRoot[root];
+    set.pieces[pieceOfRoot[root]].faces.push_back(f);
   }
-  result.numberOfPieces = static_cast<Index>(pieces.size());
-  const auto pieceOfVertex = [&](Index v) { return pieceOfRoot[vertexSets.find(v)]; };
-
-  // --- the disk check and the boundary loops ---------------------------------------------------
-  const Index numberOfPieces = result.numberOfPieces;
-  std::vector<Index> euler(static_cast<size_t>(numberOfPieces), 0);
-  std::vector<Index> loops(static_cast<size_t>(numberOfPieces), 0);
-  for (Index p = 0; p < numberOfPieces; ++p)
-  {
-    euler[p] += static_cast<Index>(pieces[p].faces.size());
-  }
+  set.pieceOfVertex.assign(static_cast<size_t>(nV), -1);
   for (Index v = 0; v < nV; ++v)
   {
     if (!connectivity.isIsolatedVertex(v))
     {
-      ++euler[pieceOfVertex(v)];
+      set.pieceOfVertex[v] = pieceOfRoot[vertexSets.find(v)];
+    }
+  }
+  const Index numberOfPieces = static_cast<Index>(set.pieces.size());
+  std::vector<Index> euler(static_cast<size_t>(numberOfPieces), 0);
+  std::vector<Index> loops(static_cast<size_t>(numberOfPieces), 0);
+  for (Index p = 0; p < numberOfPieces; ++p)
+  {
+    euler[p] += static_cast<Index>(set.pieces[p].faces.size());
+  }
+  for (Index v = 0; v < nV; ++v)
+  {
+    if (set.pieceOfVertex[v] >= 0)
+    {
+      ++euler[set.pieceOfVertex[v]];
     }
   }
   for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
   {
-    --euler[pieceOfVertex(connectivity.tail(2 * e))];
+    --euler[set.pieceOfVertex[connectivity.tail(2 * e)]];
   }
   std::vector<char> seen(static_cast<size_t>(connectivity.numberOfHalfedges()), 0);
   for (Index h = 0; h < connectivity.numberOfHalfedges(); ++h)
@@ -313,7 +409,7 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
     {
       continue;
     }
-    const Index p = pieceOfVertex(connectivity.tail(h));
+    const Index p = set.pieceOfVertex[connectivity.tail(h)];
     ++loops[p];
     // Boundary halfedges run clockwise around the piece: collect, then reverse.
     std::vector<Index> loop;
@@ -323,15 +419,15 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
       loop.push_back(connectivity.tail(b));
     }
     std::reverse(loop.begin(), loop.end());
-    pieces[p].boundary = std::move(loop);
+    set.pieces[p].boundary = std::move(loop);
   }
   for (Index p = 0; p < numberOfPieces; ++p)
   {
     if (euler[p] != 1 || loops[p] != 1)
     {
-      throw InvalidInputError("Flatten: piece " + std::to_string(p) + " (" +
-        std::to_string(pieces[p].faces.size()) + " triangles, first triangle " +
-        std::to_string(pieces[p].faces.front()) +
+      throw InvalidInputError("piece " + std::to_string(p) + " (" +
+        std::to_string(set.pieces[p].faces.size()) + " triangles, first triangle " +
+        std::to_string(set.pieces[p].faces.front()) +
         ") is not a topological disk: Euler characteristic " + std::to_string(euler[p]) + ", " +
         std::to_string(loops[p]) +
         " boundary loops (expected 1 and 1; cut it open first, e.g. with Developability Seam Cut)");
@@ -339,35 +435,270 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
   }
   for (Index v = 0; v < nV; ++v)
   {
-    if (!connectivity.isIsolatedVertex(v) && !connectivity.isBoundaryVertex(v))
+    if (set.pieceOfVertex[v] >= 0 && !connectivity.isBoundaryVertex(v))
     {
-      pieces[pieceOfVertex(v)].interior.push_back(v);
+      set.pieces[set.pieceOfVertex[v]].interior.push_back(v);
     }
   }
+  return set;
+}
 
-  // --- BFF per piece -------------------------------------------------------------------------
-  std::vector<Index> local(static_cast<size_t>(nV), -1);
-  result.closingCorrection.resize(static_cast<size_t>(numberOfPieces));
-  for (Index p = 0; p < numberOfPieces; ++p)
+/// Shortest path (3D lengths) from @p source through interior vertices to a boundary vertex
+/// accepted by @p isTarget, over non-boundary edges; its halfedges (from the target back to the
+/// source) are appended to @p path. Returns false when there is none.
+template <typename IsTarget>
+bool shortestInteriorPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivity, Index source,
+  const std::vector<Index>& loopPosition, IsTarget isTarget, std::vector<Index>& path)
+{
+  using Entry = std::pair<double, Index>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::vector<std::pair<Index, double>> reached; // (vertex, distance), to find and reset
+  static thread_local std::vector<double> distance;
+  static thread_local std::vector<Index> parentHalfedge;
+  if (distance.size() != static_cast<size_t>(mesh.numberOfVertices()))
   {
-    result.closingCorrection[p] = flattenPiece(mesh, geometry, pieces[p], local, result.layout);
+    distance.assign(
+      static_cast<size_t>(mesh.numberOfVertices()), std::numeric_limits<double>::infinity());
+    parentHalfedge.assign(static_cast<size_t>(mesh.numberOfVertices()), -1);
+  }
+  std::vector<Index> visited{ source };
+  distance[source] = 0.0;
+  queue.emplace(0.0, source);
+  Index target = -1;
+  while (!queue.empty())
+  {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[v])
+    {
+      continue;
+    }
+    if (v != source && loopPosition[v] >= 0)
+    {
+      target = v; // only accepted boundary vertices are ever queued
+      break;
+    }
+    // Outgoing halfedges counter-clockwise (for a boundary vertex from the one after the
+    // boundary up to the boundary halfedge).
+    const Index start = connectivity.vertexHalfedge(v);
+    for (Index h = start; !connectivity.isBoundaryHalfedge(h);)
+    {
+      if (!connectivity.isBoundaryEdge(connectivity.edge(h)))
+      {
+        const Index u = connectivity.head(h);
+        const double candidate = d + (mesh.vertices.row(u) - mesh.vertices.row(v)).norm();
+        if ((loopPosition[u] < 0 || isTarget(loopPosition[u])) && candidate < distance[u])
+        {
+          if (std::isinf(distance[u]))
+          {
+            visited.push_back(u);
+          }
+          distance[u] = candidate;
+          parentHalfedge[u] = h;
+          queue.emplace(candidate, u);
+        }
+      }
+      h = connectivity.rotateCounterClockwise(h);
+      if (h == start)
+      {
+        break;
+      }
+    }
+  }
+  if (target >= 0)
+  {
+    for (Index v = target; v != source; v = connectivity.tail(parentHalfedge[v]))
+    {
+      path.push_back(parentHalfedge[v]);
+    }
+  }
+  for (const Index v : visited)
+  {
+    distance[v] = std::numeric_limits<double>::infinity();
+    parentHalfedge[v] = -1;
+  }
+  return target >= 0;
+}
+
+/// Marks in @p cutEdges a path that splits @p piece so that boundary segments @p crossing.first
+/// and @p crossing.second end up in different pieces: the shortest interior path from the middle
+/// vertex of the shorter boundary arc between the two segments (or, failing that, the nearest
+/// vertex of that arc with such a path) to the other arc. Returns false when there is none.
+bool markSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
+  const Piece& piece, std::pair<Index, Index> crossing, std::vector<Index>& loopPosition,
+  std::vector<char>& cutEdges)
+{
+  const std::vector<Index>& loop = piece.boundary;
+  const Index n = static_cast<Index>(loop.size());
+  const Index s = crossing.first, t = crossing.second;
+  for (Index m = 0; m < n; ++m)
+  {
+    loopPosition[loop[m]] = m;
+  }
+  // Arc A: positions s+1 … t; arc B: t+1 … s (cyclically).
+  const Index lengthA = t - s, lengthB = n - lengthA;
+  const bool fromA = lengthA <= lengthB;
+  const Index first = fromA ? s + 1 : t + 1, count = fromA ? lengthA : lengthB;
+  const auto inOtherArc = [&](Index position)
+  {
+    const bool inA = position > s && position <= t;
+    return fromA ? !inA : inA;
+  };
+  std::vector<Index> path;
+  bool found = false;
+  const Index middle = (count - 1) / 2;
+  for (Index k = 0; k < count && !found; ++k)
+  {
+    // middle, middle+1, middle−1, middle+2, …
+    const Index offset = middle + ((k % 2 == 1) ? (k + 1) / 2 : -(k / 2));
+    if (offset < 0 || offset >= count)
+    {
+      continue;
+    }
+    found = shortestInteriorPath(
+      mesh, connectivity, loop[(first + offset) % n], loopPosition, inOtherArc, path);
+  }
+  for (Index m = 0; m < n; ++m)
+  {
+    loopPosition[loop[m]] = -1;
+  }
+  for (const Index h : path)
+  {
+    cutEdges[connectivity.edge(h)] = 1;
+  }
+  return found;
+}
+
+/// The crossing to resolve first: the one whose shorter boundary arc is longest (it separates
+/// the largest overlapping regions).
+std::pair<Index, Index> widestCrossing(
+  const std::vector<std::pair<Index, Index>>& crossings, Index loopLength)
+{
+  std::pair<Index, Index> best = crossings.front();
+  Index bestArc = -1;
+  for (const auto& crossing : crossings)
+  {
+    const Index gap = crossing.second - crossing.first;
+    const Index arc = std::min(gap, loopLength - gap);
+    if (arc > bestArc)
+    {
+      bestArc = arc;
+      best = crossing;
+    }
+  }
+  return best;
+}
+
+} // namespace
+
+FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& options)
+{
+  requireValidTriangleMesh(mesh);
+  if (!std::isfinite(options.pieceMargin) || options.pieceMargin < 0.0)
+  {
+    throw InvalidInputError("pieceMargin must be finite and non-negative");
+  }
+  if (options.maximumOverlapSplits < 0)
+  {
+    throw InvalidInputError("maximumOverlapSplits must be non-negative");
+  }
+  FlattenResult result;
+  result.mesh = mesh;
+  result.originalVertex.resize(static_cast<size_t>(mesh.numberOfVertices()));
+  std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
+  if (mesh.numberOfFaces() == 0)
+  {
+    result.layout = Eigen::MatrixX2d::Zero(mesh.numberOfVertices(), 2);
+    result.logConformalFactor = Eigen::VectorXd::Zero(mesh.numberOfVertices());
+    return result;
   }
 
+  // Flatten; while a piece overlaps itself, split it between two crossing boundary segments and
+  // flatten again.
+  PieceSet set;
+  std::vector<std::vector<std::pair<Index, Index>>> crossings;
+  while (true)
+  {
+    const TriangleMesh& current = result.mesh;
+    const Index nV = current.numberOfVertices();
+    const HalfedgeMesh connectivity(current.faces, nV);
+    const FaceGeometry geometry = computeFaceGeometry(current.vertices, current.faces);
+    set = findPieces(current, connectivity);
+    const Index numberOfPieces = static_cast<Index>(set.pieces.size());
+    result.layout = Eigen::MatrixX2d::Zero(nV, 2);
+    result.closingCorrection.resize(static_cast<size_t>(numberOfPieces));
+    std::vector<Index> local(static_cast<size_t>(nV), -1);
+    crossings.assign(static_cast<size_t>(numberOfPieces), {});
+    for (Index p = 0; p < numberOfPieces; ++p)
+    {
+      result.closingCorrection[p] =
+        flattenPiece(current, geometry, set.pieces[p], local, result.layout);
+      crossings[p] = boundaryCrossings(set.pieces[p].boundary, result.layout);
+    }
+    if (!options.resolveOverlaps || result.overlapSplits >= options.maximumOverlapSplits)
+    {
+      break;
+    }
+    std::vector<char> cutEdges(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+    std::vector<Index>& loopPosition = local; // reused: −1 everywhere
+    std::fill(loopPosition.begin(), loopPosition.end(), -1);
+    Index splits = 0;
+    for (Index p = 0;
+         p < numberOfPieces && result.overlapSplits + splits < options.maximumOverlapSplits; ++p)
+    {
+      if (!crossings[p].empty() &&
+        markSeparatingPath(current, connectivity, set.pieces[p],
+          widestCrossing(crossings[p], static_cast<Index>(set.pieces[p].boundary.size())),
+          loopPosition, cutEdges))
+      {
+        ++splits;
+      }
+    }
+    if (splits == 0)
+    {
+      break;
+    }
+    EdgeCutResult cut = cutAlongEdges(current, connectivity, cutEdges);
+    for (Index& origin : cut.originalVertex)
+    {
+      origin = result.originalVertex[origin];
+    }
+    result.originalVertex = std::move(cut.originalVertex);
+    result.mesh = std::move(cut.mesh);
+    result.overlapSplits += splits;
+  }
+  result.patchId = set.patchId;
+  result.numberOfPieces = static_cast<Index>(set.pieces.size());
+  result.boundaryCrossings.resize(static_cast<size_t>(result.numberOfPieces));
+  for (Index p = 0; p < result.numberOfPieces; ++p)
+  {
+    result.boundaryCrossings[p] = static_cast<Index>(crossings[p].size());
+    result.overlappingPieces += crossings[p].empty() ? 0 : 1;
+  }
+
+  const TriangleMesh& flat = result.mesh;
+  const Index nV = flat.numberOfVertices();
+  const Index nF = flat.numberOfFaces();
+  const Index numberOfPieces = result.numberOfPieces;
+  const FaceGeometry geometry = computeFaceGeometry(flat.vertices, flat.faces);
+  result.logConformalFactor = Eigen::VectorXd::Zero(nV);
+  result.quasiConformalDistortion = Eigen::VectorXd::Ones(nF);
+  result.areaDistortion = Eigen::VectorXd::Ones(nF);
   // --- distortion of each triangle's map ------------------------------------------------------
   for (Index f = 0; f < nF; ++f)
   {
-    const Eigen::Vector3d p0 = mesh.vertices.row(mesh.faces(f, 0)).transpose();
-    const Eigen::Vector3d e1 = mesh.vertices.row(mesh.faces(f, 1)).transpose() - p0;
-    const Eigen::Vector3d e2 = mesh.vertices.row(mesh.faces(f, 2)).transpose() - p0;
+    const Eigen::Vector3d p0 = flat.vertices.row(flat.faces(f, 0)).transpose();
+    const Eigen::Vector3d e1 = flat.vertices.row(flat.faces(f, 1)).transpose() - p0;
+    const Eigen::Vector3d e2 = flat.vertices.row(flat.faces(f, 2)).transpose() - p0;
     // 3D edges in an orthonormal frame of the triangle's plane.
     const Eigen::Vector3d x = e1.normalized();
     const Eigen::Vector3d y = (e2 - e2.dot(x) * x).normalized();
     Eigen::Matrix2d source;
     source << e1.dot(x), e2.dot(x), e1.dot(y), e2.dot(y);
     Eigen::Matrix2d target;
-    const Eigen::RowVector2d q0 = result.layout.row(mesh.faces(f, 0));
-    target.col(0) = (result.layout.row(mesh.faces(f, 1)) - q0).transpose();
-    target.col(1) = (result.layout.row(mesh.faces(f, 2)) - q0).transpose();
+    const Eigen::RowVector2d q0 = result.layout.row(flat.faces(f, 0));
+    target.col(0) = (result.layout.row(flat.faces(f, 1)) - q0).transpose();
+    target.col(1) = (result.layout.row(flat.faces(f, 2)) - q0).transpose();
     const Eigen::Matrix2d jacobian = target * source.inverse();
     const double determinant = jacobian.determinant();
     // Singular values of a 2×2 matrix from its conformal and anti-conformal parts (no
@@ -397,8 +728,8 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
   {
     for (int c = 0; c < 3; ++c)
     {
-      area3D[mesh.faces(f, c)] += geometry.areas[f];
-      area2D[mesh.faces(f, c)] += geometry.areas[f] * result.areaDistortion[f];
+      area3D[flat.faces(f, c)] += geometry.areas[f];
+      area2D[flat.faces(f, c)] += geometry.areas[f] * result.areaDistortion[f];
     }
   }
   Index counted = 0;
@@ -420,9 +751,9 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
   std::vector<std::vector<Index>> pieceVertices(static_cast<size_t>(numberOfPieces));
   for (Index v = 0; v < nV; ++v)
   {
-    if (!connectivity.isIsolatedVertex(v))
+    if (set.pieceOfVertex[v] >= 0)
     {
-      pieceVertices[pieceOfVertex(v)].push_back(v);
+      pieceVertices[set.pieceOfVertex[v]].push_back(v);
     }
   }
   std::vector<Eigen::Vector2d> size(static_cast<size_t>(numberOfPieces));

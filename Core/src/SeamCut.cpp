@@ -2,6 +2,8 @@
 
 #include "developability/Errors.h"
 #include "developability/HalfedgeMesh.h"
+#include "developability/MeshCut.h"
+#include "developability/MeshGeometry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -89,6 +91,10 @@ void validateInput(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy
   {
     throw InvalidInputError("energyThreshold must be finite and non-negative");
   }
+  if (std::isnan(options.angleDefectThreshold) || options.angleDefectThreshold < 0.0)
+  {
+    throw InvalidInputError("angleDefectThreshold must be non-negative");
+  }
   if (!std::isfinite(options.lengthWeight) || !std::isfinite(options.rulingWeight) ||
     options.lengthWeight < 0.0 || options.rulingWeight < 0.0 ||
     options.lengthWeight + options.rulingWeight <= 0.0)
@@ -96,35 +102,6 @@ void validateInput(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy
     throw InvalidInputError(
       "lengthWeight and rulingWeight must be finite, non-negative and not both zero");
   }
-}
-
-/// Outgoing halfedges of @p v in counter-clockwise order that have a face to their left: for a
-/// boundary vertex from the one after the boundary to the last one before it.
-std::vector<Index> outgoingFaceHalfedges(const HalfedgeMesh& connectivity, Index v)
-{
-  std::vector<Index> halfedges;
-  const Index start = connectivity.vertexHalfedge(v);
-  if (start < 0)
-  {
-    return halfedges;
-  }
-  Index h = start;
-  do
-  {
-    if (connectivity.isBoundaryHalfedge(h))
-    {
-      break;
-    }
-    halfedges.push_back(h);
-    h = connectivity.rotateCounterClockwise(h);
-  } while (h != start);
-  return halfedges;
-}
-
-/// Corner (0..2) of vertex @p v in face @p f.
-int cornerOf(const Eigen::MatrixX3i& faces, Index f, Index v)
-{
-  return faces(f, 0) == v ? 0 : (faces(f, 1) == v ? 1 : 2);
 }
 
 } // namespace
@@ -227,6 +204,16 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
   }
 
   // --- punctures and sources ----------------------------------------------------------------
+  const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
+  Eigen::VectorXd angleSum = Eigen::VectorXd::Zero(nV);
+  for (Index f = 0; f < nF; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      angleSum[mesh.faces(f, c)] += geometry.angles(f, c);
+    }
+  }
+  const double twoPi = 6.283185307179586476925;
   std::vector<char> isSource(static_cast<size_t>(nV), 0);
   std::vector<char> componentHasSource(static_cast<size_t>(nF), 0);
   for (Index v = 0; v < nV; ++v)
@@ -235,7 +222,9 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
     {
       continue;
     }
-    if (!isBoundary[v] && vertexEnergy[v] > options.energyThreshold)
+    if (!isBoundary[v] &&
+      (vertexEnergy[v] > options.energyThreshold ||
+        std::abs(twoPi - angleSum[v]) > options.angleDefectThreshold))
     {
       result.punctures.push_back(v);
       isSource[v] = 1;
@@ -406,50 +395,10 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
   }
 
   // --- 5. duplicate the cut vertices once per wedge ------------------------------------------
-  Eigen::MatrixX3i cutFaces = mesh.faces;
-  std::vector<Index>& originalVertex = result.originalVertex;
-  originalVertex.reserve(static_cast<size_t>(nV));
-  for (Index v = 0; v < nV; ++v)
-  {
-    const std::vector<Index> around = outgoingFaceHalfedges(connectivity, v);
-    if (around.empty())
-    {
-      originalVertex.push_back(v); // isolated
-      continue;
-    }
-    const Index n = static_cast<Index>(around.size());
-    // Face around[k] follows face around[k−1] across edge(around[k]).
-    Index start = 0;
-    if (!isBoundary[v])
-    {
-      start = -1;
-      for (Index k = 0; k < n && start < 0; ++k)
-      {
-        start = onCut[connectivity.edge(around[k])] ? k : -1;
-      }
-      start = std::max<Index>(start, 0);
-    }
-    Index copy = static_cast<Index>(originalVertex.size());
-    originalVertex.push_back(v);
-    for (Index i = 0; i < n; ++i)
-    {
-      const Index k = (start + i) % n;
-      if (i > 0 && onCut[connectivity.edge(around[k])])
-      {
-        copy = static_cast<Index>(originalVertex.size());
-        originalVertex.push_back(v);
-      }
-      const Index f = connectivity.face(around[k]);
-      cutFaces(f, cornerOf(mesh.faces, f, v)) = copy;
-    }
-  }
-  const Index nOut = static_cast<Index>(originalVertex.size());
-  result.mesh.faces = cutFaces;
-  result.mesh.vertices.resize(nOut, 3);
-  for (Index w = 0; w < nOut; ++w)
-  {
-    result.mesh.vertices.row(w) = mesh.vertices.row(originalVertex[w]);
-  }
+  EdgeCutResult cut = cutAlongEdges(mesh, connectivity, onCut);
+  result.mesh = std::move(cut.mesh);
+  result.originalVertex = std::move(cut.originalVertex);
+  const Index nOut = result.mesh.numberOfVertices();
 
   // --- pieces and the disk check -------------------------------------------------------------
   DisjointSets pieceSets(nF);

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Tests of the `developability` command line: usage errors, bad input, output formats, and the flow
-# on a generated mesh and (when ../shared/data is present) on a real mesh.
+# Tests of the `developability` command line: usage errors, bad input, output formats, the flow
+# on a generated mesh and (when ../shared/data is present) on a real mesh, cut, and flatten with its
+# SVG cutting pattern.
 # usage: TestCommandLine.sh DEVELOPABILITY_EXECUTABLE SOURCE_DIR WORK_DIR
 set -u
 cli="$1"
@@ -106,7 +107,7 @@ summary_field() { # summary_field WORD: the number before WORD in the `cut:` sum
   sed -n "s/^cut: .* \([0-9][0-9]*\) $1.*/\1/p" "$work/stdout"
 }
 expect_status 0 "cut --help" "$cli" cut --help
-for option in --energy-threshold --energy-type --length-weight --ruling-weight; do
+for option in --energy-threshold --angle-defect-threshold --energy-type --length-weight --ruling-weight; do
   grep -q -- "$option" "$work/stdout" || fail "--help does not document cut's $option"
 done
 rm -f "$work/torus-cut.vtp" "$work/torus-cut.seams.vtp"
@@ -169,6 +170,131 @@ echo "flow -> cut on bumpy_icosphere: $(grep '^cut:' "$work/stdout") (raw mesh: 
 [ "${cut_edges:-0}" -ge 2 ] || fail "flow -> cut: the closed sphere was not cut: $(cat "$work/stdout")"
 [ "${flowed_punctures:-999999}" -lt "${raw_punctures:-0}" ] ||
   fail "flow -> cut: $flowed_punctures punctures after the flow, not fewer than the raw mesh's $raw_punctures"
+
+# Flatten: the cut mesh of the flow -> cut chain above (flowed-cut.vtp), both ports (OUT.vtp and
+# OUT.layout.vtp), the SVG cutting pattern, usage and input errors.
+py=/usr/bin/python3
+expect_status 0 "flatten --help" "$cli" flatten --help
+for option in --piece-margin --resolve-overlaps --no-resolve-overlaps --svg --units; do
+  grep -q -- "$option" "$work/stdout" || fail "--help does not document flatten's $option"
+done
+grep -q "default 0.05" "$work/stdout" || fail "--help does not give the --piece-margin default"
+grep -q "mm (default)" "$work/stdout" || fail "--help does not give the --units default"
+rm -f "$work/flat.vtp" "$work/flat.layout.vtp" "$work/pattern.svg"
+expect_status 0 "flatten the cut" "$cli" flatten "$work/flowed-cut.vtp" -o "$work/flat.vtp" --svg "$work/pattern.svg"
+echo "flow -> cut -> flatten on bumpy_icosphere: $(grep '^flatten:' "$work/stdout")"
+[ -s "$work/flat.vtp" ] || fail "flatten did not write flat.vtp"
+[ -s "$work/flat.layout.vtp" ] || fail "flatten did not write flat.layout.vtp"
+[ -s "$work/pattern.svg" ] || fail "flatten did not write pattern.svg"
+number='[0-9.e+-]*'
+grep -q "^flatten: [0-9]* vertices, 1280 triangles, [0-9]* pieces, flipped 0, mean |log σ| $number, max |log σ| $number, max QC $number, [0-9]* overlap splits, 0 overlapping, $number s, wrote $work/flat.vtp, $work/flat.layout.vtp and $work/pattern.svg$" "$work/stdout" ||
+  fail "flatten summary: $(cat "$work/stdout")"
+flat_pieces=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) pieces.*/\1/p' "$work/stdout")
+splits=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) overlap splits.*/\1/p' "$work/stdout")
+# Every overlap split cuts one disk into two.
+[ "${flat_pieces:-0}" -eq "$((${pieces:-0} + ${splits:-0}))" ] ||
+  fail "flatten found ${flat_pieces:-?} pieces after ${splits:-?} overlap splits, the cut made ${pieces:-?}"
+mean_log=$(sed -n 's/^flatten: .*mean |log σ| \([^,]*\),.*/\1/p' "$work/stdout")
+awk -v m="$mean_log" 'BEGIN { exit !(m < 0.1) }' || fail "flatten after the flow: mean |log σ| $mean_log is not small"
+for file in flat.vtp flat.layout.vtp; do
+  for name in "Texture Coordinates" LogConformalFactor QuasiConformalDistortion AreaDistortion PatchId \
+    MeanAbsLogConformalFactor MaxAbsLogConformalFactor MaxQuasiConformalDistortion FlippedTriangles \
+    NumberOfPieces OverlappingPieces OverlapSplits vtkOriginalPointIds; do
+    grep -q "Name=\"$name\"" "$work/$file" || fail "$file lacks $name"
+  done
+done
+# The SVG: valid XML in the SVG namespace, true scale in mm, one outline and one label per piece,
+# every seam label on exactly two sides.
+"$py" - "$work/pattern.svg" "${flat_pieces:-0}" >"$work/svg-check" 2>&1 <<'PY' || fail "pattern.svg: $(cat "$work/svg-check")"
+import collections, re, sys
+import xml.etree.ElementTree as E
+root = E.parse(sys.argv[1]).getroot()
+pieces = int(sys.argv[2])
+ns = "{http://www.w3.org/2000/svg}"
+assert root.tag == ns + "svg", root.tag
+width, height = root.get("width"), root.get("height")
+assert re.fullmatch(r"[0-9.e+-]+mm", width) and re.fullmatch(r"[0-9.e+-]+mm", height), (width, height)
+view = [float(v) for v in root.get("viewBox").split()]
+assert abs(view[2] - float(width[:-2])) <= 1e-6 * view[2], (view, width)
+outlines = [p for p in root.iter(ns + "path") if p.get("class") == "outline"]
+assert len(outlines) == pieces, "%d outlines for %d pieces" % (len(outlines), pieces)
+for p in outlines:
+    assert p.get("d").strip().endswith("Z"), "an outline is not closed"
+labels = sorted(t.text for t in root.iter(ns + "text") if t.get("class") == "piece-label")
+assert labels == sorted("P%d" % k for k in range(pieces)), labels
+seams = collections.Counter(t.text for t in root.iter(ns + "text") if t.get("class") == "seam-label")
+assert seams, "no seam labels on a cut mesh"
+odd = [label for label, count in seams.items() if count != 2]
+assert not odd, "seam labels not on exactly two sides: %r" % odd[:10]
+print("pattern.svg: %d outlines, %d seam label pairs, %s x %s" % (len(outlines), len(seams), width, height))
+PY
+cat "$work/svg-check"
+# Without overlap splitting the pieces are the cut's (the overlaps reported, with a warning).
+expect_status 0 "flatten --no-resolve-overlaps" "$cli" flatten "$work/flowed-cut.vtp" --no-resolve-overlaps
+grep -q "^flatten: [0-9]* vertices, 1280 triangles, ${pieces:-x} pieces, flipped 0, .*, 0 overlap splits, [0-9]* overlapping," "$work/stdout" ||
+  fail "flatten --no-resolve-overlaps: $(cat "$work/stdout")"
+overlapping=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) overlapping.*/\1/p' "$work/stdout")
+if [ "${overlapping:-0}" -gt 0 ]; then
+  grep -q "warning: .*overlap.* itself in the layout (ResolveOverlaps is off)" "$work/stderr" ||
+    fail "flatten --no-resolve-overlaps: no warning about $overlapping overlapping pieces: $(cat "$work/stderr")"
+fi
+[ "${splits:-0}" -eq 0 ] || [ "${overlapping:-0}" -gt 0 ] ||
+  fail "flatten split pieces that --no-resolve-overlaps does not find overlapping"
+# The layout is flat with the same connectivity: flattening it again is an isometry.
+expect_status 0 "flatten the layout" "$cli" flatten "$work/flat.layout.vtp"
+max_log=$(sed -n 's/^flatten: .*max |log σ| \([^,]*\),.*/\1/p' "$work/stdout")
+grep -q "flipped 0," "$work/stdout" && awk -v m="$max_log" 'BEGIN { exit !(m < 1e-6) }' ||
+  fail "flattening the layout again is not an isometry: $(cat "$work/stdout")"
+# --units: the viewBox stays in input units; the size says what one unit is.
+expect_status 0 "flatten --units m" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-m.svg" --units m -q
+expect_status 0 "flatten --units in" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-in.svg" --units in -q
+"$py" - "$work/pattern.svg" "$work/pattern-m.svg" "$work/pattern-in.svg" >"$work/svg-check" 2>&1 <<'PY' || fail "--units: $(cat "$work/svg-check")"
+import sys
+import xml.etree.ElementTree as E
+mm, m, inch = (E.parse(f).getroot() for f in sys.argv[1:4])
+assert mm.get("viewBox") == m.get("viewBox") == inch.get("viewBox")
+assert m.get("width").endswith("mm") and inch.get("width").endswith("in"), (m.get("width"), inch.get("width"))
+assert abs(float(m.get("width")[:-2]) - 1000 * float(mm.get("width")[:-2])) <= 1e-6 * float(m.get("width")[:-2])
+assert inch.get("width")[:-2] == mm.get("width")[:-2]
+PY
+# .obj output: the texture coordinates go along; the layout still goes to OUT.layout.vtp.
+rm -f "$work/flat.obj" "$work/flat.layout.vtp"
+expect_status 0 "flatten -> .obj" "$cli" flatten "$work/flowed-cut.vtp" -o "$work/flat.obj" --piece-margin 0.2
+grep -q "^vt " "$work/flat.obj" || fail "flat.obj has no texture coordinates"
+[ -s "$work/flat.layout.vtp" ] || fail "flatten -o flat.obj did not write flat.layout.vtp"
+# Two separate squares: two pieces, two outlines; nothing is merged (the split square's corner
+# stays apart, so its two triangles only touch at a vertex: non-manifold).
+printf 'v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 3 0 0\nv 4 0 0\nv 4 1 0\nv 3 1 0\nf 1 2 3\nf 1 3 4\nf 5 6 7\nf 5 7 8\n' >"$work/two-squares.obj"
+expect_status 0 "flatten two squares" "$cli" flatten "$work/two-squares.obj" --svg "$work/two-squares.svg"
+grep -q "^flatten: 8 vertices, 4 triangles, 2 pieces, flipped 0," "$work/stdout" || fail "flatten two squares: $(cat "$work/stdout")"
+[ "$(grep -c 'class="outline"' "$work/two-squares.svg")" -eq 2 ] || fail "two-squares.svg does not have two outlines"
+"$py" -c "import xml.etree.ElementTree as E, sys; E.parse(sys.argv[1])" "$work/two-squares.svg" || fail "two-squares.svg is not XML"
+expect_status 1 "flatten does not merge" "$cli" flatten "$work/split.obj" -q
+grep -q "1 non-manifold vertex" "$work/stderr" || fail "flatten merged the split square: $(cat "$work/stderr")"
+expect_status 0 "flatten quiet" "$cli" flatten "$work/two-squares.obj" -q
+[ ! -s "$work/stdout" ] || fail "flatten -q printed: $(cat "$work/stdout")"
+# A closed mesh is not a disk: exit 1, the piece named.
+expect_status 1 "flatten a closed torus" "$cli" flatten "$source_dir/Data/torus.obj"
+grep -q "piece 0 .*is not a topological disk: Euler characteristic 0, 0 boundary loops" "$work/stderr" ||
+  fail "flatten of the torus does not name the piece: $(cat "$work/stderr")"
+expect_status 1 "flatten missing input" "$cli" flatten "$work/does-not-exist.vtp"
+expect_status 1 "flatten non-manifold" "$cli" flatten "$work/fin.obj" -q
+grep -q "1 non-manifold edge" "$work/stderr" || fail "flatten: non-manifold edge not reported"
+# Usage errors.
+expect_status 2 "flatten without input" "$cli" flatten
+expect_status 2 "flatten unknown option" "$cli" flatten "$work/two-squares.obj" --bogus
+grep -q "unknown option '--bogus' for flatten" "$work/stderr" || fail "flatten: unknown option not named"
+expect_status 2 "flatten negative margin" "$cli" flatten "$work/two-squares.obj" --piece-margin -1
+expect_status 2 "flatten margin too large" "$cli" flatten "$work/two-squares.obj" --piece-margin 11
+expect_status 2 "flatten margin not a number" "$cli" flatten "$work/two-squares.obj" --piece-margin wide
+expect_status 2 "flatten missing margin value" "$cli" flatten "$work/two-squares.obj" --piece-margin
+expect_status 2 "flatten missing svg value" "$cli" flatten "$work/two-squares.obj" --svg
+expect_status 2 "flatten unknown units" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --units km
+expect_status 2 "flatten units without svg" "$cli" flatten "$work/two-squares.obj" --units cm
+expect_status 2 "flatten merge option" "$cli" flatten "$work/two-squares.obj" --merge-coincident-points
+grep -q "flatten never merges coincident points" "$work/stderr" || fail "flatten: merge option not explained"
+expect_status 2 "flatten no-merge option" "$cli" flatten "$work/two-squares.obj" --no-merge-coincident-points
+expect_status 2 "flatten unsupported output format" "$cli" flatten "$work/two-squares.obj" -o "$work/flat.xyz"
 
 # The flow's schedule and optimizers from the command line.
 expect_status 0 "flow with subdivision" "$cli" flow "$source_dir/Data/bumpy_icosphere.obj" \

@@ -250,3 +250,120 @@ TEST(Flatten, EmptyMeshGivesAnEmptyResult)
   EXPECT_EQ(r.numberOfPieces, 0);
   EXPECT_EQ(r.layout.rows(), 0);
 }
+
+namespace
+{
+
+/// Whether triangles (a0 a1 a2) and (b0 b1 b2) of the layout overlap with positive area (an edge
+/// of one crosses an edge of the other properly, or one contains the other's centroid).
+bool trianglesOverlap(
+  const Eigen::MatrixX2d& layout, const Eigen::Vector3i& a, const Eigen::Vector3i& b)
+{
+  const auto cross =
+    [](const Eigen::RowVector2d& o, const Eigen::RowVector2d& p, const Eigen::RowVector2d& q)
+  { return (p.x() - o.x()) * (q.y() - o.y()) - (p.y() - o.y()) * (q.x() - o.x()); };
+  const double eps = 1e-12;
+  for (int i = 0; i < 3; ++i)
+  {
+    for (int j = 0; j < 3; ++j)
+    {
+      const Eigen::RowVector2d p = layout.row(a[i]), q = layout.row(a[(i + 1) % 3]);
+      const Eigen::RowVector2d r = layout.row(b[j]), s = layout.row(b[(j + 1) % 3]);
+      const double d1 = cross(p, q, r), d2 = cross(p, q, s), d3 = cross(r, s, p),
+                   d4 = cross(r, s, q);
+      if (((d1 > eps && d2 < -eps) || (d1 < -eps && d2 > eps)) &&
+        ((d3 > eps && d4 < -eps) || (d3 < -eps && d4 > eps)))
+      {
+        return true;
+      }
+    }
+  }
+  const auto inside = [&](const Eigen::Vector3i& t, const Eigen::RowVector2d& x)
+  {
+    const double c0 = cross(layout.row(t[0]), layout.row(t[1]), x);
+    const double c1 = cross(layout.row(t[1]), layout.row(t[2]), x);
+    const double c2 = cross(layout.row(t[2]), layout.row(t[0]), x);
+    return (c0 > eps && c1 > eps && c2 > eps) || (c0 < -eps && c1 < -eps && c2 < -eps);
+  };
+  const Eigen::RowVector2d ca = (layout.row(a[0]) + layout.row(a[1]) + layout.row(a[2])) / 3.0;
+  const Eigen::RowVector2d cb = (layout.row(b[0]) + layout.row(b[1]) + layout.row(b[2])) / 3.0;
+  return inside(b, ca) || inside(a, cb);
+}
+
+/// A gently rising spiral ramp of 1.6 turns (radii 1 … 1.6, pitch 0.04 per radian): nearly
+/// developable, so its flattening is close to its top view, which overlaps itself.
+TriangleMesh makeSpiralRamp()
+{
+  return makeSheet(96, 4,
+    [](double s, double t)
+    {
+      const double angle = 1.6 * 2.0 * pi * s, radius = 1.0 + 0.6 * t;
+      return Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.04 * angle);
+    });
+}
+
+} // namespace
+
+TEST(Flatten, OverlappingSpiralIsSplitIntoPiecesThatDoNotOverlap)
+{
+  const TriangleMesh ramp = makeSpiralRamp();
+  FlattenOptions options;
+  options.resolveOverlaps = false;
+  const FlattenResult plain = flattenPieces(ramp, options);
+  ASSERT_EQ(plain.numberOfPieces, 1);
+  EXPECT_EQ(plain.overlappingPieces, 1);
+  EXPECT_EQ(plain.flippedTriangles, 0);
+  bool plainOverlaps = false; // the brute-force check below does see the overlap
+  for (Index i = 0; i < ramp.numberOfFaces() && !plainOverlaps; ++i)
+  {
+    for (Index j = i + 1; j < ramp.numberOfFaces() && !plainOverlaps; ++j)
+    {
+      plainOverlaps = trianglesOverlap(
+        plain.layout, ramp.faces.row(i).transpose(), ramp.faces.row(j).transpose());
+    }
+  }
+  EXPECT_TRUE(plainOverlaps);
+
+  const FlattenResult r = flattenPieces(ramp);
+  EXPECT_GE(r.numberOfPieces, 2);
+  EXPECT_EQ(r.overlappingPieces, 0);
+  EXPECT_EQ(r.flippedTriangles, 0);
+  EXPECT_GE(r.overlapSplits, 1);
+  // The split duplicated vertices only: faces are the input's, copies sit at their originals.
+  ASSERT_EQ(r.mesh.numberOfFaces(), ramp.numberOfFaces());
+  for (Index f = 0; f < ramp.numberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(r.originalVertex[r.mesh.faces(f, c)], ramp.faces(f, c));
+    }
+  }
+  for (Index w = 0; w < r.mesh.numberOfVertices(); ++w)
+  {
+    EXPECT_EQ(r.mesh.vertices.row(w), ramp.vertices.row(r.originalVertex[w]));
+  }
+  // Every piece is a disk, and no two of its triangles overlap in the layout (brute force).
+  for (Index p = 0; p < r.numberOfPieces; ++p)
+  {
+    std::vector<Index> faces;
+    for (Index f = 0; f < r.mesh.numberOfFaces(); ++f)
+    {
+      if (r.patchId[f] == p)
+      {
+        faces.push_back(f);
+      }
+    }
+    for (size_t i = 0; i < faces.size(); ++i)
+    {
+      for (size_t j = i + 1; j < faces.size(); ++j)
+      {
+        const Eigen::Vector3i a = r.mesh.faces.row(faces[i]).transpose();
+        const Eigen::Vector3i b = r.mesh.faces.row(faces[j]).transpose();
+        ASSERT_FALSE(trianglesOverlap(r.layout, a, b))
+          << "piece " << p << ": triangles " << faces[i] << " and " << faces[j] << " overlap";
+      }
+    }
+  }
+  // Nearly isometric still.
+  EXPECT_LT(r.meanAbsLogConformalFactor, 0.01);
+}

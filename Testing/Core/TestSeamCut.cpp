@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -176,11 +177,25 @@ std::set<Edge> expectValidCut(const TriangleMesh& mesh, const Eigen::VectorXd& e
   // Punctures: exactly the interior vertices above ε, and every one on the output boundary.
   const HalfedgeMesh input(mesh.faces, mesh.numberOfVertices());
   const HalfedgeMesh output(r.mesh.faces, r.mesh.numberOfVertices());
+  // Angle defects from scratch: 2π − Σ corner angles.
+  std::vector<double> angleSum(static_cast<size_t>(mesh.numberOfVertices()), 0.0);
+  for (Index f = 0; f < nF; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const Eigen::RowVector3d p = mesh.vertices.row(mesh.faces(f, c));
+      const Eigen::RowVector3d u = mesh.vertices.row(mesh.faces(f, (c + 1) % 3)) - p;
+      const Eigen::RowVector3d w = mesh.vertices.row(mesh.faces(f, (c + 2) % 3)) - p;
+      angleSum[mesh.faces(f, c)] +=
+        std::acos(std::clamp(u.dot(w) / (u.norm() * w.norm()), -1.0, 1.0));
+    }
+  }
   std::vector<Index> expectedPunctures;
   for (Index v = 0; v < mesh.numberOfVertices(); ++v)
   {
+    const double defect = std::abs(2.0 * 3.14159265358979323846 - angleSum[v]);
     if (!input.isIsolatedVertex(v) && !input.isBoundaryVertex(v) &&
-      energy[v] > options.energyThreshold)
+      (energy[v] > options.energyThreshold || defect > options.angleDefectThreshold))
     {
       expectedPunctures.push_back(v);
     }
@@ -234,12 +249,20 @@ Eigen::VectorXd randomEnergy(const TriangleMesh& mesh, double highShare, std::ui
 
 const Eigen::MatrixX3d noRulings;
 
+/// Options whose punctures come from the energy alone.
+SeamCutOptions energyOnly()
+{
+  SeamCutOptions options;
+  options.angleDefectThreshold = std::numeric_limits<double>::infinity();
+  return options;
+}
+
 } // namespace
 
 TEST(SeamCut, SphereWithoutPuncturesGetsAMinimalCut)
 {
   const TriangleMesh sphere = makeIcosphere(2);
-  const SeamCutOptions options;
+  const SeamCutOptions options = energyOnly();
   const SeamCutResult r = cutAlongSeams(sphere, zeroEnergy(sphere), noRulings, options);
   expectValidCut(sphere, zeroEnergy(sphere), options, r);
   EXPECT_EQ(r.numberOfPieces, 1);
@@ -254,7 +277,7 @@ TEST(SeamCut, OneOrTwoAdjacentPuncturesOnASphereStillGiveADisk)
   const TriangleMesh sphere = makeIcosphere(1);
   Eigen::VectorXd energy = zeroEnergy(sphere);
   energy[5] = 1.0;
-  SeamCutOptions options;
+  SeamCutOptions options = energyOnly();
   SeamCutResult r = cutAlongSeams(sphere, energy, noRulings, options);
   expectValidCut(sphere, energy, options, r);
   EXPECT_EQ(r.cutEdges, 2);
@@ -271,7 +294,7 @@ TEST(SeamCut, OneOrTwoAdjacentPuncturesOnASphereStillGiveADisk)
 TEST(SeamCut, TorusGetsTwoLoops)
 {
   const TriangleMesh torus = makeTorus(24, 12);
-  const SeamCutOptions options;
+  const SeamCutOptions options = energyOnly();
   const SeamCutResult r = cutAlongSeams(torus, zeroEnergy(torus), noRulings, options);
   expectValidCut(torus, zeroEnergy(torus), options, r);
   EXPECT_EQ(r.numberOfPieces, 1);
@@ -288,7 +311,7 @@ TEST(SeamCut, DoubleTorusGetsFourLoops)
   const HalfedgeMesh connectivity(slab.faces, slab.numberOfVertices());
   ASSERT_EQ(connectivity.eulerCharacteristic(), -2); // genus 2
   ASSERT_EQ(connectivity.numberOfBoundaryLoops(), 0);
-  const SeamCutOptions options;
+  const SeamCutOptions options = energyOnly();
   const SeamCutResult r = cutAlongSeams(slab, zeroEnergy(slab), noRulings, options);
   expectValidCut(slab, zeroEnergy(slab), options, r);
   EXPECT_EQ(r.numberOfPieces, 1);
@@ -302,7 +325,7 @@ TEST(SeamCut, DoubleTorusWithManyPunctures)
 {
   const TriangleMesh slab = makeSlabWithHoles(2, 3);
   const Eigen::VectorXd energy = randomEnergy(slab, 0.05, 3);
-  const SeamCutOptions options;
+  const SeamCutOptions options = energyOnly();
   const SeamCutResult r = cutAlongSeams(slab, energy, noRulings, options);
   expectValidCut(slab, energy, options, r);
   EXPECT_GT(r.punctures.size(), 5u);
@@ -313,7 +336,7 @@ TEST(SeamCut, SeveralBoundaryLoopsAreJoined)
   const TriangleMesh sheet = makeSheetWithHoles(16, 3);
   const HalfedgeMesh connectivity(sheet.faces, sheet.numberOfVertices());
   ASSERT_EQ(connectivity.numberOfBoundaryLoops(), 4);
-  const SeamCutOptions options;
+  const SeamCutOptions options = energyOnly();
   const SeamCutResult r = cutAlongSeams(sheet, zeroEnergy(sheet), noRulings, options);
   const std::set<Edge> cut = expectValidCut(sheet, zeroEnergy(sheet), options, r);
   EXPECT_EQ(r.numberOfPieces, 1);
@@ -327,7 +350,7 @@ TEST(SeamCut, SeveralBoundaryLoopsAreJoined)
 TEST(SeamCut, DiskWithoutPuncturesIsNotCut)
 {
   const TriangleMesh sheet = makeNoisyDevelopableSheet(8, 8, 1.0, 0.2, 2);
-  const SeamCutOptions options;
+  const SeamCutOptions options = energyOnly();
   const SeamCutResult r = cutAlongSeams(sheet, zeroEnergy(sheet), noRulings, options);
   expectValidCut(sheet, zeroEnergy(sheet), options, r);
   EXPECT_EQ(r.cutEdges, 0);
@@ -343,7 +366,7 @@ TEST(SeamCut, SeveralComponentsAreCutIndependently)
   const TriangleMesh three =
     concatenate(both, makeSheetWithHoles(12, 2), Eigen::Vector3d(0.0, 5.0, 0.0));
   const Eigen::VectorXd energy = randomEnergy(three, 0.04, 5);
-  const SeamCutOptions options;
+  const SeamCutOptions options = energyOnly();
   const SeamCutResult r = cutAlongSeams(three, energy, noRulings, options);
   expectValidCut(three, energy, options, r);
   EXPECT_EQ(r.numberOfPieces, 3);
@@ -359,7 +382,7 @@ TEST(SeamCut, ManyPuncturesOnASphere)
   for (const double share : { 0.01, 0.1, 0.5, 1.0 })
   {
     const Eigen::VectorXd energy = randomEnergy(sphere, share, 7);
-    const SeamCutOptions options;
+    const SeamCutOptions options = energyOnly();
     const SeamCutResult r = cutAlongSeams(sphere, energy, noRulings, options);
     expectValidCut(sphere, energy, options, r);
     EXPECT_EQ(r.numberOfPieces, 1) << share;
@@ -396,7 +419,7 @@ TEST(SeamCut, CutsFollowTheRulings)
     }
     return aligned / total;
   };
-  SeamCutOptions options;
+  SeamCutOptions options = energyOnly();
   options.rulingWeight = 0.0;
   const SeamCutResult byLength = cutAlongSeams(sphere, energy, vertical, options);
   expectValidCut(sphere, energy, options, byLength);
@@ -415,7 +438,7 @@ TEST(SeamCut, ThresholdSelectsThePunctures)
   {
     energy[v] = 1e-4 * v;
   }
-  SeamCutOptions options;
+  SeamCutOptions options = energyOnly();
   options.energyThreshold = 1e-4 * 150;
   const SeamCutResult r = cutAlongSeams(sphere, energy, noRulings, options);
   expectValidCut(sphere, energy, options, r);
@@ -427,10 +450,27 @@ TEST(SeamCut, IsolatedVerticesAreKept)
   TriangleMesh sphere = makeIcosphere(1);
   sphere.vertices.conservativeResize(sphere.numberOfVertices() + 1, 3);
   sphere.vertices.row(sphere.numberOfVertices() - 1) << 5.0, 5.0, 5.0;
-  const SeamCutOptions options;
+  const SeamCutOptions options = energyOnly();
   const SeamCutResult r = cutAlongSeams(sphere, zeroEnergy(sphere), noRulings, options);
   EXPECT_EQ(r.mesh.numberOfVertices(), sphere.numberOfVertices() + 1);
   EXPECT_EQ(r.originalVertex.back(), sphere.numberOfVertices() - 1);
+}
+
+TEST(SeamCut, ConePointsArePuncturesByTheirAngleDefect)
+{
+  // Every vertex of icosphere(2) has Ω ≈ 4π/162 ≈ 0.078 (0.06 … 0.09), and zero energy here.
+  const TriangleMesh sphere = makeIcosphere(2);
+  SeamCutOptions options;
+  EXPECT_EQ(options.angleDefectThreshold, 0.05); // the documented default
+  const SeamCutResult all = cutAlongSeams(sphere, zeroEnergy(sphere), noRulings, options);
+  expectValidCut(sphere, zeroEnergy(sphere), options, all);
+  EXPECT_EQ(static_cast<Index>(all.punctures.size()), sphere.numberOfVertices());
+  options.angleDefectThreshold = 0.2;
+  const SeamCutResult none = cutAlongSeams(sphere, zeroEnergy(sphere), noRulings, options);
+  expectValidCut(sphere, zeroEnergy(sphere), options, none);
+  EXPECT_TRUE(none.punctures.empty());
+  options.angleDefectThreshold = -1.0;
+  EXPECT_THROW(cutAlongSeams(sphere, zeroEnergy(sphere), noRulings, options), InvalidInputError);
 }
 
 TEST(SeamCut, EmptyMeshGivesAnEmptyResult)
@@ -450,7 +490,7 @@ TEST(SeamCut, BadInputIsRefused)
   nan[2] = std::nan("");
   EXPECT_THROW(cutAlongSeams(sphere, nan, noRulings), InvalidInputError);
   EXPECT_THROW(cutAlongSeams(sphere, energy, Eigen::MatrixX3d::Zero(2, 3)), InvalidInputError);
-  SeamCutOptions options;
+  SeamCutOptions options = energyOnly();
   options.lengthWeight = 0.0;
   options.rulingWeight = 0.0;
   EXPECT_THROW(cutAlongSeams(sphere, energy, noRulings, options), InvalidInputError);

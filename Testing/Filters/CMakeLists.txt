@@ -1,5 +1,6 @@
 # Filter tests: GoogleTest + VTK (the unit-test pattern of VTK's own filters).
 add_executable(DevelopabilityFilterTests
+  TestDevelopabilityFlattenFilter.cxx
   TestDevelopabilityFlowFilter.cxx
   TestDevelopabilitySeamCutFilter.cxx
   TestDevelopabilitySubdivideFilter.cxx)

@@ -399,8 +399,8 @@ TEST(DevelopabilitySeamCutFilter, PrintSelfMentionsEveryParameter)
   vtkNew<vtkDevelopabilitySeamCutFilter> filter;
   std::ostringstream out;
   filter->Print(out);
-  for (const char* name :
-    { "EnergyThreshold", "EnergyType", "LengthWeight", "RulingWeight", "MergeCoincidentPoints" })
+  for (const char* name : { "EnergyThreshold", "AngleDefectThreshold", "EnergyType", "LengthWeight",
+         "RulingWeight", "MergeCoincidentPoints" })
   {
     EXPECT_NE(out.str().find(name), std::string::npos) << name;
   }
@@ -411,6 +411,7 @@ TEST(DevelopabilitySeamCutFilter, DefaultsAreTheDocumentedOnes)
   vtkNew<vtkDevelopabilitySeamCutFilter> filter;
   EXPECT_EQ(filter->GetNumberOfOutputPorts(), 2);
   EXPECT_DOUBLE_EQ(filter->GetEnergyThreshold(), 1e-3);
+  EXPECT_DOUBLE_EQ(filter->GetAngleDefectThreshold(), 0.05);
   EXPECT_EQ(filter->GetEnergyType(), vtkDevelopabilitySeamCutFilter::COVARIANCE);
   EXPECT_DOUBLE_EQ(filter->GetLengthWeight(), 1.0);
   EXPECT_DOUBLE_EQ(filter->GetRulingWeight(), 1.0);
@@ -454,13 +455,16 @@ TEST(DevelopabilitySeamCutFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   };
   vtkNew<vtkDevelopabilitySeamCutFilter> filter;
   EXPECT_DOUBLE_EQ(std::stod(property("EnergyThreshold").first), filter->GetEnergyThreshold());
+  EXPECT_DOUBLE_EQ(
+    std::stod(property("AngleDefectThreshold").first), filter->GetAngleDefectThreshold());
   EXPECT_EQ(std::stoi(property("EnergyType").first), filter->GetEnergyType());
   EXPECT_DOUBLE_EQ(std::stod(property("LengthWeight").first), filter->GetLengthWeight());
   EXPECT_DOUBLE_EQ(std::stod(property("RulingWeight").first), filter->GetRulingWeight());
   EXPECT_EQ(
     std::stoi(property("MergeCoincidentPoints").first) != 0, filter->GetMergeCoincidentPoints());
   // Ranges equal the clamp ranges of the setters (checked in DefaultsAreTheDocumentedOnes).
-  for (const char* name : { "EnergyThreshold", "LengthWeight", "RulingWeight" })
+  for (const char* name :
+    { "EnergyThreshold", "AngleDefectThreshold", "LengthWeight", "RulingWeight" })
   {
     EXPECT_NE(
       property(name).second.find("<DoubleRangeDomain name=\"range\" min=\"0\" max=\"1e+09\"/>"),
@@ -604,8 +608,10 @@ TEST(DevelopabilitySeamCutFilter, GivenEnergyPuncturesLieOnTheCut)
     energy->SetValue(p, 1.0);
   }
   sphere->GetPointData()->AddArray(energy);
+  // The sphere's vertices have angle defects above the default AngleDefectThreshold: test the
+  // energy criterion alone here.
   CutRun run;
-  RunCut(run, sphere);
+  RunCut(run, sphere, [](vtkDevelopabilitySeamCutFilter* f) { f->SetAngleDefectThreshold(1e9); });
   ExpectFullContract(run, sphere);
   EXPECT_EQ(FieldValue(run.Cut, names::NumberOfPunctures), static_cast<double>(punctures.size()));
   const std::set<vtkIdType> boundary = BoundaryPoints(run.Cut);
@@ -628,9 +634,19 @@ TEST(DevelopabilitySeamCutFilter, GivenEnergyPuncturesLieOnTheCut)
   // A threshold above every energy: no punctures; the closed sphere is still cut (from its
   // vertex of largest energy) into one disk.
   CutRun high;
-  RunCut(high, sphere, [](vtkDevelopabilitySeamCutFilter* f) { f->SetEnergyThreshold(2.0); });
+  RunCut(high, sphere,
+    [](vtkDevelopabilitySeamCutFilter* f)
+    {
+      f->SetEnergyThreshold(2.0);
+      f->SetAngleDefectThreshold(1e9);
+    });
   ExpectFullContract(high, sphere);
   EXPECT_EQ(FieldValue(high.Cut, names::NumberOfPunctures), 0);
+  // With the default AngleDefectThreshold every vertex of this coarse sphere is a cone point.
+  CutRun cones;
+  RunCut(cones, sphere, [](vtkDevelopabilitySeamCutFilter* f) { f->SetEnergyThreshold(2.0); });
+  ExpectFullContract(cones, sphere);
+  EXPECT_GT(FieldValue(cones.Cut, names::NumberOfPunctures), 0);
   EXPECT_LT(FieldValue(high.Cut, names::SeamLength), FieldValue(run.Cut, names::SeamLength));
 }
 

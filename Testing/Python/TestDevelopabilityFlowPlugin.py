@@ -1,7 +1,8 @@
 """pvpython test of the Developability plugin: loads the built plugin by its file, runs
 DevelopabilityFlow by its pvpython name, and checks the arrays against the paper's definitions
 (eq. 3-4 for lambda_i and the ruling eigenvector, the angle defect for Omega_i), recomputed here in
-numpy, independently of the C++ code.
+numpy, independently of the C++ code; then Subdivide, Seam Cut and the chain
+Subdivide -> Flow -> Seam Cut -> Flatten with the flattening's distortion arrays recomputed.
 
 usage: pvpython TestDevelopabilityFlowPlugin.py PLUGIN.so Developability.xml
 """
@@ -257,9 +258,9 @@ for kind, name, value in re.findall(r"^\s*(double|int|bool) (\w+) = ([^;]+);", h
         cxx_defaults[name] = 1 if value == "true" else 0
     else:
         cxx_defaults[name] = int(enum_values.get(value, value))
-check(sorted(cxx_defaults) == ["EnergyThreshold", "EnergyType", "LengthWeight", "MergeCoincidentPoints", "RulingWeight"],
+check(sorted(cxx_defaults) == ["AngleDefectThreshold", "EnergyThreshold", "EnergyType", "LengthWeight", "MergeCoincidentPoints", "RulingWeight"],
       "unexpected ivars in the Seam Cut header: %r" % sorted(cxx_defaults))
-expected_cut = {"EnergyThreshold": 1e-3, "EnergyType": 0, "LengthWeight": 1.0, "RulingWeight": 1.0,
+expected_cut = {"EnergyThreshold": 1e-3, "AngleDefectThreshold": 0.05, "EnergyType": 0, "LengthWeight": 1.0, "RulingWeight": 1.0,
                 "MergeCoincidentPoints": 1}
 check(cxx_defaults == expected_cut, "C++ defaults of Seam Cut %r, documented %r" % (cxx_defaults, expected_cut))
 flow_on_sphere = DevelopabilityFlow(Input=sphere, MaximumIterations=30, SubdivisionLevels=0)
@@ -348,10 +349,20 @@ def check_seam_cut(cut_proxy, flowed_proxy, label):
     cut_edges = {e for e, c in copies.items() if len(c) == 2 and c[0] != c[1]}
     check(len(seam_edges) == len(set(seam_edges)), label + ": a cut edge is in two seams")
     check(set(seam_edges) == cut_edges, label + ": the seams are not the cut edges")
-    # Every puncture (interior vertex with E_i > EnergyThreshold) lies on the seams.
+    # Every puncture (interior vertex with E_i > EnergyThreshold or |Omega_i| > AngleDefectThreshold)
+    # lies on the seams.
     energy = vtk_to_numpy(flowed.GetPointData().GetArray("DevelopabilityEnergy"))
-    _, _, _, has_term, _ = reference_terms(flowed_points, flowed_faces)
-    punctures = np.nonzero(has_term & (energy > cut_proxy.EnergyThreshold))[0]
+    omega = vtk_to_numpy(flowed.GetPointData().GetArray("GaussianCurvature"))
+    edge_count = {}
+    for f in flowed_faces:
+        for k in range(3):
+            e = tuple(sorted((f[k], f[(k + 1) % 3])))
+            edge_count[e] = edge_count.get(e, 0) + 1
+    interior = np.ones(len(flowed_points), dtype=bool)
+    interior[[v for e, c in edge_count.items() if c == 1 for v in e]] = False
+    interior[np.setdiff1d(np.arange(len(flowed_points)), flowed_faces.ravel())] = False
+    punctures = np.nonzero(interior & ((energy > cut_proxy.EnergyThreshold) |
+                                       (np.abs(omega) > cut_proxy.AngleDefectThreshold)))[0]
     check(fd.GetArray("NumberOfPunctures").GetValue(0) == len(punctures), label + ": NumberOfPunctures")
     check(set(punctures) <= set(seam_original), label + ": a puncture is not on the seams")
     print("%s: %d pieces, %d punctures, %d cut edges, seam length %.4g" % (
@@ -382,6 +393,131 @@ if shared_data and os.path.exists(hand_path) and os.path.exists(torus_path):
         Delete(proxy)
 else:
     print("skipped the real-mesh seam cut check: %s or %s not present" % (hand_path, torus_path))
+
+# 6. Developability Flatten: by its pvpython name, defaults equal to the C++ ones (the header's
+# ivar initializers), then the chain DevelopabilitySubdivide -> DevelopabilityFlow ->
+# DevelopabilitySeamCut -> DevelopabilityFlatten on the noisy sheet, with the distortion arrays
+# recomputed here from the 3D triangles and the texture coordinates.
+check("DevelopabilityFlatten" in globals(), "LoadPlugin did not define DevelopabilityFlatten()")
+DevelopabilityFlatten = globals()["DevelopabilityFlatten"]
+flatten_xml = root.find(".//SourceProxy[@name='DevelopabilityFlatten']")
+check(flatten_xml is not None and flatten_xml.get("label") == "Developability Flatten",
+      "label is not 'Developability Flatten'")
+header = os.path.join(os.path.dirname(os.path.abspath(xml_file)), "..", "Filters",
+                      "vtkDevelopabilityFlattenFilter.h")
+with open(header) as stream:
+    header_text = stream.read()
+flatten_defaults = {}
+for kind, name, value in re.findall(r"^\s*(double|int|bool) (\w+) = ([^;]+);", header_text, re.M):
+    flatten_defaults[name] = float(value) if kind == "double" else (1 if value == "true" else 0) if kind == "bool" else int(value)
+expected_flatten = {"PieceMargin": 0.05, "ResolveOverlaps": 1}
+check(flatten_defaults == expected_flatten,
+      "C++ defaults of Flatten %r, documented %r" % (flatten_defaults, expected_flatten))
+fine_sheet = globals()["DevelopabilitySubdivide"](Input=producer)
+flowed_sheet = DevelopabilityFlow(Input=fine_sheet, MaximumIterations=20, SubdivisionLevels=0)
+cut_sheet = DevelopabilitySeamCut(Input=flowed_sheet, EnergyThreshold=1e-4)
+flattened = DevelopabilityFlatten(Input=cut_sheet)
+for name, value in expected_flatten.items():
+    check(flattened.GetPropertyValue(name) == value,
+          "Flatten default of %s is %r, expected %r" % (name, flattened.GetPropertyValue(name), value))
+    xml_property = flatten_xml.find(".//*[@name='%s']" % name)
+    check(float(xml_property.get("default_values")) == value,
+          "Flatten XML default of %s is %s, expected %r" % (name, xml_property.get("default_values"), value))
+check(flatten_xml.find(".//DoubleVectorProperty[@name='PieceMargin']/DoubleRangeDomain[@min='0'][@max='10']") is not None,
+      "Flatten XML range of PieceMargin is not [0, 10]")
+check(flatten_xml.find(".//IntVectorProperty[@name='ResolveOverlaps']/BooleanDomain") is not None,
+      "Flatten XML ResolveOverlaps is not a boolean")
+check(flattened.GetProperty("MergeCoincidentPoints") is None, "Flatten has a MergeCoincidentPoints property")
+check(flattened.SMProxy.GetNumberOfOutputPorts() == 2, "Flatten does not have two output ports")
+check([flattened.SMProxy.GetOutputPortName(k) for k in range(2)] == ["Flattened Mesh", "Layout"],
+      "Flatten output port names: %r" % [flattened.SMProxy.GetOutputPortName(k) for k in range(2)])
+
+cut_out = servermanager.Fetch(cut_sheet, idx=0)
+mesh_out = servermanager.Fetch(flattened, idx=0)
+layout_out = servermanager.Fetch(flattened, idx=1)
+cut_points, cut_faces = mesh_arrays(cut_out)
+points, faces = mesh_arrays(mesh_out)
+layout_points, layout_faces = mesh_arrays(layout_out)
+split_points = mesh_out.GetFieldData().GetArray("OverlapSplits")
+if split_points is not None and split_points.GetValue(0) == 0:
+    check(np.array_equal(points, cut_points) and np.array_equal(faces, cut_faces),
+          "Flatten port 0 is not the cut mesh's points and triangles")
+check(len(faces) == len(cut_faces) and np.array_equal(points[faces], cut_points[cut_faces]),
+      "Flatten port 0 triangle c is not the cut mesh's triangle c")
+check(np.array_equal(layout_faces, faces), "Flatten port 1 has other triangles than port 0")
+names_ok = True
+for label, data in (("port 0", mesh_out), ("port 1", layout_out)):
+    pd, cd, fd = data.GetPointData(), data.GetCellData(), data.GetFieldData()
+    present = (pd.GetTCoords() is not None and pd.GetTCoords().GetName() == "Texture Coordinates"
+               and pd.GetTCoords().GetNumberOfComponents() == 2)
+    check(present, "Flatten %s: the active texture coordinates are not 'Texture Coordinates' (2 components)" % label)
+    for name in ("LogConformalFactor", "vtkOriginalPointIds"):
+        present = present and pd.GetArray(name) is not None
+        check(pd.GetArray(name) is not None, "Flatten %s lacks point array %s" % (label, name))
+    for name in ("QuasiConformalDistortion", "AreaDistortion", "PatchId"):
+        present = present and cd.GetArray(name) is not None
+        check(cd.GetArray(name) is not None, "Flatten %s lacks cell array %s" % (label, name))
+    for name in ("MeanAbsLogConformalFactor", "MaxAbsLogConformalFactor", "MaxQuasiConformalDistortion",
+                 "FlippedTriangles", "NumberOfPieces", "OverlappingPieces", "OverlapSplits"):
+        present = present and fd.GetArray(name) is not None
+        check(fd.GetArray(name) is not None, "Flatten %s lacks field array %s" % (label, name))
+    names_ok = names_ok and present
+if names_ok:
+    pd, cd, fd = mesh_out.GetPointData(), mesh_out.GetCellData(), mesh_out.GetFieldData()
+    check(cd.GetArray("PatchId").GetDataType() == vtk.VTK_INT, "Flatten PatchId is not int")
+    check(fd.GetArray("FlippedTriangles").GetDataType() == vtk.VTK_INT, "FlippedTriangles is not int")
+    uv = vtk_to_numpy(pd.GetTCoords()).astype(float)
+    check(np.all(layout_points[:, 2] == 0.0), "Flatten port 1 is not flat (z != 0)")
+    check(np.array_equal(uv, layout_points[:, :2]), "Texture Coordinates differ from port 1's x, y")
+    patch_id = vtk_to_numpy(cd.GetArray("PatchId"))
+    pieces = fd.GetArray("NumberOfPieces").GetValue(0)
+    check(len(np.unique(patch_id)) == pieces, "PatchId has %d values for NumberOfPieces %d" % (len(np.unique(patch_id)), pieces))
+    splits = fd.GetArray("OverlapSplits").GetValue(0)
+    check(pieces == cut_out.GetFieldData().GetArray("NumberOfPieces").GetValue(0) + splits,
+          "Flatten's NumberOfPieces is not Seam Cut's plus one per overlap split")
+    check(fd.GetArray("OverlappingPieces").GetValue(0) == 0, "a piece still overlaps itself after splitting")
+    flipped = fd.GetArray("FlippedTriangles").GetValue(0)
+    check(flipped == 0, "Subdivide -> Flow -> Seam Cut -> Flatten: %d flipped triangles" % flipped)
+    mean_log = fd.GetArray("MeanAbsLogConformalFactor").GetValue(0)
+    check(mean_log < 0.1, "MeanAbsLogConformalFactor %g is not small after the flow" % mean_log)
+    # Independent recomputation: the Jacobian of each triangle's map 3D -> 2D in an orthonormal
+    # frame of the triangle, its singular values, the signed area ratio, the per-vertex log scale.
+    a, b, c = (points[faces[:, k]] for k in range(3))
+    e1, e2 = b - a, c - a
+    x_axis = e1 / np.linalg.norm(e1, axis=1)[:, None]
+    y_axis = e2 - np.einsum("ij,ij->i", e2, x_axis)[:, None] * x_axis
+    y_axis /= np.linalg.norm(y_axis, axis=1)[:, None]
+    source = np.stack([np.stack([np.einsum("ij,ij->i", e1, x_axis), np.einsum("ij,ij->i", e2, x_axis)], axis=1),
+                       np.stack([np.einsum("ij,ij->i", e1, y_axis), np.einsum("ij,ij->i", e2, y_axis)], axis=1)], axis=1)
+    target = np.stack([uv[faces[:, 1]] - uv[faces[:, 0]], uv[faces[:, 2]] - uv[faces[:, 0]]], axis=2)
+    jacobian = target @ np.linalg.inv(source)
+    sigma = np.linalg.svd(jacobian, compute_uv=False)
+    determinant = np.linalg.det(jacobian)
+    check(np.all(determinant > 0), "recomputed: %d layout triangles are flipped" % np.count_nonzero(determinant <= 0))
+    qc = vtk_to_numpy(cd.GetArray("QuasiConformalDistortion"))
+    area_ratio = vtk_to_numpy(cd.GetArray("AreaDistortion"))
+    check(np.allclose(qc, sigma[:, 0] / sigma[:, 1], rtol=1e-6, atol=0), "QuasiConformalDistortion is not sigma1/sigma2")
+    check(np.allclose(area_ratio, determinant, rtol=1e-6, atol=0), "AreaDistortion is not the signed area ratio")
+    area3d = 0.5 * np.linalg.norm(np.cross(e1, e2), axis=1)
+    around3d = np.bincount(faces.ravel(), np.repeat(area3d, 3), minlength=len(points))
+    around2d = np.bincount(faces.ravel(), np.repeat(area3d * determinant, 3), minlength=len(points))
+    log_factor = vtk_to_numpy(pd.GetArray("LogConformalFactor"))
+    check(np.allclose(log_factor, 0.5 * np.log(around2d / around3d), rtol=1e-6, atol=1e-12),
+          "LogConformalFactor is not half the log of the area ratio around each point")
+    check(abs(mean_log - np.mean(np.abs(log_factor))) <= 1e-9, "MeanAbsLogConformalFactor is not the mean of |LogConformalFactor|")
+    check(abs(fd.GetArray("MaxQuasiConformalDistortion").GetValue(0) - qc.max()) <= 1e-12 * qc.max(),
+          "MaxQuasiConformalDistortion is not the max of QuasiConformalDistortion")
+    # True scale: every edge keeps its length up to the (small) distortion of a nearly developable piece.
+    edge_3d = np.linalg.norm(np.concatenate([e1, e2, c - b]), axis=1)
+    edge_2d = np.linalg.norm(np.concatenate([uv[faces[:, 1]] - uv[faces[:, 0]], uv[faces[:, 2]] - uv[faces[:, 0]],
+                                             uv[faces[:, 2]] - uv[faces[:, 1]]]), axis=1)
+    ratio = edge_2d / edge_3d
+    check(abs(np.median(ratio) - 1.0) < 0.02, "the layout is not at true scale: median edge-length ratio %g" % np.median(ratio))
+    print("subdivide -> flow -> cut -> flatten, noisy sheet: %d pieces (%d overlap splits), flipped %d, "
+          "mean |log sigma| %.3g, max QC %.4g, edge-length ratio %.4f .. %.4f" % (
+              pieces, splits, flipped, mean_log, qc.max(), ratio.min(), ratio.max()))
+for proxy in (flattened, cut_sheet, flowed_sheet, fine_sheet):
+    Delete(proxy)
 
 for proxy in (sheet_flow, producer, flow, sphere):
     Delete(proxy)

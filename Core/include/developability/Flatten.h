@@ -15,6 +15,10 @@
 /// 3. the boundary curve: tangents turned by k̃, edge lengths e^{(u_i+u_j)/2} ℓ_ij, closed by the
 ///    smallest change of the lengths in the norm Σ (ℓ* − ℓ̃)²/ℓ̃ (BFF §4.3);
 /// 4. the interior by harmonic extension of both coordinates (A_II x_I = −A_IB x_B).
+/// 5. while a piece's layout overlaps itself (two boundary segments cross), split it along the
+///    shortest interior path from the middle of the shorter boundary arc between the crossing
+///    segments to the other arc, and flatten the parts again (the paper split such layouts by
+///    hand).
 /// Then the quality measures of each triangle's map f: 3D → 2D (singular values σ₁ ≥ σ₂ of its
 /// Jacobian) and a shelf packing of the pieces, each turned so that its principal axis is
 /// horizontal.
@@ -30,12 +34,22 @@ struct FlattenOptions
 {
   /// Gap between pieces in the layout, as a fraction of the largest piece's extent.
   double pieceMargin = 0.05;
+  /// Split pieces whose layout overlaps itself (boundary segments crossing) along a short path
+  /// between the crossing segments and flatten again, until none overlaps.
+  bool resolveOverlaps = true;
+  /// Upper bound on those splits (the pieces still overlapping are then reported).
+  int maximumOverlapSplits = 10000;
 };
 
 struct FlattenResult
 {
-  /// Per input vertex: its position in the flat layout (true scale, the input's units). Isolated
-  /// vertices get (0, 0).
+  /// The flattened mesh: the input, with vertices duplicated along the paths that split
+  /// overlapping pieces (none when no piece overlapped). Face f is input face f.
+  TriangleMesh mesh;
+  /// For each vertex of mesh, the input vertex it is a copy of.
+  std::vector<Index> originalVertex;
+  /// Per vertex of mesh: its position in the flat layout (true scale, the input's units).
+  /// Isolated vertices get (0, 0).
   Eigen::MatrixX2d layout;
   /// Per face: its piece 0 … numberOfPieces−1 (pieces numbered by their smallest face).
   std::vector<Index> patchId;
@@ -54,6 +68,12 @@ struct FlattenResult
   /// Per piece: the relative change of the boundary lengths needed to close its curve
   /// (‖ℓ* − ℓ̃‖ / ‖ℓ̃‖): small when the piece is nearly developable.
   std::vector<double> closingCorrection;
+  /// Per piece: pairs of boundary segments that cross in the layout (touching or lying on each
+  /// other, as the two sides of a closed-up slit do, is allowed). A flip-free piece with 0 does
+  /// not overlap itself (a locally injective map of a disk with a simple boundary is injective).
+  std::vector<Index> boundaryCrossings;
+  Index overlappingPieces = 0; ///< pieces with boundary crossings (after the splitting)
+  Index overlapSplits = 0;     ///< paths cut to remove overlaps
 };
 
 /// Flattens every piece of @p mesh (BFF with u = 0 on the boundary; construction in the file

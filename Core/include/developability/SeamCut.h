@@ -1,9 +1,9 @@
 #pragma once
 /// @file SeamCut.h
 /// Cutting a piecewise developable design open along its seams (paper §4.4): every vertex whose
-/// energy exceeds ε becomes a puncture, and a cut graph through all punctures, all boundary loops
-/// and (for genus g > 0) a system of 2g loops makes every resulting piece a topological disk, so
-/// that each piece can be flattened.
+/// energy exceeds ε (or whose angle defect exceeds a second threshold) becomes a puncture, and a
+/// cut graph through all punctures, all boundary loops and (for genus g > 0) a system of 2g loops
+/// makes every resulting piece a topological disk, so that each piece can be flattened.
 ///
 /// Construction (one pass over the whole mesh, components independent):
 /// 1. Edge weights w(e) = |e| · (lengthWeight + rulingWeight · (1 − a_e)), a_e ∈ [0, 1] the mean
@@ -41,6 +41,10 @@ struct SeamCutOptions
   /// ε of §4.4: interior vertices with energy E_i > ε are punctures. The paper's Fig. 20 uses
   /// ε = 0.01 … 0.001.
   double energyThreshold = 1e-3;
+  /// Interior vertices with |Ω_i| > this angle defect (radians) are punctures as well: a cone
+  /// point cannot be flattened without distortion, and the covariance energy misses the SPIKE
+  /// configurations (§4.1, Fig. 9), which have small λ but large Ω. ∞ disables the test.
+  double angleDefectThreshold = 0.05;
   /// Weight of the edge length in w(e) (≥ 0).
   double lengthWeight = 1.0;
   /// Weight of the misalignment with the rulings, times the length, in w(e) (≥ 0). The two
@@ -66,7 +70,8 @@ struct SeamCutResult
   std::vector<double> seamLengths; ///< length of each polyline, in the input's units
   double seamLength = 0.0;         ///< total length of the cut edges
   Index cutEdges = 0;              ///< number of (input) edges on the cut
-  /// Input vertices with E_i > ε, ascending; every one lies on the cut. (The root a closed
+  /// Interior input vertices with E_i > ε or |Ω_i| > angleDefectThreshold, ascending; every one
+  /// lies on the cut. (The root a closed
   /// component without punctures gets is not listed.)
   std::vector<Index> punctures;
 };

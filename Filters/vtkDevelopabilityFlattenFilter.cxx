@@ -1,0 +1,255 @@
+#include "vtkDevelopabilityFlattenFilter.h"
+
+#include "vtkDevelopabilityArrayNames.h"
+#include "vtkDevelopabilityMeshConversion.h"
+
+#include "developability/Errors.h"
+#include "developability/Flatten.h"
+
+#include "vtkCellData.h"
+#include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <exception>
+#include <stdexcept>
+#include <vector>
+
+vtkStandardNewMacro(vtkDevelopabilityFlattenFilter);
+
+static_assert(developability::FlattenOptions{}.pieceMargin == 0.05 &&
+    developability::FlattenOptions{}.resolveOverlaps,
+  "the PieceMargin and ResolveOverlaps defaults of vtkDevelopabilityFlattenFilter.h (and "
+  "Developability.xml) must equal those of FlattenOptions");
+
+namespace
+{
+
+namespace conversion = vtkDevelopabilityMeshConversion;
+namespace names = vtkDevelopabilityArrayNames;
+
+/// Removes the active normals of @p attributes, if any (whatever their name).
+void removeNormals(vtkDataSetAttributes* attributes)
+{
+  vtkDataArray* normals = attributes->GetNormals();
+  for (int a = 0; normals && a < attributes->GetNumberOfArrays(); ++a)
+  {
+    if (attributes->GetAbstractArray(a) == normals)
+    {
+      attributes->RemoveArray(a);
+      return;
+    }
+  }
+}
+
+/// Port 0: the triangulated input (its points, triangles, point and cell arrays, normals
+/// included: nothing moved) with the points that overlap splitting duplicated, the input's field
+/// data, and the flattening's arrays.
+vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshInput& source,
+  vtkPolyData* input, const developability::FlattenResult& result)
+{
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (result.mesh.numberOfVertices() == source.mesh.numberOfVertices())
+  {
+    mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->SetPoints(source.triangles->GetPoints());
+    mesh->SetPolys(source.triangles->GetPolys());
+    mesh->GetPointData()->PassData(source.triangles->GetPointData());
+  }
+  else
+  {
+    // Split: each copy at its input point's position, with that point's data (normals included).
+    mesh = conversion::makeTriangleSurface(result.mesh.vertices, result.mesh.faces);
+    vtkPointData* inPD = source.triangles->GetPointData();
+    vtkPointData* outPD = mesh->GetPointData();
+    const vtkIdType nPoints = result.mesh.vertices.rows();
+    outPD->CopyAllocate(inPD, nPoints);
+    std::vector<vtkIdType> originalIds(static_cast<size_t>(nPoints));
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      originalIds[p] = source.meshToInputPoint[result.originalVertex[p]];
+      outPD->CopyData(inPD, originalIds[p], p);
+    }
+    // The copies map back to the input (a cut mesh's own vtkOriginalPointIds were just copied).
+    if (!inPD->GetArray(names::vtkOriginalPointIds))
+    {
+      conversion::setPointIdArray(mesh, names::vtkOriginalPointIds, originalIds);
+    }
+  }
+  mesh->GetCellData()->PassData(source.triangles->GetCellData()); // face f = input triangle f
+  mesh->GetFieldData()->PassData(input->GetFieldData());
+
+  // (u, v) per point: the layout at true scale, the active texture coordinates.
+  const vtkIdType nPoints = static_cast<vtkIdType>(result.layout.rows());
+  vtkNew<vtkDoubleArray> textureCoordinates;
+  textureCoordinates->SetName(names::TextureCoordinates);
+  textureCoordinates->SetNumberOfComponents(2);
+  textureCoordinates->SetNumberOfTuples(nPoints);
+  for (vtkIdType p = 0; p < nPoints; ++p)
+  {
+    const double uv[2] = { result.layout(p, 0), result.layout(p, 1) };
+    textureCoordinates->SetTypedTuple(p, uv);
+  }
+  vtkPointData* pointData = mesh->GetPointData();
+  pointData->RemoveArray(names::TextureCoordinates);
+  pointData->SetTCoords(textureCoordinates); // replaces the input's active texture coordinates
+  conversion::setPointArray(mesh, names::LogConformalFactor, result.logConformalFactor);
+
+  const auto perFace = [](const Eigen::VectorXd& values)
+  { return std::vector<double>(values.data(), values.data() + values.size()); };
+  conversion::setCellArray(
+    mesh, names::QuasiConformalDistortion, perFace(result.quasiConformalDistortion));
+  conversion::setCellArray(mesh, names::AreaDistortion, perFace(result.areaDistortion));
+  conversion::setCellArray(mesh, names::PatchId, result.patchId);
+
+  conversion::setFieldArray(mesh, names::MeanAbsLogConformalFactor,
+    std::vector<double>{ result.meanAbsLogConformalFactor });
+  conversion::setFieldArray(
+    mesh, names::MaxAbsLogConformalFactor, std::vector<double>{ result.maxAbsLogConformalFactor });
+  conversion::setFieldArray(mesh, names::MaxQuasiConformalDistortion,
+    std::vector<double>{ result.maxQuasiConformalDistortion });
+  conversion::setFieldArray(
+    mesh, names::FlippedTriangles, static_cast<int>(result.flippedTriangles));
+  conversion::setFieldArray(mesh, names::NumberOfPieces, static_cast<int>(result.numberOfPieces));
+  conversion::setFieldArray(
+    mesh, names::OverlappingPieces, static_cast<int>(result.overlappingPieces));
+  conversion::setFieldArray(mesh, names::OverlapSplits, static_cast<int>(result.overlapSplits));
+  return mesh;
+}
+
+/// Port 1: @p mesh with its points moved to (u, v, 0) and its (now meaningless) normals dropped.
+vtkSmartPointer<vtkPolyData> buildLayout(
+  vtkPolyData* mesh, const developability::FlattenResult& result)
+{
+  auto layout = vtkSmartPointer<vtkPolyData>::New();
+  layout->ShallowCopy(mesh);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(result.layout.rows()));
+  for (Eigen::Index p = 0; p < result.layout.rows(); ++p)
+  {
+    points->SetPoint(static_cast<vtkIdType>(p), result.layout(p, 0), result.layout(p, 1), 0.0);
+  }
+  layout->SetPoints(points);
+  removeNormals(layout->GetPointData());
+  removeNormals(layout->GetCellData());
+  return layout;
+}
+
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkDevelopabilityFlattenFilter::vtkDevelopabilityFlattenFilter()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+void vtkDevelopabilityFlattenFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "PieceMargin: " << this->PieceMargin << "\n";
+  os << indent << "ResolveOverlaps: " << (this->ResolveOverlaps ? "On" : "Off") << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlattenFilter::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+  vtkPolyData* layoutOutput = vtkPolyData::GetData(outputVector, 1);
+  if (!input || !output || !layoutOutput)
+  {
+    vtkErrorMacro("Missing input or output vtkPolyData.");
+    return 0;
+  }
+  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  {
+    return 1; // empty input gives empty outputs
+  }
+
+  try
+  {
+    this->UpdateProgress(0.0);
+    // Never merge: the duplicated seam points of a cut mesh are the cut (SPEC §3).
+    const conversion::TriangleMeshInput source = conversion::extractTriangleMesh(input, false);
+    if (source.ignoredVertexCells > 0 || source.ignoredLineCells > 0)
+    {
+      vtkWarningMacro("Ignoring " << source.ignoredVertexCells << " vertex cells and "
+                                  << source.ignoredLineCells
+                                  << " line cells: only surfaces are flattened.");
+    }
+    if (source.mesh.empty())
+    {
+      return 1; // no surface cells: empty outputs
+    }
+    this->UpdateProgress(0.1);
+    if (this->GetAbortExecute())
+    {
+      vtkWarningMacro("Developability Flatten aborted before flattening: the outputs are empty.");
+      return 1;
+    }
+
+    developability::FlattenOptions options;
+    options.pieceMargin = this->PieceMargin;
+    options.resolveOverlaps = this->ResolveOverlaps;
+    const developability::FlattenResult result =
+      developability::flattenPieces(source.mesh, options);
+    const Eigen::Index nV = result.mesh.vertices.rows();
+    const Eigen::Index nF = source.mesh.faces.rows();
+    if (result.mesh.faces.rows() != nF || nV < source.mesh.vertices.rows() ||
+      static_cast<Eigen::Index>(result.originalVertex.size()) != nV || result.layout.rows() != nV ||
+      result.logConformalFactor.size() != nV ||
+      static_cast<Eigen::Index>(result.patchId.size()) != nF ||
+      result.quasiConformalDistortion.size() != nF || result.areaDistortion.size() != nF)
+    {
+      throw std::logic_error("the flattening result does not match the mesh's size");
+    }
+    if (result.overlappingPieces > 0)
+    {
+      vtkWarningMacro(<< result.overlappingPieces
+                      << (result.overlappingPieces == 1 ? " piece overlaps" : " pieces overlap")
+                      << " itself in the layout"
+                      << (this->ResolveOverlaps ? " after splitting" : " (ResolveOverlaps is off)")
+                      << ".");
+    }
+    this->UpdateProgress(0.9);
+
+    vtkSmartPointer<vtkPolyData> mesh = buildFlattenedMesh(source, input, result);
+    vtkSmartPointer<vtkPolyData> layout = buildLayout(mesh, result);
+    output->ShallowCopy(mesh);
+    layoutOutput->ShallowCopy(layout);
+    this->UpdateProgress(1.0);
+  }
+  catch (const developability::TopologyError& error)
+  {
+    vtkErrorMacro("Cannot flatten this mesh: " << error.what() << ".");
+    output->Initialize();
+    layoutOutput->Initialize();
+    return 0;
+  }
+  catch (const developability::InvalidInputError& error)
+  {
+    vtkErrorMacro("Cannot flatten this mesh: " << error.what() << ".");
+    output->Initialize();
+    layoutOutput->Initialize();
+    return 0;
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorMacro("Developability Flatten failed: " << error.what());
+    output->Initialize();
+    layoutOutput->Initialize();
+    return 0;
+  }
+  return 1;
+}

@@ -1,0 +1,94 @@
+/**
+ * @class   vtkDevelopabilityFlattenFilter
+ * @brief   Flattens disk-shaped pieces into a true-scale layout (texture coordinates + flat mesh).
+ *
+ * Stein, Grinspun and Crane, "Developability of Triangle Meshes" (SIGGRAPH 2018), §4.4: the pieces
+ * of a cut, piecewise developable surface are flattened by boundary first flattening (Sawhney and
+ * Crane, "Boundary First Flattening", ACM TOG 2017) with zero log scale factor on the boundary
+ * (boundary lengths kept; conformal, isometric on exactly developable pieces), at true scale, and
+ * laid out side by side without touching, each turned so that its principal axis is horizontal.
+ * With ResolveOverlaps, a piece whose layout overlaps itself (two boundary segments cross) is
+ * split along a short interior path between the crossing segments and flattened again, until no
+ * piece overlaps (the paper split such layouts by hand).
+ *
+ * Input: vtkPolyData whose connected components are topological disks, typically the cut mesh of
+ * Developability Seam Cut (port 0), or any disk-topology mesh. Coincident points are **never
+ * merged**: the duplicated points along Seam Cut's seams are the cut. Polygons and strips are
+ * triangulated; lines and vertices are ignored with a warning. The mesh must be manifold,
+ * consistently oriented, finite and free of zero-area triangles, and every piece must be a disk;
+ * otherwise the filter reports the problem (a piece that is not a disk by its number, Euler
+ * characteristic and boundary loops) and fails with empty outputs. The input is never modified.
+ *
+ * Output port 0, the flattened mesh: the input points (unchanged, same order) and the triangulated
+ * input's triangles (cell c = triangle c of the triangulated input), with the input's point, cell
+ * and field arrays (input texture coordinates are replaced; an input PatchId, LogConformalFactor,
+ * ... is replaced by the new one). When overlap splitting cut a piece, the points on the split
+ * paths are duplicated as Seam Cut duplicates them (points ordered by input point, the copies of
+ * one point next to each other, at its position, with its point data) and, unless the input has
+ * one, a point array vtkOriginalPointIds (vtkIdType: the input point of each point) is added.
+ * Added arrays:
+ * - point data: the active texture coordinates "Texture Coordinates" (double, 2 components: the
+ *   layout position, in the input's length units, not normalized) and LogConformalFactor (double:
+ *   ½ log of the layout-to-3D area ratio of the point's triangles; 0 = no scale change);
+ * - cell data: QuasiConformalDistortion (double: σ₁/σ₂ of the triangle's map 3D → 2D, 1 =
+ *   conformal, +inf for a flipped triangle), AreaDistortion (double: signed area ratio σ₁σ₂,
+ *   negative for a flipped triangle) and PatchId (int: the piece 0 … NumberOfPieces − 1, pieces
+ *   numbered by their smallest triangle);
+ * - field data: MeanAbsLogConformalFactor, MaxAbsLogConformalFactor, MaxQuasiConformalDistortion
+ *   (double), FlippedTriangles, NumberOfPieces, OverlappingPieces (pieces still overlapping
+ *   themselves; a warning when not 0) and OverlapSplits (paths cut to remove overlaps) (int).
+ *
+ * Output port 1, the layout: the same points, triangles and arrays as port 0, with every point at
+ * (u, v, 0), its texture coordinates; point and cell normals are dropped (they no longer apply).
+ *
+ * Empty input gives empty outputs without error. Progress is reported from 0 to 1; the abort flag
+ * is checked before flattening (an aborted run gives empty outputs and a warning).
+ */
+#ifndef vtkDevelopabilityFlattenFilter_h
+#define vtkDevelopabilityFlattenFilter_h
+
+#include "DevelopabilityFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilityFlattenFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkDevelopabilityFlattenFilter* New();
+  vtkTypeMacro(vtkDevelopabilityFlattenFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Gap between neighbouring pieces in the layout, as a fraction of the largest piece's extent.
+   * Default 0.05; range [0, 10].
+   */
+  vtkSetClampMacro(PieceMargin, double, 0.0, 10.0);
+  vtkGetMacro(PieceMargin, double);
+  ///@}
+
+  ///@{
+  /**
+   * Split pieces whose layout overlaps itself (two boundary segments cross) along a short interior
+   * path between the crossing segments and flatten the parts again, until none overlaps. Off: such
+   * pieces stay whole (reported in OverlappingPieces, with a warning). Default on.
+   */
+  vtkSetMacro(ResolveOverlaps, bool);
+  vtkGetMacro(ResolveOverlaps, bool);
+  vtkBooleanMacro(ResolveOverlaps, bool);
+  ///@}
+
+protected:
+  vtkDevelopabilityFlattenFilter();
+  ~vtkDevelopabilityFlattenFilter() override = default;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double PieceMargin = 0.05;
+  bool ResolveOverlaps = true;
+
+private:
+  vtkDevelopabilityFlattenFilter(const vtkDevelopabilityFlattenFilter&) = delete;
+  void operator=(const vtkDevelopabilityFlattenFilter&) = delete;
+};
+
+#endif
