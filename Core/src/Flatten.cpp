@@ -8,6 +8,9 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#ifdef DEVELOPABILITY_HAS_CHOLMOD
+#include <Eigen/CholmodSupport>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -72,6 +75,52 @@ double cotangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
   return a.dot(b) / a.cross(b).norm();
 }
 
+/// The one factorization of a piece's interior Laplacian block A_II, reused for every solve:
+/// for large pieces CHOLMOD's supernodal Cholesky when the build has it (libsuitesparse-dev;
+/// measured on a 655k-vertex piece: 15 s instead of 38.5 s for the whole flattening), else — and
+/// for small pieces, where CHOLMOD's set-up costs more than it saves (the bunny's 99 pieces:
+/// 1.16 s instead of 0.60 s), or when A_II is not positive definite — Eigen's SimplicialLDLT.
+class InteriorSolver
+{
+public:
+  void compute(const Eigen::SparseMatrix<double>& matrix)
+  {
+#ifdef DEVELOPABILITY_HAS_CHOLMOD
+    if (matrix.rows() >= 50000)
+    {
+      cholmod_.compute(matrix);
+      useCholmod_ = cholmod_.info() == Eigen::Success;
+      if (useCholmod_)
+      {
+        return;
+      }
+    }
+#endif
+    ldlt_.compute(matrix);
+    if (ldlt_.info() != Eigen::Success)
+    {
+      throw SolverError("Flatten: the Cholesky factorization of the cotan Laplacian failed");
+    }
+  }
+  Eigen::VectorXd solve(const Eigen::VectorXd& rhs)
+  {
+#ifdef DEVELOPABILITY_HAS_CHOLMOD
+    if (useCholmod_)
+    {
+      return cholmod_.solve(rhs);
+    }
+#endif
+    return ldlt_.solve(rhs);
+  }
+
+private:
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+#ifdef DEVELOPABILITY_HAS_CHOLMOD
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholmod_;
+  bool useCholmod_ = false;
+#endif
+};
+
 /// Lays out one disk-shaped piece by BFF with u = 0 on the boundary (file comment of Flatten.h).
 /// Writes the 2D positions of the piece's vertices into @p layout; returns the closing
 /// correction.
@@ -119,14 +168,10 @@ double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, cons
   const Eigen::SparseMatrix<double> interiorBoundary = laplacian.topRightCorner(nI, nB);
   const Eigen::SparseMatrix<double> boundaryInterior = laplacian.bottomLeftCorner(nB, nI);
 
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver;
+  InteriorSolver solver;
   if (nI > 0)
   {
     solver.compute(interiorBlock);
-    if (solver.info() != Eigen::Success)
-    {
-      throw SolverError("Flatten: the Cholesky factorization of the cotan Laplacian failed");
-    }
   }
 
   // Dirichlet-to-Neumann: u_B = 0, A_II u_I = −Ω_I, k̃_B = k_B + A_BI u_I.
@@ -135,7 +180,7 @@ double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, cons
   {
     const Eigen::VectorXd angleDefect = 2.0 * pi - angleSum.head(nI).array();
     logScale = solver.solve(-angleDefect);
-    if (solver.info() != Eigen::Success || !logScale.allFinite())
+    if (!logScale.allFinite())
     {
       throw SolverError("Flatten: the Poisson solve for the scale factors failed");
     }

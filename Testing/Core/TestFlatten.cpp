@@ -367,3 +367,14 @@ TEST(Flatten, OverlappingSpiralIsSplitIntoPiecesThatDoNotOverlap)
   // Nearly isometric still.
   EXPECT_LT(r.meanAbsLogConformalFactor, 0.01);
 }
+
+TEST(Flatten, LargePieceTakesTheLargeFactorizationPathAndStaysExact)
+{
+  // 240 × 240 quads: 57,121 vertices, over the size at which CHOLMOD (when built in) factorizes.
+  const TriangleMesh sheet = makeSheet(240, 240,
+    [](double s, double t) { return Eigen::Vector3d(3.0 * s, 2.0 * t + 0.1 * s * s, 0.0); });
+  const FlattenResult r = flattenPieces(sheet);
+  EXPECT_EQ(r.flippedTriangles, 0);
+  EXPECT_LT(worstEdgeLengthError(sheet, r), 1e-8);
+  EXPECT_LT(r.maxAbsLogConformalFactor, 1e-8);
+}
