@@ -18,6 +18,7 @@
 #include <numeric>
 #include <queue>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -565,13 +566,14 @@ bool shortestInteriorPath(const TriangleMesh& mesh, const HalfedgeMesh& connecti
   return target >= 0;
 }
 
-/// Marks in @p cutEdges a path that splits @p piece so that boundary segments @p crossing.first
-/// and @p crossing.second end up in different pieces: the shortest interior path from the middle
-/// vertex of the shorter boundary arc between the two segments (or, failing that, the nearest
-/// vertex of that arc with such a path) to the other arc. Returns false when there is none.
-bool markSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
+/// The halfedges (into @p path) of a path that splits @p piece so that boundary segments @p
+/// crossing.first and @p crossing.second end up in different pieces: the shortest interior path
+/// from the middle vertex of the shorter boundary arc between the two segments (or, failing that,
+/// the nearest vertex of that arc with such a path) to the other arc. Returns false when there is
+/// none.
+bool findSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
   const Piece& piece, std::pair<Index, Index> crossing, std::vector<Index>& loopPosition,
-  std::vector<char>& cutEdges)
+  std::vector<Index>& path)
 {
   const std::vector<Index>& loop = piece.boundary;
   const Index n = static_cast<Index>(loop.size());
@@ -589,7 +591,6 @@ bool markSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
     const bool inA = position > s && position <= t;
     return fromA ? !inA : inA;
   };
-  std::vector<Index> path;
   bool found = false;
   const Index middle = (count - 1) / 2;
   for (Index k = 0; k < count && !found; ++k)
@@ -606,10 +607,6 @@ bool markSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
   for (Index m = 0; m < n; ++m)
   {
     loopPosition[loop[m]] = -1;
-  }
-  for (const Index h : path)
-  {
-    cutEdges[connectivity.edge(h)] = 1;
   }
   return found;
 }
@@ -658,11 +655,29 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
     return result;
   }
 
-  // Flatten; while a piece overlaps itself, split it between two crossing boundary segments and
-  // flatten again.
+  // The splits are kept as edges of the input, and the current mesh is always the input cut
+  // along all of them (cutting along paths one after the other or all at once is the same).
+  const HalfedgeMesh inputConnectivity(mesh.faces, mesh.numberOfVertices());
+  std::unordered_map<long long, Index> inputEdgeOf;
+  const auto pairKey = [](Index a, Index b)
+  { return static_cast<long long>(std::min(a, b)) << 32 | static_cast<long long>(std::max(a, b)); };
+  for (Index e = 0; e < inputConnectivity.numberOfEdges(); ++e)
+  {
+    inputEdgeOf[pairKey(inputConnectivity.tail(2 * e), inputConnectivity.head(2 * e))] = e;
+  }
+  std::vector<char> splitEdges(static_cast<size_t>(inputConnectivity.numberOfEdges()), 0);
+  std::vector<std::vector<Index>> paths; // the input edges of each split
+  const auto recut = [&]()
+  {
+    EdgeCutResult cut = cutAlongEdges(mesh, inputConnectivity, splitEdges);
+    result.mesh = std::move(cut.mesh);
+    result.originalVertex = std::move(cut.originalVertex);
+  };
+
+  // Flattens every piece of result.mesh into result.layout.
   PieceSet set;
   std::vector<std::vector<std::pair<Index, Index>>> crossings;
-  while (true)
+  const auto flattenAll = [&]()
   {
     const TriangleMesh& current = result.mesh;
     const Index nV = current.numberOfVertices();
@@ -671,7 +686,7 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
     set = findPieces(current, connectivity);
     const Index numberOfPieces = static_cast<Index>(set.pieces.size());
     result.layout = Eigen::MatrixX2d::Zero(nV, 2);
-    result.closingCorrection.resize(static_cast<size_t>(numberOfPieces));
+    result.closingCorrection.assign(static_cast<size_t>(numberOfPieces), 0.0);
     std::vector<Index> local(static_cast<size_t>(nV), -1);
     crossings.assign(static_cast<size_t>(numberOfPieces), {});
     for (Index p = 0; p < numberOfPieces; ++p)
@@ -680,38 +695,181 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
         flattenPiece(current, geometry, set.pieces[p], local, result.layout);
       crossings[p] = boundaryCrossings(set.pieces[p].boundary, result.layout);
     }
-    if (!options.resolveOverlaps || result.overlapSplits >= options.maximumOverlapSplits)
-    {
-      break;
-    }
-    std::vector<char> cutEdges(static_cast<size_t>(connectivity.numberOfEdges()), 0);
-    std::vector<Index>& loopPosition = local; // reused: −1 everywhere
-    std::fill(loopPosition.begin(), loopPosition.end(), -1);
+  };
+
+  // While a piece overlaps itself, split it between two crossing boundary segments.
+  flattenAll();
+  while (options.resolveOverlaps && result.overlapSplits < options.maximumOverlapSplits)
+  {
+    const TriangleMesh& current = result.mesh;
+    const HalfedgeMesh connectivity(current.faces, current.numberOfVertices());
+    std::vector<Index> loopPosition(static_cast<size_t>(current.numberOfVertices()), -1);
     Index splits = 0;
-    for (Index p = 0;
-         p < numberOfPieces && result.overlapSplits + splits < options.maximumOverlapSplits; ++p)
+    for (Index p = 0; p < static_cast<Index>(set.pieces.size()) &&
+         result.overlapSplits + splits < options.maximumOverlapSplits;
+         ++p)
     {
-      if (!crossings[p].empty() &&
-        markSeparatingPath(current, connectivity, set.pieces[p],
+      std::vector<Index> path;
+      if (crossings[p].empty() ||
+        !findSeparatingPath(current, connectivity, set.pieces[p],
           widestCrossing(crossings[p], static_cast<Index>(set.pieces[p].boundary.size())),
-          loopPosition, cutEdges))
+          loopPosition, path))
       {
-        ++splits;
+        continue;
       }
+      std::vector<Index> edges;
+      for (const Index h : path)
+      {
+        const Index e = inputEdgeOf.at(pairKey(result.originalVertex[connectivity.tail(h)],
+          result.originalVertex[connectivity.head(h)]));
+        splitEdges[e] = 1;
+        edges.push_back(e);
+      }
+      paths.push_back(std::move(edges));
+      ++splits;
     }
     if (splits == 0)
     {
       break;
     }
-    EdgeCutResult cut = cutAlongEdges(current, connectivity, cutEdges);
-    for (Index& origin : cut.originalVertex)
-    {
-      origin = result.originalVertex[origin];
-    }
-    result.originalVertex = std::move(cut.originalVertex);
-    result.mesh = std::move(cut.mesh);
     result.overlapSplits += splits;
+    recut();
+    flattenAll();
   }
+
+  // Re-glue: undo each split, smallest pieces first, whose merged piece flattens without a
+  // crossing or a flipped triangle (splits are found greedily and some turn out unnecessary once
+  // the pieces around them are separate). Each trial flattens only the merged piece.
+  if (!paths.empty())
+  {
+    const Index numberOfPieces = static_cast<Index>(set.pieces.size());
+    DisjointSets groups(numberOfPieces);
+    std::vector<std::vector<Index>> groupFaces(static_cast<size_t>(numberOfPieces));
+    for (Index p = 0; p < numberOfPieces; ++p)
+    {
+      groupFaces[p] = set.pieces[p].faces;
+    }
+    const std::vector<Index> patchAtSplit = set.patchId;
+    // The pieces (groups) along both sides of a split: removing it glues all of them together.
+    const auto sides = [&](const std::vector<Index>& edges)
+    {
+      std::vector<Index> found;
+      for (const Index e : edges)
+      {
+        found.push_back(groups.find(patchAtSplit[inputConnectivity.face(2 * e)]));
+        found.push_back(groups.find(patchAtSplit[inputConnectivity.face(2 * e + 1)]));
+      }
+      std::sort(found.begin(), found.end());
+      found.erase(std::unique(found.begin(), found.end()), found.end());
+      return found;
+    };
+    std::vector<size_t> order(paths.size());
+    std::iota(order.begin(), order.end(), 0);
+    const auto smallestSide = [&](size_t k)
+    {
+      size_t smallest = std::numeric_limits<size_t>::max();
+      for (const Index g : sides(paths[k]))
+      {
+        smallest = std::min(smallest, groupFaces[g].size());
+      }
+      return smallest;
+    };
+    std::stable_sort(order.begin(), order.end(),
+      [&](size_t a, size_t b) { return smallestSide(a) < smallestSide(b); });
+    std::vector<Index> renumber;
+    for (const size_t k : order)
+    {
+      const std::vector<Index> glued = sides(paths[k]);
+      if (glued.size() < 2)
+      {
+        continue; // already one piece: gluing would not give a disk
+      }
+      for (const Index e : paths[k])
+      {
+        splitEdges[e] = 0;
+      }
+      const EdgeCutResult trial = cutAlongEdges(mesh, inputConnectivity, splitEdges);
+      // The merged piece on its own.
+      TriangleMesh merged;
+      std::vector<Index> mergedFaces;
+      for (const Index g : glued)
+      {
+        mergedFaces.insert(mergedFaces.end(), groupFaces[g].begin(), groupFaces[g].end());
+      }
+      renumber.assign(static_cast<size_t>(trial.mesh.numberOfVertices()), -1);
+      std::vector<Index> vertices;
+      merged.faces.resize(static_cast<Index>(mergedFaces.size()), 3);
+      for (size_t i = 0; i < mergedFaces.size(); ++i)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          const Index w = trial.mesh.faces(mergedFaces[i], c);
+          if (renumber[w] < 0)
+          {
+            renumber[w] = static_cast<Index>(vertices.size());
+            vertices.push_back(w);
+          }
+          merged.faces(static_cast<Index>(i), c) = renumber[w];
+        }
+      }
+      merged.vertices.resize(static_cast<Index>(vertices.size()), 3);
+      for (size_t i = 0; i < vertices.size(); ++i)
+      {
+        merged.vertices.row(static_cast<Index>(i)) = trial.mesh.vertices.row(vertices[i]);
+      }
+      bool accepted = false;
+      try
+      {
+        const HalfedgeMesh mergedConnectivity(merged.faces, merged.numberOfVertices());
+        const PieceSet mergedSet = findPieces(merged, mergedConnectivity);
+        if (mergedSet.pieces.size() == 1)
+        {
+          const FaceGeometry geometry = computeFaceGeometry(merged.vertices, merged.faces);
+          Eigen::MatrixX2d layout = Eigen::MatrixX2d::Zero(merged.numberOfVertices(), 2);
+          std::vector<Index> local(static_cast<size_t>(merged.numberOfVertices()), -1);
+          flattenPiece(merged, geometry, mergedSet.pieces[0], local, layout);
+          accepted = boundaryCrossings(mergedSet.pieces[0].boundary, layout).empty();
+          for (Index f = 0; f < merged.numberOfFaces() && accepted; ++f)
+          {
+            accepted = orientation(layout.row(merged.faces(f, 0)), layout.row(merged.faces(f, 1)),
+                         layout.row(merged.faces(f, 2))) > 0.0;
+          }
+        }
+      }
+      catch (const InvalidInputError&)
+      {
+        accepted = false; // not a disk
+      }
+      catch (const SolverError&)
+      {
+        accepted = false;
+      }
+      if (accepted)
+      {
+        ++result.regluedSplits;
+        for (const Index g : glued)
+        {
+          groups.unite(glued.front(), g);
+          groupFaces[g].clear();
+        }
+        groupFaces[groups.find(glued.front())] = std::move(mergedFaces);
+      }
+      else
+      {
+        for (const Index e : paths[k])
+        {
+          splitEdges[e] = 1;
+        }
+      }
+    }
+    if (result.regluedSplits > 0)
+    {
+      result.overlapSplits -= result.regluedSplits; // the splits kept
+      recut();
+      flattenAll();
+    }
+  }
+
   result.patchId = set.patchId;
   result.numberOfPieces = static_cast<Index>(set.pieces.size());
   result.boundaryCrossings.resize(static_cast<size_t>(result.numberOfPieces));

@@ -18,7 +18,8 @@
 /// 5. while a piece's layout overlaps itself (two boundary segments cross), split it along the
 ///    shortest interior path from the middle of the shorter boundary arc between the crossing
 ///    segments to the other arc, and flatten the parts again (the paper split such layouts by
-///    hand).
+///    hand); afterwards every split whose two pieces, glued back, flatten without a crossing or
+///    a flip is undone, smallest pieces first.
 /// Then the quality measures of each triangle's map f: 3D → 2D (singular values σ₁ ≥ σ₂ of its
 /// Jacobian) and a shelf packing of the pieces, each turned so that its principal axis is
 /// horizontal.
@@ -73,7 +74,8 @@ struct FlattenResult
   /// not overlap itself (a locally injective map of a disk with a simple boundary is injective).
   std::vector<Index> boundaryCrossings;
   Index overlappingPieces = 0; ///< pieces with boundary crossings (after the splitting)
-  Index overlapSplits = 0;     ///< paths cut to remove overlaps
+  Index overlapSplits = 0; ///< paths cut to remove overlaps and kept: pieces = input pieces + this
+  Index regluedSplits = 0; ///< further paths cut and then glued back (the merged piece fits)
 };
 
 /// Flattens every piece of @p mesh (BFF with u = 0 on the boundary; construction in the file
