@@ -505,3 +505,32 @@ TEST(SeamCut, BadInputIsRefused)
   fin.faces << 0, 1, 2, 1, 0, 3, 0, 1, 4;
   EXPECT_THROW(cutAlongSeams(fin, Eigen::VectorXd::Zero(5), noRulings), TopologyError);
 }
+
+TEST(SeamCut, NonOrientableInputIsRefused)
+{
+  // A Möbius strip of 12 quads: rails t_i, b_i around a circle, the last quad joins t_11, b_11
+  // to b_0, t_0 (a half twist), so no consistent orientation exists.
+  const int n = 12;
+  TriangleMesh strip;
+  strip.vertices.resize(2 * n, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    const double angle = 2.0 * 3.14159265358979323846 * i / n, twist = angle / 2.0;
+    const Eigen::Vector3d centre(std::cos(angle), std::sin(angle), 0.0);
+    const Eigen::Vector3d width =
+      0.3 * (std::cos(twist) * Eigen::Vector3d(std::cos(angle), std::sin(angle), 0.0) +
+              std::sin(twist) * Eigen::Vector3d::UnitZ());
+    strip.vertices.row(2 * i) = (centre + width).transpose();
+    strip.vertices.row(2 * i + 1) = (centre - width).transpose();
+  }
+  strip.faces.resize(2 * n, 3);
+  for (int i = 0; i < n; ++i)
+  {
+    const Index t0 = 2 * i, b0 = 2 * i + 1;
+    const Index t1 = i + 1 < n ? 2 * (i + 1) : 1, b1 = i + 1 < n ? 2 * (i + 1) + 1 : 0;
+    strip.faces.row(2 * i) << t0, b0, b1;
+    strip.faces.row(2 * i + 1) << t0, b1, t1;
+  }
+  EXPECT_FALSE(validateTriangleMesh(strip).isValid());
+  EXPECT_THROW(cutAlongSeams(strip, Eigen::VectorXd::Zero(2 * n), noRulings), TopologyError);
+}
