@@ -1,4 +1,5 @@
 #include "developability/Flatten.h"
+#include "DisjointSets.h"
 
 #include "developability/Errors.h"
 #include "developability/HalfedgeMesh.h"
@@ -28,38 +29,6 @@ namespace
 {
 
 constexpr double pi = 3.14159265358979323846;
-
-/// Union–find with path halving; the smaller root wins (deterministic numbering).
-class DisjointSets
-{
-public:
-  explicit DisjointSets(Index n)
-    : parent_(static_cast<size_t>(n))
-  {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  Index find(Index x)
-  {
-    while (parent_[x] != x)
-    {
-      parent_[x] = parent_[parent_[x]];
-      x = parent_[x];
-    }
-    return x;
-  }
-  void unite(Index a, Index b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a != b)
-    {
-      parent_[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
-private:
-  std::vector<Index> parent_;
-};
 
 /// One piece: its faces, its boundary loop counter-clockwise (interior on the left), its
 /// interior vertices.

@@ -1,4 +1,5 @@
 #include "developability/SeamCut.h"
+#include "DisjointSets.h"
 
 #include "developability/Errors.h"
 #include "developability/HalfedgeMesh.h"
@@ -19,41 +20,6 @@ namespace developability
 {
 namespace
 {
-
-/// Union–find over 0 … n−1 with path halving; union keeps the smaller root (deterministic).
-class DisjointSets
-{
-public:
-  explicit DisjointSets(Index n)
-    : parent_(static_cast<size_t>(n))
-  {
-    std::iota(parent_.begin(), parent_.end(), 0);
-  }
-  Index find(Index x)
-  {
-    while (parent_[x] != x)
-    {
-      parent_[x] = parent_[parent_[x]];
-      x = parent_[x];
-    }
-    return x;
-  }
-  /// False when @p a and @p b were already in one set.
-  bool unite(Index a, Index b)
-  {
-    a = find(a);
-    b = find(b);
-    if (a == b)
-    {
-      return false;
-    }
-    parent_[std::max(a, b)] = std::min(a, b);
-    return true;
-  }
-
-private:
-  std::vector<Index> parent_;
-};
 
 void validateInput(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy,
   const Eigen::MatrixX3d& rulingDirection, const SeamCutOptions& options)
