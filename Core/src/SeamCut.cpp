@@ -170,16 +170,8 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
   }
 
   // --- punctures and sources ----------------------------------------------------------------
-  const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
-  Eigen::VectorXd angleSum = Eigen::VectorXd::Zero(nV);
-  for (Index f = 0; f < nF; ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      angleSum[mesh.faces(f, c)] += geometry.angles(f, c);
-    }
-  }
-  const double twoPi = 6.283185307179586476925;
+  const Eigen::VectorXd angleDefect = computeAngleDefects(
+    computeFaceGeometry(mesh.vertices, mesh.faces), buildVertexStars(connectivity));
   std::vector<char> isSource(static_cast<size_t>(nV), 0);
   std::vector<char> componentHasSource(static_cast<size_t>(nF), 0);
   for (Index v = 0; v < nV; ++v)
@@ -190,7 +182,7 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
     }
     if (!isBoundary[v] &&
       (vertexEnergy[v] > options.energyThreshold ||
-        std::abs(twoPi - angleSum[v]) > options.angleDefectThreshold))
+        std::abs(angleDefect[v]) > options.angleDefectThreshold))
     {
       result.punctures.push_back(v);
       isSource[v] = 1;
