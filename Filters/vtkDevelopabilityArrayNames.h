@@ -35,6 +35,8 @@ constexpr const char* MaxQuasiConformalDistortion = "MaxQuasiConformalDistortion
 constexpr const char* FlippedTriangles = "FlippedTriangles";
 constexpr const char* OverlappingPieces = "OverlappingPieces";
 constexpr const char* OverlapSplits = "OverlapSplits";
+constexpr const char* GluedCrackEdges = "GluedCrackEdges";
+constexpr const char* GluedCrackLength = "GluedCrackLength";
 } // namespace vtkDevelopabilityArrayNames
 
 #endif

@@ -19,16 +19,27 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <cstring>
 #include <exception>
 #include <stdexcept>
+#include <unordered_map>
 #include <vector>
 
 vtkStandardNewMacro(vtkDevelopabilityFlattenFilter);
 
 static_assert(developability::FlattenOptions{}.pieceMargin == 0.05 &&
-    developability::FlattenOptions{}.resolveOverlaps,
-  "the PieceMargin and ResolveOverlaps defaults of vtkDevelopabilityFlattenFilter.h (and "
-  "Developability.xml) must equal those of FlattenOptions");
+    developability::FlattenOptions{}.resolveOverlaps &&
+    developability::FlattenOptions{}.boundaryMode ==
+      developability::BoundaryMode::BoundaryLengths &&
+    developability::FlattenOptions{}.glueCracks &&
+    developability::FlattenOptions{}.crackTolerance == 0.02,
+  "the PieceMargin, ResolveOverlaps, BoundaryMode, GlueCracks and CrackTolerance defaults of "
+  "vtkDevelopabilityFlattenFilter.h (and Developability.xml) must equal those of FlattenOptions");
+static_assert(static_cast<int>(developability::BoundaryMode::BoundaryLengths) ==
+      vtkDevelopabilityFlattenFilter::BOUNDARY_LENGTHS &&
+    static_cast<int>(developability::BoundaryMode::BoundaryAngles) ==
+      vtkDevelopabilityFlattenFilter::BOUNDARY_ANGLES,
+  "BoundaryModes must number the modes as developability::BoundaryMode does");
 
 namespace
 {
@@ -57,7 +68,12 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
   vtkPolyData* input, const developability::FlattenResult& result)
 {
   vtkSmartPointer<vtkPolyData> mesh;
-  if (result.mesh.numberOfVertices() == source.mesh.numberOfVertices())
+  bool unchangedPoints = result.mesh.numberOfVertices() == source.mesh.numberOfVertices();
+  for (size_t p = 0; unchangedPoints && p < result.originalVertex.size(); ++p)
+  {
+    unchangedPoints = result.originalVertex[p] == static_cast<developability::Index>(p);
+  }
+  if (unchangedPoints)
   {
     mesh = vtkSmartPointer<vtkPolyData>::New();
     mesh->SetPoints(source.triangles->GetPoints());
@@ -66,7 +82,8 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
   }
   else
   {
-    // Split: each copy at its input point's position, with that point's data (normals included).
+    // Glued or split: each point at its input point's position, with that point's data (normals
+    // included).
     mesh = conversion::makeTriangleSurface(result.mesh.vertices, result.mesh.faces);
     vtkPointData* inPD = source.triangles->GetPointData();
     vtkPointData* outPD = mesh->GetPointData();
@@ -122,7 +139,34 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
   conversion::setFieldArray(
     mesh, names::OverlappingPieces, static_cast<int>(result.overlappingPieces));
   conversion::setFieldArray(mesh, names::OverlapSplits, static_cast<int>(result.overlapSplits));
+  conversion::setFieldArray(
+    mesh, names::GluedCrackEdges, static_cast<int>(result.gluedCrackEdges));
+  conversion::setFieldArray(
+    mesh, names::GluedCrackLength, std::vector<double>{ result.gluedCrackLength });
   return mesh;
+}
+
+/// Which mesh vertices are copies of one 3D point, for crack gluing: the input's
+/// vtkOriginalPointIds when it has that array (any integer type), else empty (Core then compares
+/// coordinates).
+std::vector<developability::Index> crackPointIdentity(
+  const conversion::TriangleMeshInput& source, vtkPolyData* input)
+{
+  vtkDataArray* ids = input->GetPointData()->GetArray(names::vtkOriginalPointIds);
+  if (!ids || ids->GetNumberOfComponents() != 1 ||
+    ids->GetNumberOfTuples() != input->GetNumberOfPoints())
+  {
+    return {};
+  }
+  // Renumber the ids densely (they may exceed the Index range).
+  std::unordered_map<long long, developability::Index> dense;
+  std::vector<developability::Index> identity(source.meshToInputPoint.size());
+  for (size_t v = 0; v < identity.size(); ++v)
+  {
+    const auto id = static_cast<long long>(ids->GetComponent(source.meshToInputPoint[v], 0));
+    identity[v] = dense.emplace(id, static_cast<developability::Index>(dense.size())).first->second;
+  }
+  return identity;
 }
 
 /// Port 1: @p mesh with its points moved to (u, v, 0) and its (now meaningless) normals dropped.
@@ -153,11 +197,42 @@ vtkDevelopabilityFlattenFilter::vtkDevelopabilityFlattenFilter()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkDevelopabilityFlattenFilter::GetBoundaryModeName(int mode)
+{
+  switch (mode)
+  {
+    case BOUNDARY_LENGTHS:
+      return "BoundaryLengths";
+    case BOUNDARY_ANGLES:
+      return "BoundaryAngles";
+    default:
+      return "Unknown";
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlattenFilter::GetBoundaryModeFromName(const char* name)
+{
+  for (const int mode : { BOUNDARY_LENGTHS, BOUNDARY_ANGLES })
+  {
+    if (name && std::strcmp(name, GetBoundaryModeName(mode)) == 0)
+    {
+      return mode;
+    }
+  }
+  return -1;
+}
+
+//------------------------------------------------------------------------------
 void vtkDevelopabilityFlattenFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "PieceMargin: " << this->PieceMargin << "\n";
   os << indent << "ResolveOverlaps: " << (this->ResolveOverlaps ? "On" : "Off") << "\n";
+  os << indent << "BoundaryMode: " << this->BoundaryMode << " ("
+     << GetBoundaryModeName(this->BoundaryMode) << ")\n";
+  os << indent << "GlueCracks: " << (this->GlueCracks ? "On" : "Off") << "\n";
+  os << indent << "CrackTolerance: " << this->CrackTolerance << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -202,11 +277,14 @@ int vtkDevelopabilityFlattenFilter::RequestData(vtkInformation* vtkNotUsed(reque
     developability::FlattenOptions options;
     options.pieceMargin = this->PieceMargin;
     options.resolveOverlaps = this->ResolveOverlaps;
-    const developability::FlattenResult result =
-      developability::flattenPieces(source.mesh, options);
+    options.boundaryMode = static_cast<developability::BoundaryMode>(this->BoundaryMode);
+    options.glueCracks = this->GlueCracks;
+    options.crackTolerance = this->CrackTolerance;
+    const developability::FlattenResult result = developability::flattenPieces(
+      source.mesh, options, crackPointIdentity(source, input));
     const Eigen::Index nV = result.mesh.vertices.rows();
     const Eigen::Index nF = source.mesh.faces.rows();
-    if (result.mesh.faces.rows() != nF || nV < source.mesh.vertices.rows() ||
+    if (result.mesh.faces.rows() != nF ||
       static_cast<Eigen::Index>(result.originalVertex.size()) != nV || result.layout.rows() != nV ||
       result.logConformalFactor.size() != nV ||
       static_cast<Eigen::Index>(result.patchId.size()) != nF ||

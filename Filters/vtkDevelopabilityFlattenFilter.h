@@ -9,7 +9,13 @@
  * laid out side by side without touching, each turned so that its principal axis is horizontal.
  * With ResolveOverlaps, a piece whose layout overlaps itself (two boundary segments cross) is
  * split along a short interior path between the crossing segments and flattened again, until no
- * piece overlaps (the paper split such layouts by hand).
+ * piece overlaps (the paper split such layouts by hand). With GlueCracks (default on), seam
+ * branches that end inside a piece ("cracks", paper §4.4 and Fig. 19) are zipped closed from
+ * their end while their two sides lie within CrackTolerance of each other in the layout, and the
+ * piece is flattened again, round after round: fewer, larger pieces. The two copies of a glued
+ * point are found by the input's vtkOriginalPointIds (Seam Cut's output has it) or, without that
+ * array, by equal coordinates. BoundaryMode chooses what the boundary keeps: its lengths (default,
+ * the paper's choice) or its angles.
  *
  * Input: vtkPolyData whose connected components are topological disks, typically the cut mesh of
  * Developability Seam Cut (port 0), or any disk-topology mesh. Coincident points are **never
@@ -22,8 +28,9 @@
  * Output port 0, the flattened mesh: the input points (unchanged, same order) and the triangulated
  * input's triangles (cell c = triangle c of the triangulated input), with the input's point, cell
  * and field arrays (input texture coordinates are replaced; an input PatchId, LogConformalFactor,
- * ... is replaced by the new one). When overlap splitting cut a piece, the points on the split
- * paths are duplicated as Seam Cut duplicates them (points ordered by input point, the copies of
+ * ... is replaced by the new one). When crack gluing merged the two copies of a seam point, they
+ * become one point (the one with the smaller id; the other is dropped). When overlap splitting
+ * cut a piece, the points on the split paths are duplicated as Seam Cut duplicates them (points ordered by input point, the copies of
  * one point next to each other, at its position, with its point data) and, unless the input has
  * one, a point array vtkOriginalPointIds (vtkIdType: the input point of each point) is added.
  * Added arrays:
@@ -36,7 +43,9 @@
  *   numbered by their smallest triangle);
  * - field data: MeanAbsLogConformalFactor, MaxAbsLogConformalFactor, MaxQuasiConformalDistortion
  *   (double), FlippedTriangles, NumberOfPieces, OverlappingPieces (pieces still overlapping
- *   themselves; a warning when not 0) and OverlapSplits (paths cut to remove overlaps) (int).
+ *   themselves; a warning when not 0), OverlapSplits (paths cut to remove overlaps) and
+ *   GluedCrackEdges (seam edges closed by crack gluing) (int), GluedCrackLength (their total 3D
+ *   length, double).
  *
  * Output port 1, the layout: the same points, triangles and arrays as port 0, with every point at
  * (u, v, 0), its texture coordinates; point and cell normals are dropped (they no longer apply).
@@ -77,6 +86,54 @@ public:
   vtkBooleanMacro(ResolveOverlaps, bool);
   ///@}
 
+  /// Values of BoundaryMode.
+  enum BoundaryModes
+  {
+    BOUNDARY_LENGTHS = 0, ///< u = 0 on the boundary: boundary edge lengths kept (conformal)
+    BOUNDARY_ANGLES = 1   ///< boundary angles kept (Gauss–Bonnet excess spread), lengths follow
+  };
+
+  ///@{
+  /**
+   * What the boundary of each piece keeps (boundary first flattening's two boundary problems):
+   * BOUNDARY_LENGTHS (default): zero log scale factor on the boundary, every boundary edge keeps
+   * its 3D length and the boundary's curvature follows (the paper's choice: the least area
+   * distortion, exact on developable pieces); BOUNDARY_ANGLES: the layout's boundary turns by the
+   * 3D geodesic curvature at every boundary point (plus the piece's total interior angle defect,
+   * spread by length, so that it closes) and the lengths follow.
+   */
+  vtkSetClampMacro(BoundaryMode, int, BOUNDARY_LENGTHS, BOUNDARY_ANGLES);
+  vtkGetMacro(BoundaryMode, int);
+  void SetBoundaryModeToBoundaryLengths() { this->SetBoundaryMode(BOUNDARY_LENGTHS); }
+  void SetBoundaryModeToBoundaryAngles() { this->SetBoundaryMode(BOUNDARY_ANGLES); }
+  /// "BoundaryLengths", "BoundaryAngles" (as in the plugin XML and the CLI); "Unknown" otherwise.
+  static const char* GetBoundaryModeName(int mode);
+  /// The BoundaryMode value of a name above, or -1.
+  static int GetBoundaryModeFromName(const char* name);
+  ///@}
+
+  ///@{
+  /**
+   * Glue cracks: zip seam branches that end inside a piece closed from their end while their two
+   * sides lie within CrackTolerance of each other in the layout, flattening again after each
+   * round (a round that would flip a triangle, add an overlap or break the disk is retried crack
+   * by crack). Default on.
+   */
+  vtkSetMacro(GlueCracks, bool);
+  vtkGetMacro(GlueCracks, bool);
+  vtkBooleanMacro(GlueCracks, bool);
+  ///@}
+
+  ///@{
+  /**
+   * How close the two sides of a crack must lie in the layout to be glued, as a fraction of the
+   * length of the seam edge they end: 0 glues only exactly coinciding sides. Default 0.02; range
+   * [0, 1].
+   */
+  vtkSetClampMacro(CrackTolerance, double, 0.0, 1.0);
+  vtkGetMacro(CrackTolerance, double);
+  ///@}
+
 protected:
   vtkDevelopabilityFlattenFilter();
   ~vtkDevelopabilityFlattenFilter() override = default;
@@ -85,6 +142,9 @@ protected:
 
   double PieceMargin = 0.05;
   bool ResolveOverlaps = true;
+  int BoundaryMode = BOUNDARY_LENGTHS;
+  bool GlueCracks = true;
+  double CrackTolerance = 0.02;
 
 private:
   vtkDevelopabilityFlattenFilter(const vtkDevelopabilityFlattenFilter&) = delete;

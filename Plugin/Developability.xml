@@ -306,7 +306,9 @@
         data QuasiConformalDistortion (sigma_max/sigma_min of the map, 1 = conformal),
         AreaDistortion (signed area ratio, negative when flipped) and PatchId (the piece), field
         data MeanAbsLogConformalFactor, MaxAbsLogConformalFactor, MaxQuasiConformalDistortion,
-        FlippedTriangles, NumberOfPieces, OverlappingPieces and OverlapSplits. Points on the paths
+        FlippedTriangles, NumberOfPieces, OverlappingPieces, OverlapSplits, GluedCrackEdges and
+        GluedCrackLength. With GlueCracks, the two copies of a glued seam point become one point
+        (the smaller id). Points on the paths
         that split overlapping pieces are duplicated (with vtkOriginalPointIds, the input point of
         each point, when the input has none). Output port 1 (Layout): the same triangles and
         arrays with the points at (u, v, 0); normals are dropped. The input is never modified.
@@ -337,6 +339,41 @@
           interior path between the crossing segments and flatten the parts again, until none
           overlaps (the paper split such layouts by hand). Off: such pieces stay whole and are
           counted in OverlappingPieces, with a warning. Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GlueCracks" command="SetGlueCracks" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Glue cracks (paper section 4.4): seam branches that end inside a piece are zipped closed
+          from their end while their two sides lie within CrackTolerance of each other in the
+          layout, and the piece is flattened again, round after round; a gluing that would flip a
+          triangle, add an overlap or break the disk is not done. Fewer, larger pieces. The two
+          sides are found by vtkOriginalPointIds (Seam Cut's output has it) or by equal
+          coordinates; a glued point becomes one point. Counted in GluedCrackEdges and
+          GluedCrackLength. Default on.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CrackTolerance" command="SetCrackTolerance" number_of_elements="1" default_values="0.02" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          How close the two sides of a crack must lie in the layout to be glued, as a fraction of
+          the length of the seam edge they end (0: only exactly coinciding sides).
+          Default 0.02; range [0, 1].
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BoundaryMode" command="SetBoundaryMode" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="BoundaryLengths"/>
+          <Entry value="1" text="BoundaryAngles"/>
+        </EnumerationDomain>
+        <Documentation>
+          What the boundary of each piece keeps (the two boundary problems of boundary first
+          flattening). BoundaryLengths (default): zero log scale factor on the boundary, every
+          boundary edge keeps its 3D length and the boundary curvature follows (the paper's choice:
+          the least area distortion, isometric on developable pieces). BoundaryAngles: the
+          layout's boundary turns by the 3D geodesic curvature at every boundary point (plus the
+          piece's interior angle defect spread by length, so that the curve closes) and the
+          lengths follow. Default BoundaryLengths.
         </Documentation>
       </IntVectorProperty>
       <Hints>

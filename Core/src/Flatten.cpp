@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <exception>
 #include <limits>
 #include <numeric>
 #include <queue>
@@ -91,11 +92,11 @@ private:
 #endif
 };
 
-/// Lays out one disk-shaped piece by BFF with u = 0 on the boundary (file comment of Flatten.h).
-/// Writes the 2D positions of the piece's vertices into @p layout; returns the closing
+/// Lays out one disk-shaped piece by BFF (file comment of Flatten.h; @p mode chooses the boundary
+/// problem). Writes the 2D positions of the piece's vertices into @p layout; returns the closing
 /// correction.
 double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, const Piece& piece,
-  std::vector<Index>& local, Eigen::MatrixX2d& layout)
+  BoundaryMode mode, std::vector<Index>& local, Eigen::MatrixX2d& layout)
 {
   const Index nB = static_cast<Index>(piece.boundary.size());
   const Index nI = static_cast<Index>(piece.interior.size());
@@ -144,33 +145,71 @@ double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, cons
     solver.compute(interiorBlock);
   }
 
-  // Dirichlet-to-Neumann: u_B = 0, A_II u_I = −Ω_I, k̃_B = k_B + A_BI u_I.
-  Eigen::VectorXd logScale = Eigen::VectorXd::Zero(nI);
-  if (nI > 0)
+  const Eigen::VectorXd angleDefect = 2.0 * pi - angleSum.head(nI).array();
+  const Eigen::VectorXd geodesicCurvature = pi - angleSum.tail(nB).array();
+  // 3D boundary edge lengths: edge m runs from boundary[m] to boundary[m+1].
+  Eigen::VectorXd length(nB);
+  for (Index m = 0; m < nB; ++m)
   {
-    const Eigen::VectorXd angleDefect = 2.0 * pi - angleSum.head(nI).array();
-    logScale = solver.solve(-angleDefect);
-    if (!logScale.allFinite())
+    length[m] = (mesh.vertices.row(piece.boundary[(m + 1) % nB]) -
+      mesh.vertices.row(piece.boundary[m]))
+                  .norm();
+  }
+  Eigen::VectorXd targetCurvature = geodesicCurvature;
+  if (mode == BoundaryMode::BoundaryLengths)
+  {
+    // Dirichlet-to-Neumann: u_B = 0, A_II u_I = −Ω_I, k̃_B = k_B + A_BI u_I; lengths unchanged.
+    if (nI > 0)
     {
-      throw SolverError("Flatten: the Poisson solve for the scale factors failed");
+      const Eigen::VectorXd logScale = solver.solve(-angleDefect);
+      if (!logScale.allFinite())
+      {
+        throw SolverError("Flatten: the Poisson solve for the scale factors failed");
+      }
+      targetCurvature += boundaryInterior * logScale;
     }
   }
-  const Eigen::VectorXd geodesicCurvature = pi - angleSum.tail(nB).array();
-  Eigen::VectorXd targetCurvature = geodesicCurvature;
-  if (nI > 0)
+  else
   {
-    targetCurvature += boundaryInterior * logScale;
+    // Neumann-to-Dirichlet: k̃ = k + (2π − Σk) · dual length / Σ dual length (Gauss–Bonnet:
+    // 2π − Σk = ΣΩ_I), then A u = (−Ω_I, k̃_B − k_B), whose right-hand side sums to zero, solved
+    // with the last boundary vertex pinned (A minus that row and column is positive definite on
+    // a connected piece), u shifted to zero mean on the boundary, ℓ̃ = e^{(u_a+u_b)/2} ℓ.
+    Eigen::VectorXd dual(nB);
+    for (Index m = 0; m < nB; ++m)
+    {
+      dual[m] = 0.5 * (length[(m + nB - 1) % nB] + length[m]);
+    }
+    targetCurvature += (2.0 * pi - geodesicCurvature.sum()) / dual.sum() * dual;
+    Eigen::VectorXd rhs(n);
+    rhs.head(nI) = -angleDefect;
+    rhs.tail(nB) = targetCurvature - geodesicCurvature;
+    Eigen::VectorXd logScale = Eigen::VectorXd::Zero(n);
+    if (n > 1)
+    {
+      const Eigen::SparseMatrix<double> pinned = laplacian.topLeftCorner(n - 1, n - 1);
+      InteriorSolver neumann;
+      neumann.compute(pinned);
+      logScale.head(n - 1) = neumann.solve(rhs.head(n - 1));
+      if (!logScale.allFinite())
+      {
+        throw SolverError("Flatten: the Neumann solve for the boundary scale factors failed");
+      }
+    }
+    const Eigen::VectorXd boundaryScale =
+      logScale.tail(nB).array() - logScale.tail(nB).mean();
+    for (Index m = 0; m < nB; ++m)
+    {
+      length[m] *= std::exp(0.5 * (boundaryScale[m] + boundaryScale[(m + 1) % nB]));
+    }
   }
 
-  // The boundary curve: edge m runs from boundary[m] to boundary[m+1], its tangent turned by the
-  // target curvature at boundary[m] (edge 0 points along +x).
-  Eigen::VectorXd length(nB);
+  // The boundary curve: edge m, of length length[m], its tangent turned by the target curvature
+  // at boundary[m] (edge 0 points along +x).
   Eigen::MatrixX2d tangent(nB, 2);
   double direction = 0.0;
   for (Index m = 0; m < nB; ++m)
   {
-    const Index a = piece.boundary[m], b = piece.boundary[(m + 1) % nB];
-    length[m] = (mesh.vertices.row(b) - mesh.vertices.row(a)).norm(); // e^{(u_a+u_b)/2} = 1
     if (m > 0)
     {
       direction += targetCurvature[m];
@@ -600,11 +639,373 @@ std::pair<Index, Index> widestCrossing(
   return best;
 }
 
+/// A part of a mesh as a mesh of its own: the given faces (in that order) over their vertices,
+/// numbered in increasing order of the mesh's vertex numbers (so that "smaller" agrees).
+struct Submesh
+{
+  TriangleMesh mesh;
+  std::vector<Index> vertexOf; ///< per submesh vertex, the vertex of the whole mesh
+};
+
+Submesh extractSubmesh(const TriangleMesh& mesh, const std::vector<Index>& faces)
+{
+  Submesh part;
+  for (const Index f : faces)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      part.vertexOf.push_back(mesh.faces(f, c));
+    }
+  }
+  std::sort(part.vertexOf.begin(), part.vertexOf.end());
+  part.vertexOf.erase(std::unique(part.vertexOf.begin(), part.vertexOf.end()), part.vertexOf.end());
+  const auto localOf = [&](Index v)
+  {
+    return static_cast<Index>(
+      std::lower_bound(part.vertexOf.begin(), part.vertexOf.end(), v) - part.vertexOf.begin());
+  };
+  part.mesh.faces.resize(static_cast<Index>(faces.size()), 3);
+  for (size_t i = 0; i < faces.size(); ++i)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      part.mesh.faces(static_cast<Index>(i), c) = localOf(mesh.faces(faces[i], c));
+    }
+  }
+  part.mesh.vertices.resize(static_cast<Index>(part.vertexOf.size()), 3);
+  for (size_t i = 0; i < part.vertexOf.size(); ++i)
+  {
+    part.mesh.vertices.row(static_cast<Index>(i)) = mesh.vertices.row(part.vertexOf[i]);
+  }
+  return part;
+}
+
+/// The flattening of a mesh that should be one disk, with what decides whether it is usable.
+struct TrialLayout
+{
+  Eigen::MatrixX2d positions;
+  std::vector<Index> boundary; ///< counter-clockwise loop
+  Index flippedTriangles = 0;
+  Index boundaryCrossings = 0;
+};
+
+/// Flattens @p mesh as one piece. False when it is not one manifold disk or the solve fails (the
+/// mesh is then unusable, not an error: trials of gluing produce such meshes).
+bool flattenAsOnePiece(const TriangleMesh& mesh, BoundaryMode mode, TrialLayout& trial)
+{
+  try
+  {
+    const HalfedgeMesh connectivity(mesh.faces, mesh.numberOfVertices());
+    const PieceSet set = findPieces(mesh, connectivity);
+    if (set.pieces.size() != 1)
+    {
+      return false;
+    }
+    const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
+    trial.positions = Eigen::MatrixX2d::Zero(mesh.numberOfVertices(), 2);
+    std::vector<Index> local(static_cast<size_t>(mesh.numberOfVertices()), -1);
+    flattenPiece(mesh, geometry, set.pieces[0], mode, local, trial.positions);
+    if (!trial.positions.allFinite())
+    {
+      return false;
+    }
+    trial.boundary = set.pieces[0].boundary;
+    trial.boundaryCrossings =
+      static_cast<Index>(boundaryCrossings(trial.boundary, trial.positions).size());
+    trial.flippedTriangles = 0;
+    for (Index f = 0; f < mesh.numberOfFaces(); ++f)
+    {
+      if (!(orientation(trial.positions.row(mesh.faces(f, 0)), trial.positions.row(mesh.faces(f, 1)),
+              trial.positions.row(mesh.faces(f, 2))) > 0.0))
+      {
+        ++trial.flippedTriangles;
+      }
+    }
+    return true;
+  }
+  catch (const InvalidInputError&)
+  {
+    return false; // repeated index or not a disk
+  }
+  catch (const TopologyError&)
+  {
+    return false; // non-manifold
+  }
+  catch (const SolverError&)
+  {
+    return false;
+  }
+}
+
+/// One crack to zip: the copy pairs (kept vertex, merged vertex) from its tip outwards.
+struct Crack
+{
+  Index tip = -1;
+  std::vector<std::pair<Index, Index>> pairs;
+  double length = 0.0; ///< 3D length of the seam edges it closes
+};
+
+/// What crack gluing did to one piece.
+struct PieceGluing
+{
+  std::vector<Index> mergedInto; ///< per submesh vertex: the submesh vertex it became
+  Index edges = 0;
+  double length = 0.0;
+};
+
+/// Crack gluing of one disk (FlattenOptions::glueCracks). @p identity: per vertex, the 3D point
+/// it is a copy of.
+PieceGluing glueCracksOfPiece(
+  const TriangleMesh& piece, const std::vector<Index>& identity, const FlattenOptions& options)
+{
+  const Index nV = piece.numberOfVertices();
+  PieceGluing gluing;
+  DisjointSets merged(nV); // the smaller vertex represents
+  TriangleMesh current = piece;
+  TrialLayout layout;
+  if (!flattenAsOnePiece(current, options.boundaryMode, layout))
+  {
+    gluing.mergedInto.resize(static_cast<size_t>(nV));
+    std::iota(gluing.mergedInto.begin(), gluing.mergedInto.end(), 0);
+    return gluing;
+  }
+  std::vector<char> failedTip(static_cast<size_t>(nV), 0);
+  std::vector<char> claimed(static_cast<size_t>(nV), 0);
+  // The mesh with the pairs of @p cracks merged into the current one.
+  const auto zipped = [&](const std::vector<Crack>& cracks)
+  {
+    std::vector<Index> into(static_cast<size_t>(nV));
+    std::iota(into.begin(), into.end(), 0);
+    for (const Crack& crack : cracks)
+    {
+      for (const auto& [kept, gone] : crack.pairs)
+      {
+        into[gone] = kept;
+      }
+    }
+    TriangleMesh glued = current;
+    for (Index f = 0; f < glued.numberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        glued.faces(f, c) = into[glued.faces(f, c)];
+      }
+    }
+    return glued;
+  };
+  // Accepts @p cracks when the zipped mesh is a disk that flattens with no more flips and
+  // crossings than now.
+  const auto tryToGlue = [&](const std::vector<Crack>& cracks)
+  {
+    TriangleMesh glued = zipped(cracks);
+    TrialLayout trial;
+    if (!flattenAsOnePiece(glued, options.boundaryMode, trial) ||
+      trial.flippedTriangles > layout.flippedTriangles ||
+      trial.boundaryCrossings > layout.boundaryCrossings)
+    {
+      return false;
+    }
+    current = std::move(glued);
+    layout = std::move(trial);
+    for (const Crack& crack : cracks)
+    {
+      for (const auto& [kept, gone] : crack.pairs)
+      {
+        merged.unite(kept, gone);
+      }
+      gluing.edges += static_cast<Index>(crack.pairs.size());
+      gluing.length += crack.length;
+    }
+    return true;
+  };
+  for (;;)
+  {
+    // Find the cracks: tips of the boundary loop whose two neighbours are copies of one point,
+    // zipped outwards while the copies lie on each other in the layout.
+    const std::vector<Index>& loop = layout.boundary;
+    const Index n = static_cast<Index>(loop.size());
+    std::fill(claimed.begin(), claimed.end(), 0);
+    std::vector<Crack> cracks;
+    Index remaining = n; // boundary length left after zipping the cracks found so far
+    for (Index t = 0; t < n; ++t)
+    {
+      const Index tip = loop[t];
+      if (failedTip[tip] || claimed[tip])
+      {
+        continue;
+      }
+      Crack crack;
+      crack.tip = tip;
+      Index previous = tip;
+      for (Index k = 1; remaining - 2 * (k) >= 3; ++k)
+      {
+        const Index a = loop[(t + n - k) % n], b = loop[(t + k) % n];
+        if (a == b || identity[a] != identity[b] || claimed[a] || claimed[b])
+        {
+          break;
+        }
+        const double edge = (current.vertices.row(a) - current.vertices.row(previous)).norm();
+        if ((layout.positions.row(a) - layout.positions.row(b)).norm() >
+          options.crackTolerance * edge)
+        {
+          break;
+        }
+        crack.pairs.emplace_back(std::min(a, b), std::max(a, b));
+        crack.length += edge;
+        previous = a;
+      }
+      if (crack.pairs.empty())
+      {
+        continue;
+      }
+      claimed[tip] = 1;
+      for (const auto& [kept, gone] : crack.pairs)
+      {
+        claimed[kept] = claimed[gone] = 1;
+      }
+      remaining -= 2 * static_cast<Index>(crack.pairs.size());
+      cracks.push_back(std::move(crack));
+    }
+    if (cracks.empty())
+    {
+      break;
+    }
+    if (!tryToGlue(cracks))
+    {
+      // One crack at a time; a crack that fails on its own is not tried again.
+      bool any = false;
+      for (const Crack& crack : cracks)
+      {
+        if (cracks.size() > 1 && tryToGlue({ crack }))
+        {
+          any = true;
+        }
+        else
+        {
+          failedTip[crack.tip] = 1;
+        }
+      }
+      if (!any)
+      {
+        continue; // the failed tips are out; others may remain
+      }
+    }
+  }
+  gluing.mergedInto.resize(static_cast<size_t>(nV));
+  for (Index v = 0; v < nV; ++v)
+  {
+    gluing.mergedInto[v] = merged.find(v);
+  }
+  return gluing;
+}
+
+/// The input with the cracks of every piece glued (FlattenOptions::glueCracks): the kept
+/// vertices in input order.
+struct GluedMesh
+{
+  TriangleMesh mesh;
+  std::vector<Index> inputVertex; ///< per vertex of mesh, the input vertex
+  Index edges = 0;
+  double length = 0.0;
+};
+
+GluedMesh glueCracks(const TriangleMesh& mesh, const std::vector<Index>& identity,
+  const FlattenOptions& options)
+{
+  const Index nV = mesh.numberOfVertices();
+  const HalfedgeMesh connectivity(mesh.faces, nV);
+  const PieceSet set = findPieces(mesh, connectivity); // names the first piece that is no disk
+  const Index numberOfPieces = static_cast<Index>(set.pieces.size());
+  std::vector<Index> into(static_cast<size_t>(nV));
+  std::iota(into.begin(), into.end(), 0);
+  std::vector<Index> edges(static_cast<size_t>(numberOfPieces), 0);
+  std::vector<double> length(static_cast<size_t>(numberOfPieces), 0.0);
+  const auto gluePiece = [&](Index p)
+  {
+    const Submesh part = extractSubmesh(mesh, set.pieces[p].faces);
+    std::vector<Index> localIdentity(part.vertexOf.size());
+    for (size_t i = 0; i < part.vertexOf.size(); ++i)
+    {
+      localIdentity[i] = identity[part.vertexOf[i]];
+    }
+    const PieceGluing gluing = glueCracksOfPiece(part.mesh, localIdentity, options);
+    for (size_t i = 0; i < part.vertexOf.size(); ++i)
+    {
+      into[part.vertexOf[i]] = part.vertexOf[gluing.mergedInto[i]]; // pieces share no vertex
+    }
+    edges[p] = gluing.edges;
+    length[p] = gluing.length;
+  };
+  // Small pieces in parallel (each on its own: the result does not depend on the threads);
+  // large ones alone, since CHOLMOD inside an OpenMP region spins.
+  std::vector<Index> small, large;
+  for (Index p = 0; p < numberOfPieces; ++p)
+  {
+    (set.pieces[p].interior.size() >= 50000 ? large : small).push_back(p);
+  }
+  for (const Index p : large)
+  {
+    gluePiece(p);
+  }
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (Index k = 0; k < static_cast<Index>(small.size()); ++k)
+  {
+    try
+    {
+      gluePiece(small[k]);
+    }
+    catch (...)
+    {
+#pragma omp critical(developabilityCrackGluingFailure)
+      if (!failure)
+      {
+        failure = std::current_exception();
+      }
+    }
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
+
+  GluedMesh glued;
+  std::vector<Index> newIndex(static_cast<size_t>(nV), -1);
+  for (Index v = 0; v < nV; ++v)
+  {
+    if (into[v] == v)
+    {
+      newIndex[v] = static_cast<Index>(glued.inputVertex.size());
+      glued.inputVertex.push_back(v);
+    }
+  }
+  glued.mesh.vertices.resize(static_cast<Index>(glued.inputVertex.size()), 3);
+  for (size_t i = 0; i < glued.inputVertex.size(); ++i)
+  {
+    glued.mesh.vertices.row(static_cast<Index>(i)) = mesh.vertices.row(glued.inputVertex[i]);
+  }
+  glued.mesh.faces.resize(mesh.numberOfFaces(), 3);
+  for (Index f = 0; f < mesh.numberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      glued.mesh.faces(f, c) = newIndex[into[mesh.faces(f, c)]];
+    }
+  }
+  for (Index p = 0; p < numberOfPieces; ++p)
+  {
+    glued.edges += edges[p];
+    glued.length += length[p];
+  }
+  return glued;
+}
+
 } // namespace
 
-FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& options)
+FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& options,
+  const std::vector<Index>& pointIdentity)
 {
-  requireValidTriangleMesh(mesh);
+  requireValidTriangleMesh(input);
   if (!std::isfinite(options.pieceMargin) || options.pieceMargin < 0.0)
   {
     throw InvalidInputError("pieceMargin must be finite and non-negative");
@@ -613,16 +1014,51 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
   {
     throw InvalidInputError("maximumOverlapSplits must be non-negative");
   }
+  if (!std::isfinite(options.crackTolerance) || options.crackTolerance < 0.0)
+  {
+    throw InvalidInputError("crackTolerance must be finite and non-negative");
+  }
+  if (options.boundaryMode != BoundaryMode::BoundaryLengths &&
+    options.boundaryMode != BoundaryMode::BoundaryAngles)
+  {
+    throw InvalidInputError("unknown boundaryMode");
+  }
+  if (!pointIdentity.empty() &&
+    static_cast<Index>(pointIdentity.size()) != input.numberOfVertices())
+  {
+    throw InvalidInputError("pointIdentity has " + std::to_string(pointIdentity.size()) +
+      " entries for " + std::to_string(input.numberOfVertices()) + " vertices");
+  }
   FlattenResult result;
+  result.mesh = input;
+  result.originalVertex.resize(static_cast<size_t>(input.numberOfVertices()));
+  std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
+  if (input.numberOfFaces() == 0)
+  {
+    result.layout = Eigen::MatrixX2d::Zero(input.numberOfVertices(), 2);
+    result.logConformalFactor = Eigen::VectorXd::Zero(input.numberOfVertices());
+    return result;
+  }
+
+  // Crack gluing first; everything after works on the glued mesh.
+  GluedMesh gluedInput;
+  if (options.glueCracks)
+  {
+    gluedInput = glueCracks(input,
+      pointIdentity.empty() ? mergeCoincidentVertices(input).inputToOutput : pointIdentity,
+      options);
+    result.gluedCrackEdges = gluedInput.edges;
+    result.gluedCrackLength = gluedInput.length;
+  }
+  else
+  {
+    gluedInput.mesh = input;
+    gluedInput.inputVertex = result.originalVertex;
+  }
+  const TriangleMesh& mesh = gluedInput.mesh;
   result.mesh = mesh;
   result.originalVertex.resize(static_cast<size_t>(mesh.numberOfVertices()));
   std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
-  if (mesh.numberOfFaces() == 0)
-  {
-    result.layout = Eigen::MatrixX2d::Zero(mesh.numberOfVertices(), 2);
-    result.logConformalFactor = Eigen::VectorXd::Zero(mesh.numberOfVertices());
-    return result;
-  }
 
   // The splits are kept as edges of the input, and the current mesh is always the input cut
   // along all of them (cutting along paths one after the other or all at once is the same).
@@ -661,7 +1097,7 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
     for (Index p = 0; p < numberOfPieces; ++p)
     {
       result.closingCorrection[p] =
-        flattenPiece(current, geometry, set.pieces[p], local, result.layout);
+        flattenPiece(current, geometry, set.pieces[p], options.boundaryMode, local, result.layout);
       crossings[p] = boundaryCrossings(set.pieces[p].boundary, result.layout);
     }
   };
@@ -745,7 +1181,6 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
     };
     std::stable_sort(order.begin(), order.end(),
       [&](size_t a, size_t b) { return smallestSide(a) < smallestSide(b); });
-    std::vector<Index> renumber;
     for (const size_t k : order)
     {
       const std::vector<Index> glued = sides(paths[k]);
@@ -759,60 +1194,16 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
       }
       const EdgeCutResult trial = cutAlongEdges(mesh, inputConnectivity, splitEdges);
       // The merged piece on its own.
-      TriangleMesh merged;
       std::vector<Index> mergedFaces;
       for (const Index g : glued)
       {
         mergedFaces.insert(mergedFaces.end(), groupFaces[g].begin(), groupFaces[g].end());
       }
-      renumber.assign(static_cast<size_t>(trial.mesh.numberOfVertices()), -1);
-      std::vector<Index> vertices;
-      merged.faces.resize(static_cast<Index>(mergedFaces.size()), 3);
-      for (size_t i = 0; i < mergedFaces.size(); ++i)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          const Index w = trial.mesh.faces(mergedFaces[i], c);
-          if (renumber[w] < 0)
-          {
-            renumber[w] = static_cast<Index>(vertices.size());
-            vertices.push_back(w);
-          }
-          merged.faces(static_cast<Index>(i), c) = renumber[w];
-        }
-      }
-      merged.vertices.resize(static_cast<Index>(vertices.size()), 3);
-      for (size_t i = 0; i < vertices.size(); ++i)
-      {
-        merged.vertices.row(static_cast<Index>(i)) = trial.mesh.vertices.row(vertices[i]);
-      }
-      bool accepted = false;
-      try
-      {
-        const HalfedgeMesh mergedConnectivity(merged.faces, merged.numberOfVertices());
-        const PieceSet mergedSet = findPieces(merged, mergedConnectivity);
-        if (mergedSet.pieces.size() == 1)
-        {
-          const FaceGeometry geometry = computeFaceGeometry(merged.vertices, merged.faces);
-          Eigen::MatrixX2d layout = Eigen::MatrixX2d::Zero(merged.numberOfVertices(), 2);
-          std::vector<Index> local(static_cast<size_t>(merged.numberOfVertices()), -1);
-          flattenPiece(merged, geometry, mergedSet.pieces[0], local, layout);
-          accepted = boundaryCrossings(mergedSet.pieces[0].boundary, layout).empty();
-          for (Index f = 0; f < merged.numberOfFaces() && accepted; ++f)
-          {
-            accepted = orientation(layout.row(merged.faces(f, 0)), layout.row(merged.faces(f, 1)),
-                         layout.row(merged.faces(f, 2))) > 0.0;
-          }
-        }
-      }
-      catch (const InvalidInputError&)
-      {
-        accepted = false; // not a disk
-      }
-      catch (const SolverError&)
-      {
-        accepted = false;
-      }
+      TrialLayout layout;
+      const bool accepted =
+        flattenAsOnePiece(extractSubmesh(trial.mesh, mergedFaces).mesh, options.boundaryMode,
+          layout) &&
+        layout.boundaryCrossings == 0 && layout.flippedTriangles == 0;
       if (accepted)
       {
         ++result.regluedSplits;
@@ -839,6 +1230,10 @@ FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& opti
     }
   }
 
+  for (Index& v : result.originalVertex)
+  {
+    v = gluedInput.inputVertex[v];
+  }
   result.patchId = set.patchId;
   result.numberOfPieces = static_cast<Index>(set.pieces.size());
   result.boundaryCrossings.resize(static_cast<size_t>(result.numberOfPieces));

@@ -1,12 +1,16 @@
 #include "developability/Errors.h"
 #include "developability/Flatten.h"
 #include "developability/HalfedgeMesh.h"
+#include "developability/MeshCut.h"
+#include "developability/MeshGeometry.h"
 #include "developability/ProceduralMeshes.h"
 #include "developability/SeamCut.h"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 using namespace developability;
@@ -70,6 +74,45 @@ double worstEdgeLengthError(const TriangleMesh& mesh, const FlattenResult& r)
   return worst;
 }
 
+/// A cap of angular radius @p alpha on the unit sphere around +z: the pole (vertex 0), then
+/// @p rings rings of @p segments vertices (ring r at polar angle α r / rings).
+TriangleMesh makeSphericalCap(double alpha, int rings, int segments)
+{
+  TriangleMesh cap;  cap.vertices.resize(1 + rings * segments, 3);
+  cap.vertices.row(0) << 0.0, 0.0, 1.0;
+  for (int r = 1; r <= rings; ++r)
+  {
+    const double theta = alpha * r / rings;
+    for (int s = 0; s < segments; ++s)
+    {
+      const double phi = 2.0 * pi * s / segments;
+      cap.vertices.row(1 + (r - 1) * segments + s) << std::sin(theta) * std::cos(phi),
+        std::sin(theta) * std::sin(phi), std::cos(theta);
+    }
+  }
+  std::vector<Eigen::Vector3i> faces;
+  for (int s = 0; s < segments; ++s)
+  {
+    faces.emplace_back(0, 1 + s, 1 + (s + 1) % segments);
+  }
+  for (int r = 1; r < rings; ++r)
+  {
+    for (int s = 0; s < segments; ++s)
+    {
+      const Index a = 1 + (r - 1) * segments + s, b = 1 + (r - 1) * segments + (s + 1) % segments;
+      const Index c = a + segments, d = b + segments;
+      faces.emplace_back(a, c, d);
+      faces.emplace_back(a, d, b);
+    }
+  }
+  cap.faces.resize(static_cast<Index>(faces.size()), 3);
+  for (size_t f = 0; f < faces.size(); ++f)
+  {
+    cap.faces.row(static_cast<Index>(f)) = faces[f].transpose();
+  }
+  return cap;
+}
+
 } // namespace
 
 TEST(Flatten, PlanarSheetMapsRigidly)
@@ -122,39 +165,7 @@ TEST(Flatten, SphericalCapMatchesTheScaledStereographicMap)
   // cos²(α/2): r(θ) = 2 cos²(α/2) tan(θ/2), so the boundary circle has radius sin α.
   const double alpha = 1.0;
   const int rings = 24, segments = 64;
-  TriangleMesh cap;
-  cap.vertices.resize(1 + rings * segments, 3);
-  cap.vertices.row(0) << 0.0, 0.0, 1.0;
-  for (int r = 1; r <= rings; ++r)
-  {
-    const double theta = alpha * r / rings;
-    for (int s = 0; s < segments; ++s)
-    {
-      const double phi = 2.0 * pi * s / segments;
-      cap.vertices.row(1 + (r - 1) * segments + s) << std::sin(theta) * std::cos(phi),
-        std::sin(theta) * std::sin(phi), std::cos(theta);
-    }
-  }
-  std::vector<Eigen::Vector3i> faces;
-  for (int s = 0; s < segments; ++s)
-  {
-    faces.emplace_back(0, 1 + s, 1 + (s + 1) % segments);
-  }
-  for (int r = 1; r < rings; ++r)
-  {
-    for (int s = 0; s < segments; ++s)
-    {
-      const Index a = 1 + (r - 1) * segments + s, b = 1 + (r - 1) * segments + (s + 1) % segments;
-      const Index c = a + segments, d = b + segments;
-      faces.emplace_back(a, c, d);
-      faces.emplace_back(a, d, b);
-    }
-  }
-  cap.faces.resize(static_cast<Index>(faces.size()), 3);
-  for (size_t f = 0; f < faces.size(); ++f)
-  {
-    cap.faces.row(static_cast<Index>(f)) = faces[f].transpose();
-  }
+  const TriangleMesh cap = makeSphericalCap(alpha, rings, segments);
   const FlattenResult r = flattenPieces(cap);
   EXPECT_EQ(r.flippedTriangles, 0);
   EXPECT_LT(r.closingCorrection[0], 1e-3); // a conformal flattening closes by itself
@@ -377,4 +388,266 @@ TEST(Flatten, LargePieceTakesTheLargeFactorizationPathAndStaysExact)
   EXPECT_EQ(r.flippedTriangles, 0);
   EXPECT_LT(worstEdgeLengthError(sheet, r), 1e-8);
   EXPECT_LT(r.maxAbsLogConformalFactor, 1e-8);
+}
+
+namespace
+{
+
+/// A 10 × 8 planar grid with a slit of 8 interior edges cut from the middle of its bottom side
+/// straight up into the sheet (Seam Cut's kind of crack: the slit's end is one vertex, every
+/// other slit vertex is duplicated), with @p tipHeight raising the slit's end vertex out of the
+/// plane (a cone point whose angle defect grows with the height).
+struct SlitSheet
+{
+  TriangleMesh sheet; ///< uncut
+  TriangleMesh cut;
+  std::vector<Index> originalVertex; ///< per vertex of cut: its vertex of sheet
+  Index tip = -1;                    ///< the slit's end, in sheet
+};
+
+SlitSheet makeSlitSheet(double tipHeight)
+{
+  SlitSheet s;
+  const int nu = 10, nv = 10;
+  s.sheet = makeSheet(nu, nv, [](double u, double v) { return Eigen::Vector3d(u, v, 0.0); });
+  const Index column = 5;
+  s.tip = 8 * (nu + 1) + column;
+  s.sheet.vertices(s.tip, 2) = tipHeight;
+  const HalfedgeMesh connectivity(s.sheet.faces, s.sheet.numberOfVertices());
+  std::vector<char> slit(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+  for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+  {
+    const Index a = connectivity.tail(2 * e), b = connectivity.head(2 * e);
+    const bool vertical = std::abs(a - b) == nu + 1;
+    if (vertical && a % (nu + 1) == column && std::max(a, b) <= s.tip)
+    {
+      slit[e] = 1;
+    }
+  }
+  const EdgeCutResult cut = cutAlongEdges(s.sheet, connectivity, slit);
+  s.cut = cut.mesh;
+  s.originalVertex = cut.originalVertex;
+  return s;
+}
+
+} // namespace
+
+TEST(Flatten, SlitPlanarSheetIsGluedBackIntoTheUncutSheet)
+{
+  const SlitSheet s = makeSlitSheet(0.0);
+  ASSERT_EQ(s.cut.numberOfVertices(), s.sheet.numberOfVertices() + 8); // 8 slit points doubled
+  // Without gluing the slit stays open: more vertices, one piece.
+  FlattenOptions open;
+  open.glueCracks = false;
+  const FlattenResult kept = flattenPieces(s.cut, open);
+  EXPECT_EQ(kept.mesh.numberOfVertices(), s.cut.numberOfVertices());
+  EXPECT_EQ(kept.gluedCrackEdges, 0);
+
+  // Copies known by coordinates (default) or by ids: the same result, the uncut sheet.
+  const FlattenResult byCoordinates = flattenPieces(s.cut);
+  const FlattenResult byIds = flattenPieces(s.cut, FlattenOptions(), s.originalVertex);
+  for (const FlattenResult* r : { &byCoordinates, &byIds })
+  {
+    EXPECT_EQ(r->gluedCrackEdges, 8);
+    EXPECT_NEAR(r->gluedCrackLength, 0.8, 1e-12);
+    EXPECT_EQ(r->numberOfPieces, 1);
+    EXPECT_EQ(r->flippedTriangles, 0);
+    ASSERT_EQ(r->mesh.numberOfVertices(), s.sheet.numberOfVertices());
+    ASSERT_EQ(r->mesh.numberOfFaces(), s.sheet.numberOfFaces());
+    const HalfedgeMesh glued(r->mesh.faces, r->mesh.numberOfVertices());
+    EXPECT_NO_THROW(glued.validate());
+    EXPECT_EQ(glued.numberOfBoundaryLoops(), 1);
+    EXPECT_EQ(glued.eulerCharacteristic(), 1);
+    // Each glued point is the smaller of its copies; faces are those of the uncut sheet.
+    for (Index v = 0; v < r->mesh.numberOfVertices(); ++v)
+    {
+      EXPECT_EQ(s.originalVertex[r->originalVertex[v]], v);
+      EXPECT_EQ(r->mesh.vertices.row(v), s.sheet.vertices.row(v));
+    }
+    for (Index f = 0; f < s.sheet.numberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        EXPECT_EQ(s.originalVertex[r->originalVertex[r->mesh.faces(f, c)]], s.sheet.faces(f, c));
+      }
+    }
+    EXPECT_LT(worstEdgeLengthError(r->mesh, *r), 1e-9); // rigid
+  }
+  EXPECT_EQ(byCoordinates.layout, byIds.layout);
+  EXPECT_THROW(flattenPieces(s.cut, FlattenOptions(), std::vector<Index>(3, 0)), InvalidInputError);
+  FlattenOptions negative;
+  negative.crackTolerance = -0.1;
+  EXPECT_THROW(flattenPieces(s.cut, negative), InvalidInputError);
+}
+
+TEST(Flatten, CrackEndingAtAConePointStaysOpen)
+{
+  // Raised far, the slit's end is a cone point (the flattening must open the slit to take its
+  // angle defect); raised a little, the sides still lie on each other and are glued.
+  const auto defectAtTip = [](const SlitSheet& s)
+  {
+    const FaceGeometry geometry = computeFaceGeometry(s.sheet.vertices, s.sheet.faces);
+    double angleSum = 0.0;
+    for (Index f = 0; f < s.sheet.numberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        angleSum += s.sheet.faces(f, c) == s.tip ? geometry.angles(f, c) : 0.0;
+      }
+    }
+    return 2.0 * pi - angleSum;
+  };
+  const SlitSheet cone = makeSlitSheet(0.1);
+  EXPECT_GT(defectAtTip(cone), 0.3);
+  const FlattenResult open = flattenPieces(cone.cut);
+  EXPECT_EQ(open.gluedCrackEdges, 0);
+  EXPECT_EQ(open.mesh.numberOfVertices(), cone.cut.numberOfVertices());
+  EXPECT_EQ(open.flippedTriangles, 0);
+
+  const SlitSheet bump = makeSlitSheet(0.001);
+  EXPECT_LT(defectAtTip(bump), 1e-3);
+  const FlattenResult glued = flattenPieces(bump.cut);
+  EXPECT_EQ(glued.gluedCrackEdges, 8);
+  EXPECT_EQ(glued.flippedTriangles, 0);
+  // A zero tolerance glues nothing that does not coincide exactly.
+  FlattenOptions exact;
+  exact.crackTolerance = 0.0;
+  EXPECT_EQ(flattenPieces(bump.cut, exact).gluedCrackEdges, 0);
+}
+
+TEST(Flatten, BoundaryModesKeepTheirBoundaryQuantity)
+{
+  // A saddle (not developable, no symmetry that would make the two modes agree).
+  const TriangleMesh saddle = makeSheet(14, 10,
+    [](double u, double v)
+    { return Eigen::Vector3d(1.2 * u, v, 0.8 * (u - 0.4) * (v - 0.6) + 0.2 * u * u); });
+  const HalfedgeMesh connectivity(saddle.faces, saddle.numberOfVertices());
+  const FaceGeometry geometry = computeFaceGeometry(saddle.vertices, saddle.faces);
+  std::vector<double> angleSum(static_cast<size_t>(saddle.numberOfVertices()), 0.0);
+  for (Index f = 0; f < saddle.numberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      angleSum[saddle.faces(f, c)] += geometry.angles(f, c);
+    }
+  }
+  // Boundary halfedges run clockwise: next (counter-clockwise) of a vertex is the tail of the
+  // boundary halfedge into it, previous the head of the one out of it.
+  std::vector<Index> next(static_cast<size_t>(saddle.numberOfVertices()), -1), previous = next;
+  for (Index h = 0; h < connectivity.numberOfHalfedges(); ++h)
+  {
+    if (connectivity.isBoundaryHalfedge(h))
+    {
+      next[connectivity.head(h)] = connectivity.tail(h);
+      previous[connectivity.tail(h)] = connectivity.head(h);
+    }
+  }
+  // Target turning of BoundaryAngles: k + (2π − Σk) · dual length / Σ dual length.
+  std::vector<double> target(static_cast<size_t>(saddle.numberOfVertices()), 0.0);
+  double curvatureSum = 0.0, dualSum = 0.0;
+  const auto distance3D = [&](Index a, Index b)
+  { return (saddle.vertices.row(a) - saddle.vertices.row(b)).norm(); };
+  for (Index v = 0; v < saddle.numberOfVertices(); ++v)
+  {
+    if (next[v] >= 0)
+    {
+      curvatureSum += pi - angleSum[v];
+      dualSum += 0.5 * (distance3D(previous[v], v) + distance3D(v, next[v]));
+    }
+  }
+  for (Index v = 0; v < saddle.numberOfVertices(); ++v)
+  {
+    if (next[v] >= 0)
+    {
+      const double dual = 0.5 * (distance3D(previous[v], v) + distance3D(v, next[v]));
+      target[v] = pi - angleSum[v] + (2.0 * pi - curvatureSum) * dual / dualSum;
+    }
+  }
+  const auto worstErrors = [&](const FlattenResult& r)
+  {
+    double worstLength = 0.0, worstTurn = 0.0;
+    for (Index b = 0; b < saddle.numberOfVertices(); ++b)
+    {
+      if (next[b] < 0)
+      {
+        continue;
+      }
+      const Index a = previous[b], c = next[b];
+      const Eigen::RowVector2d in = r.layout.row(b) - r.layout.row(a);
+      const Eigen::RowVector2d out = r.layout.row(c) - r.layout.row(b);
+      worstLength = std::max(worstLength, std::abs(out.norm() - distance3D(b, c)) / distance3D(b, c));
+      const double turn = std::atan2(in.x() * out.y() - in.y() * out.x(), in.dot(out));
+      worstTurn = std::max(worstTurn, std::abs(turn - target[b]));
+    }
+    return std::make_pair(worstLength, worstTurn);
+  };
+  FlattenOptions lengths, angles;
+  angles.boundaryMode = BoundaryMode::BoundaryAngles;
+  const FlattenResult byLengths = flattenPieces(saddle, lengths);
+  const FlattenResult byAngles = flattenPieces(saddle, angles);
+  const auto [lengthErrorL, turnErrorL] = worstErrors(byLengths);
+  const auto [lengthErrorA, turnErrorA] = worstErrors(byAngles);
+  std::printf("saddle: lengths mode: length error %.2e, turn error %.2e; angles mode: %.2e, %.2e\n",
+    lengthErrorL, turnErrorL, lengthErrorA, turnErrorA);
+  EXPECT_LT(lengthErrorL, 1e-3); // up to the closing correction
+  EXPECT_LT(turnErrorA, 1e-9);   // exact: closing changes lengths only
+  EXPECT_EQ(byLengths.flippedTriangles, 0);
+  EXPECT_EQ(byAngles.flippedTriangles, 0);
+  // Each mode gives up what the other keeps.
+  EXPECT_GT(lengthErrorA, 10.0 * lengthErrorL);
+  EXPECT_GT(turnErrorL, 1e-3);
+  FlattenOptions invalid;
+  invalid.boundaryMode = static_cast<BoundaryMode>(7);
+  EXPECT_THROW(flattenPieces(saddle, invalid), InvalidInputError);
+}
+
+TEST(Flatten, DevelopableConeUnrollsIsometricallyByAngles)
+{
+  const TriangleMesh cone = makeSheet(30, 8,
+    [](double s, double t)
+    {
+      const double angle = 1.6 * pi * s, radius = 1.0 - 0.6 * t;
+      return Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.9 * t);
+    });
+  FlattenOptions angles;
+  angles.boundaryMode = BoundaryMode::BoundaryAngles;
+  const FlattenResult r = flattenPieces(cone, angles);
+  EXPECT_EQ(r.flippedTriangles, 0);
+  EXPECT_LT(worstEdgeLengthError(cone, r), 1e-6);
+  EXPECT_LT(r.maxAbsLogConformalFactor, 1e-6);
+}
+
+TEST(Flatten, ResultIsTheSameForAnyNumberOfThreads)
+{
+  const TriangleMesh sphere = perturbVertices(makeIcosphere(3), 0.01, 5);
+  Eigen::VectorXd energy = Eigen::VectorXd::Zero(sphere.numberOfVertices());
+  for (Index v = 0; v < sphere.numberOfVertices(); v += 9)
+  {
+    energy[v] = 1.0;
+  }
+  const SeamCutResult cut = cutAlongSeams(sphere, energy, Eigen::MatrixX3d());
+  // Four copies side by side: four input pieces to share among the threads.
+  TriangleMesh pieces;
+  const Index nV = cut.mesh.numberOfVertices(), nF = cut.mesh.numberOfFaces();
+  pieces.vertices.resize(4 * nV, 3);
+  pieces.faces.resize(4 * nF, 3);
+  for (Index k = 0; k < 4; ++k)
+  {
+    pieces.vertices.middleRows(k * nV, nV) = cut.mesh.vertices;
+    pieces.vertices.middleRows(k * nV, nV).col(0).array() += 3.0 * k;
+    pieces.faces.middleRows(k * nF, nF) = (cut.mesh.faces.array() + k * nV).matrix();
+  }
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const FlattenResult one = flattenPieces(pieces);
+  omp_set_num_threads(2);
+  const FlattenResult two = flattenPieces(pieces);
+  omp_set_num_threads(threads);
+  EXPECT_GE(one.numberOfPieces, 4);
+  EXPECT_EQ(one.layout, two.layout);
+  EXPECT_EQ(one.mesh.faces, two.mesh.faces);
+  EXPECT_EQ(one.patchId, two.patchId);
+  EXPECT_EQ(one.gluedCrackEdges, two.gluedCrackEdges);
+  std::printf("cut icosphere: %d pieces in, %d out, %d crack edges glued\n", cut.numberOfPieces,
+    one.numberOfPieces, one.gluedCrackEdges);
 }

@@ -322,6 +322,9 @@ TEST(DevelopabilityFlattenFilter, PrintSelfMentionsEveryParameter)
   filter->Print(out);
   EXPECT_NE(out.str().find("PieceMargin: 0.05"), std::string::npos) << out.str();
   EXPECT_NE(out.str().find("ResolveOverlaps: On"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("BoundaryMode: 0 (BoundaryLengths)"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("GlueCracks: On"), std::string::npos) << out.str();
+  EXPECT_NE(out.str().find("CrackTolerance: 0.02"), std::string::npos) << out.str();
 }
 
 TEST(DevelopabilityFlattenFilter, DefaultsAreTheDocumentedOnes)
@@ -340,6 +343,21 @@ TEST(DevelopabilityFlattenFilter, DefaultsAreTheDocumentedOnes)
   EXPECT_TRUE(filter->GetResolveOverlaps());
   filter->ResolveOverlapsOff();
   EXPECT_FALSE(filter->GetResolveOverlaps());
+  EXPECT_TRUE(filter->GetGlueCracks());
+  EXPECT_DOUBLE_EQ(filter->GetCrackTolerance(), 0.02);
+  filter->SetCrackTolerance(-1.0);
+  EXPECT_EQ(filter->GetCrackTolerance(), 0.0);
+  filter->SetCrackTolerance(5.0);
+  EXPECT_EQ(filter->GetCrackTolerance(), 1.0);
+  EXPECT_EQ(filter->GetBoundaryMode(), vtkDevelopabilityFlattenFilter::BOUNDARY_LENGTHS);
+  filter->SetBoundaryMode(9);
+  EXPECT_EQ(filter->GetBoundaryMode(), vtkDevelopabilityFlattenFilter::BOUNDARY_ANGLES);
+  filter->SetBoundaryModeToBoundaryLengths();
+  EXPECT_EQ(filter->GetBoundaryMode(), 0);
+  EXPECT_STREQ(vtkDevelopabilityFlattenFilter::GetBoundaryModeName(1), "BoundaryAngles");
+  EXPECT_EQ(vtkDevelopabilityFlattenFilter::GetBoundaryModeFromName("BoundaryLengths"), 0);
+  EXPECT_EQ(vtkDevelopabilityFlattenFilter::GetBoundaryModeFromName("Lengths"), -1);
+  EXPECT_EQ(vtkDevelopabilityFlattenFilter::GetBoundaryModeFromName(nullptr), -1);
 }
 
 TEST(DevelopabilityFlattenFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
@@ -365,6 +383,32 @@ TEST(DevelopabilityFlattenFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   EXPECT_NE(match[2].str().find("<BooleanDomain name=\"bool\"/>"), std::string::npos);
   EXPECT_NE(match[2].str().find("Default on."), std::string::npos);
   // No MergeCoincidentPoints: Flatten never merges (SPEC §3).
+  const std::regex glue("<IntVectorProperty name=\"GlueCracks\" "
+                         "command=\"SetGlueCracks\"[^>]*default_values=\"([^\"]*)\"[^>]*>"
+                         "([\\s\\S]*?)</IntVectorProperty>");
+  ASSERT_TRUE(std::regex_search(xml, match, glue));
+  EXPECT_EQ(std::stoi(match[1].str()), filter->GetGlueCracks() ? 1 : 0);
+  EXPECT_NE(match[2].str().find("Default on."), std::string::npos);
+  const std::regex tolerance("<DoubleVectorProperty name=\"CrackTolerance\" "
+                             "command=\"SetCrackTolerance\"[^>]*default_values=\"([^\"]*)\""
+                             "[^>]*>([\\s\\S]*?)</DoubleVectorProperty>");
+  ASSERT_TRUE(std::regex_search(xml, match, tolerance));
+  EXPECT_DOUBLE_EQ(std::stod(match[1].str()), filter->GetCrackTolerance());
+  EXPECT_NE(match[2].str().find("<DoubleRangeDomain name=\"range\" min=\"0\" max=\"1\"/>"),
+    std::string::npos);
+  EXPECT_NE(match[2].str().find("Default 0.02; range [0, 1]"), std::string::npos);
+  const std::regex mode("<IntVectorProperty name=\"BoundaryMode\" "
+                        "command=\"SetBoundaryMode\"[^>]*default_values=\"([^\"]*)\"[^>]*>"
+                        "([\\s\\S]*?)</IntVectorProperty>");
+  ASSERT_TRUE(std::regex_search(xml, match, mode));
+  EXPECT_EQ(std::stoi(match[1].str()), filter->GetBoundaryMode());
+  for (const int value : { vtkDevelopabilityFlattenFilter::BOUNDARY_LENGTHS,
+         vtkDevelopabilityFlattenFilter::BOUNDARY_ANGLES })
+  {
+    const std::string entry = "<Entry value=\"" + std::to_string(value) + "\" text=\"" +
+      vtkDevelopabilityFlattenFilter::GetBoundaryModeName(value) + "\"/>";
+    EXPECT_NE(match[2].str().find(entry), std::string::npos) << entry;
+  }
   EXPECT_EQ(xml.find("MergeCoincidentPoints"), std::string::npos);
   EXPECT_NE(xml.find("class=\"vtkDevelopabilityFlattenFilter\""), std::string::npos);
   EXPECT_NE(xml.find("label=\"Developability Flatten\""), std::string::npos);
@@ -606,6 +650,130 @@ TEST(DevelopabilityFlattenFilter, CoincidentPointsAreNeverMerged)
   EXPECT_EQ(FieldValue(run.Mesh, names::NumberOfPieces), 2);
   // The copies of a seam point are apart in the layout.
   EXPECT_GT(Distance2D(run.Mesh, 0, 3), 0.0);
+}
+
+/// A planar (n + 1) × (n + 1) grid (n even) slit from the middle of its bottom side up to row
+/// @p tipRow: the slit points below the tip are duplicated (the copies appended, used by the
+/// triangles right of the slit), as Seam Cut leaves a seam branch ending inside a piece. With
+/// @p withIds, vtkOriginalPointIds names the point each copy copies (@p idOffset added to the
+/// copies' ids: non-zero claims they are other points).
+vtkSmartPointer<vtkPolyData> MakeSlitGrid(int n, int tipRow, bool withIds, vtkIdType idOffset = 0)
+{
+  std::vector<std::array<double, 3>> points;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      points.push_back({ static_cast<double>(i) / n, static_cast<double>(j) / n, 0.0 });
+    }
+  }
+  const int column = n / 2;
+  std::vector<vtkIdType> copyOf;
+  std::map<vtkIdType, vtkIdType> copy;
+  for (int j = 0; j < tipRow; ++j)
+  {
+    const vtkIdType original = j * (n + 1) + column;
+    copy[original] = static_cast<vtkIdType>(points.size());
+    copyOf.push_back(original);
+    points.push_back(points[original]);
+  }
+  std::vector<std::vector<vtkIdType>> triangles = GridTriangles(n, n);
+  for (auto& t : triangles)
+  {
+    double x = 0.0;
+    for (const vtkIdType p : t)
+    {
+      x += points[p][0] / 3.0;
+    }
+    for (vtkIdType& p : t)
+    {
+      if (x > points[column][0] && copy.count(p))
+      {
+        p = copy[p];
+      }
+    }
+  }
+  vtkSmartPointer<vtkPolyData> grid = MakePolyData(points, triangles);
+  if (withIds)
+  {
+    vtkNew<vtkIdTypeArray> ids;
+    ids->SetName(names::vtkOriginalPointIds);
+    for (vtkIdType p = 0; p < static_cast<vtkIdType>(points.size()); ++p)
+    {
+      const vtkIdType first = static_cast<vtkIdType>((n + 1) * (n + 1));
+      ids->InsertNextValue(p < first ? p : copyOf[p - first] + idOffset);
+    }
+    grid->GetPointData()->AddArray(ids);
+  }
+  return grid;
+}
+
+TEST(DevelopabilityFlattenFilter, CracksAreGluedByOriginalPointIds)
+{
+  const int n = 10, tipRow = 6;
+  const vtkIdType uncut = (n + 1) * (n + 1);
+  vtkSmartPointer<vtkPolyData> slit = MakeSlitGrid(n, tipRow, true);
+  ASSERT_EQ(slit->GetNumberOfPoints(), uncut + tipRow);
+  FlattenRun run;
+  RunFlatten(run, slit);
+  ExpectFlattenArrays(run.Mesh);
+  ExpectLayoutMatchesMesh(run.Mesh, run.Layout);
+  EXPECT_EQ(FieldValue(run.Mesh, names::GluedCrackEdges), tipRow);
+  EXPECT_NEAR(FieldValue(run.Mesh, names::GluedCrackLength), static_cast<double>(tipRow) / n, 1e-6); // float points
+  EXPECT_EQ(FieldValue(run.Mesh, names::NumberOfPieces), 1);
+  EXPECT_EQ(FieldValue(run.Mesh, names::FlippedTriangles), 0);
+  // The copies became their original points: the uncut grid's points, in order, ids kept.
+  ASSERT_EQ(run.Mesh->GetNumberOfPoints(), uncut);
+  ASSERT_EQ(run.Layout->GetNumberOfPoints(), uncut);
+  vtkDataArray* ids = run.Mesh->GetPointData()->GetArray(names::vtkOriginalPointIds);
+  ASSERT_NE(ids, nullptr);
+  for (vtkIdType p = 0; p < uncut; ++p)
+  {
+    EXPECT_EQ(ids->GetComponent(p, 0), static_cast<double>(p));
+    double x[3], y[3];
+    run.Mesh->GetPoint(p, x);
+    slit->GetPoint(p, y);
+    EXPECT_TRUE(x[0] == y[0] && x[1] == y[1] && x[2] == y[2]) << "point " << p;
+  }
+  const auto outputTriangles = Cells(run.Mesh->GetPolys());
+  const auto uncutTriangles = GridTriangles(n, n);
+  ASSERT_EQ(outputTriangles.size(), uncutTriangles.size());
+  for (size_t t = 0; t < uncutTriangles.size(); ++t)
+  {
+    for (size_t k = 0; k < 3; ++k)
+    {
+      EXPECT_EQ(outputTriangles[t][k], uncutTriangles[t][k]) << "triangle " << t;
+    }
+  }
+  EXPECT_LT(WorstEdgeLengthError(run.Mesh), 1e-9);
+  // The input is not modified.
+  EXPECT_EQ(slit->GetNumberOfPoints(), uncut + tipRow);
+
+  // Ids that call the copies other points win over the equal coordinates: nothing is glued.
+  FlattenRun otherIds;
+  RunFlatten(otherIds, MakeSlitGrid(n, tipRow, true, 1000));
+  EXPECT_EQ(FieldValue(otherIds.Mesh, names::GluedCrackEdges), 0);
+  EXPECT_EQ(otherIds.Mesh->GetNumberOfPoints(), uncut + tipRow);
+  // Without ids, equal coordinates mark the copies.
+  FlattenRun byCoordinates;
+  RunFlatten(byCoordinates, MakeSlitGrid(n, tipRow, false));
+  EXPECT_EQ(FieldValue(byCoordinates.Mesh, names::GluedCrackEdges), tipRow);
+  EXPECT_EQ(byCoordinates.Mesh->GetNumberOfPoints(), uncut);
+  // GlueCracks off keeps the slit.
+  FlattenRun open;
+  RunFlatten(open, slit, [](vtkDevelopabilityFlattenFilter* f) { f->GlueCracksOff(); });
+  EXPECT_EQ(FieldValue(open.Mesh, names::GluedCrackEdges), 0);
+  EXPECT_EQ(open.Mesh->GetNumberOfPoints(), uncut + tipRow);
+}
+
+TEST(DevelopabilityFlattenFilter, BoundaryAnglesModeIsRigidOnAPlanarPiece)
+{
+  FlattenRun run;
+  RunFlatten(run, MakePlanarGrid(7, 5, 1.5, 1.0),
+    [](vtkDevelopabilityFlattenFilter* f) { f->SetBoundaryModeToBoundaryAngles(); });
+  ExpectFlattenArrays(run.Mesh);
+  EXPECT_EQ(FieldValue(run.Mesh, names::FlippedTriangles), 0);
+  EXPECT_LT(WorstEdgeLengthError(run.Mesh), 1e-9);
 }
 
 TEST(DevelopabilityFlattenFilter, QuadsAreTriangulatedAndLinesIgnored)
