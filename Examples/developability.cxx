@@ -7,7 +7,8 @@
 //                            [--energy-type NAME]
 //                            [--length-weight W] [--ruling-weight W] ...   (seams: OUT.seams.vtp)
 //   developability flatten INPUT [-o OUT.vtp] [--piece-margin M] [--[no-]resolve-overlaps]
-//                                [--svg FILE] [--units U] [-q]     (layout: OUT.layout.vtp)
+//                                [--svg FILE] [--units U] [--glue-tabs] [--tab-width W]
+//                                [--score-lines] [-q]              (layout: OUT.layout.vtp)
 //
 // Reads .obj .ply .stl .vtp .vtk, writes .vtp .obj .ply. Errors go to stderr with exit code 1
 // (2 for usage errors).
@@ -48,6 +49,7 @@
 #include <array>
 #include <cctype>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -136,12 +138,32 @@ Options of `flatten` (defaults equal those of the Developability Flatten filter)
   --resolve-overlaps              split pieces whose layout overlaps itself between the crossing
                                   boundary segments and flatten again (default)
   --no-resolve-overlaps           keep overlapping pieces whole (a warning names their number)
+  --glue-cracks                   zip seam branches that end inside a piece closed while their
+                                  two sides lie on each other in the layout, and flatten again
+                                  (default; sides found by vtkOriginalPointIds or equal positions)
+  --no-glue-cracks                keep every seam of INPUT open
+  --crack-tolerance T             how close the two sides of a crack must lie to be glued, as a
+                                  fraction of the seam edge's length, in [0, 1] (default 0.02)
+  --boundary-mode MODE            what each piece's boundary keeps: BoundaryLengths (default: its
+                                  3D edge lengths, conformal, isometric on developable pieces) or
+                                  BoundaryAngles (its 3D corner angles; the lengths follow)
   --svg FILE                      also write the cutting pattern as SVG: one outline per piece,
                                   a label P<k> per piece, the same label a<n> on both sides of
                                   every seam (sides found by vtkOriginalPointIds, or by equal 3D
                                   positions when INPUT lacks that array)
   --units U                       what one input length unit is in the SVG: mm (default), cm, m,
                                   in or px (true scale; needs --svg)
+  --glue-tabs                     add a glue tab (class glue-tab) along one side of every seam:
+                                  the side of the piece with the smaller number, outside the
+                                  piece, a trapezoid with about 45 degree ends; a tab that would
+                                  cover a piece or another tab is halved, then left out (needs
+                                  --svg)
+  --tab-width W                   width of the glue tabs in input length units (default 2 % of
+                                  the largest piece's extent; needs --glue-tabs)
+  --score-lines                   add dashed score lines (class score-line) along the rulings of
+                                  the bent parts, about every 5 % of a piece's extent, to bend the
+                                  sheet along; needs --svg and the point data RulingDirection of
+                                  `flow` in INPUT (kept by `cut`)
   With -o OUT.vtp (or .obj, .ply) the 3D mesh with its texture coordinates goes to OUT.vtp and
   the flat layout (z = 0) to OUT.layout.vtp (always .vtp).
 
@@ -766,7 +788,9 @@ std::string layoutPath(const std::string& output)
 /// The cutting pattern's input from Flatten's outputs: layout = the texture coordinates, the
 /// triangles, PatchId, and as original ids the mesh's vtkOriginalPointIds or, without them, one
 /// id per distinct 3D position (so that a cut mesh that lost the array still gets seam labels).
-developability::CuttingPatternInput cuttingPatternInput(vtkPolyData* mesh)
+/// With @p scoreLines also the 3D points and the point data RulingDirection, which the flow
+/// computes and Seam Cut and Flatten pass on; its absence is a RunError naming it.
+developability::CuttingPatternInput cuttingPatternInput(vtkPolyData* mesh, bool scoreLines)
 {
   developability::CuttingPatternInput pattern;
   vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
@@ -813,6 +837,26 @@ developability::CuttingPatternInput cuttingPatternInput(vtkPolyData* mesh)
       pattern.originalPointIds[p] = idOfPosition.emplace(x, p).first->second;
     }
   }
+  if (scoreLines)
+  {
+    vtkDataArray* rulings =
+      mesh->GetPointData()->GetArray(vtkDevelopabilityArrayNames::RulingDirection);
+    if (!rulings || rulings->GetNumberOfComponents() != 3 ||
+      rulings->GetNumberOfTuples() != nPoints)
+    {
+      throw RunError{ std::string("--score-lines needs the point data ") +
+        vtkDevelopabilityArrayNames::RulingDirection +
+        " (3 components), which INPUT lacks: flatten the output of `developability flow` (or of "
+        "`cut` after it)" };
+    }
+    pattern.surfacePoints.resize(static_cast<size_t>(nPoints));
+    pattern.rulingDirection.resize(static_cast<size_t>(nPoints));
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      mesh->GetPoint(p, pattern.surfacePoints[p].data());
+      rulings->GetTuple(p, pattern.rulingDirection[p].data());
+    }
+  }
   return pattern;
 }
 
@@ -821,6 +865,8 @@ int runFlatten(const std::vector<std::string>& arguments)
   vtkNew<vtkDevelopabilityFlattenFilter> flatten;
   std::string svgFile;
   std::string units;
+  developability::CuttingPatternOptions patternOptions;
+  bool tabWidthGiven = false;
   const CommonArguments common = parseArguments("flatten", arguments, flatten.Get(),
     [&](const std::string& a, const auto& value)
     {
@@ -836,6 +882,29 @@ int runFlatten(const std::vector<std::string>& arguments)
       {
         flatten->ResolveOverlapsOff();
       }
+      else if (a == "--glue-cracks")
+      {
+        flatten->GlueCracksOn();
+      }
+      else if (a == "--no-glue-cracks")
+      {
+        flatten->GlueCracksOff();
+      }
+      else if (a == "--crack-tolerance")
+      {
+        flatten->SetCrackTolerance(parseNumber(a, value(), 0.0, 1.0));
+      }
+      else if (a == "--boundary-mode")
+      {
+        const std::string name = value();
+        const int mode = vtkDevelopabilityFlattenFilter::GetBoundaryModeFromName(name.c_str());
+        if (mode < 0)
+        {
+          throw UsageError{ "unknown --boundary-mode '" + name +
+            "' (available: BoundaryLengths, BoundaryAngles)" };
+        }
+        flatten->SetBoundaryMode(mode);
+      }
       else if (a == "--svg")
       {
         svgFile = value();
@@ -847,6 +916,27 @@ int runFlatten(const std::vector<std::string>& arguments)
         {
           throw UsageError{ "unknown --units '" + units + "' (available: mm, cm, m, in, px)" };
         }
+      }
+      else if (a == "--glue-tabs")
+      {
+        patternOptions.glueTabs = true;
+      }
+      else if (a == "--tab-width")
+      {
+        const std::string text = value();
+        char* end = nullptr;
+        patternOptions.tabWidth = std::strtod(text.c_str(), &end);
+        if (text.empty() || *end != '\0' || !(patternOptions.tabWidth > 0.0) ||
+          !std::isfinite(patternOptions.tabWidth))
+        {
+          throw UsageError{ "--tab-width expects a positive width in input length units, got '" +
+            text + "'" };
+        }
+        tabWidthGiven = true;
+      }
+      else if (a == "--score-lines")
+      {
+        patternOptions.scoreLines = true;
       }
       else if (a == "--merge-coincident-points" || a == "--no-merge-coincident-points")
       {
@@ -869,26 +959,44 @@ int runFlatten(const std::vector<std::string>& arguments)
   {
     throw UsageError{ "--units sets the size of the cutting pattern: it needs --svg FILE" };
   }
+  if (patternOptions.glueTabs && svgFile.empty())
+  {
+    throw UsageError{ "--glue-tabs draws on the cutting pattern: it needs --svg FILE" };
+  }
+  if (tabWidthGiven && !patternOptions.glueTabs)
+  {
+    throw UsageError{ "--tab-width sets the width of the glue tabs: it needs --glue-tabs" };
+  }
+  if (patternOptions.scoreLines && svgFile.empty())
+  {
+    throw UsageError{ "--score-lines draws on the cutting pattern: it needs --svg FILE" };
+  }
   const double seconds = runFilter(flatten, common, "flatten");
   vtkPolyData* result = flatten->GetOutput(0);
+  // The pattern's input before the layout is written: a missing RulingDirection stops here.
+  developability::CuttingPatternInput patternInput;
+  if (!svgFile.empty())
+  {
+    patternInput = cuttingPatternInput(result, patternOptions.scoreLines);
+  }
   const std::string layoutFile = common.output.empty() ? std::string() : layoutPath(common.output);
   if (!layoutFile.empty())
   {
     writeSurface(flatten->GetOutput(1), layoutFile);
   }
+  developability::CuttingPatternSummary pattern;
   if (!svgFile.empty())
   {
-    developability::CuttingPatternOptions options;
     if (!units.empty())
     {
-      options.units = units;
+      patternOptions.units = units;
     }
     std::ofstream svg(svgFile);
     if (!svg)
     {
       throw RunError{ "cannot write '" + svgFile + "'" };
     }
-    developability::writeCuttingPatternSvg(cuttingPatternInput(result), options, svg);
+    pattern = developability::writeCuttingPatternSvg(patternInput, patternOptions, svg);
     svg.close();
     if (!svg)
     {
@@ -923,6 +1031,8 @@ int runFlatten(const std::vector<std::string>& arguments)
           << fieldValue(result, vtkDevelopabilityArrayNames::MaxQuasiConformalDistortion, 0) << ", "
           << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::OverlapSplits, 0))
           << " overlap splits, "
+          << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::GluedCrackEdges, 0))
+          << " crack edges glued, "
           << static_cast<long>(
                fieldValue(result, vtkDevelopabilityArrayNames::OverlappingPieces, 0))
           << " overlapping";
@@ -933,6 +1043,21 @@ int runFlatten(const std::vector<std::string>& arguments)
     summary << (k == 0 ? ", wrote " : k + 1 == written.size() ? " and " : ", ") << written[k];
   }
   std::cout << summary.str() << std::endl;
+  if (!svgFile.empty())
+  {
+    std::cout << "cutting pattern: " << pattern.outlines << " outlines, " << pattern.seamLabelPairs
+              << " seam label pairs";
+    if (patternOptions.glueTabs)
+    {
+      std::cout << ", " << pattern.glueTabs << " glue tabs (" << pattern.glueTabsHalved
+                << " at half width, " << pattern.glueTabsDropped << " left out)";
+    }
+    if (patternOptions.scoreLines)
+    {
+      std::cout << ", " << pattern.scoreLines << " score lines";
+    }
+    std::cout << std::endl;
+  }
   return 0;
 }
 

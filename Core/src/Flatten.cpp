@@ -639,6 +639,46 @@ std::pair<Index, Index> widestCrossing(
   return best;
 }
 
+/// Runs @p process(p) for every piece p of @p set: pieces with fewer than 50,000 interior
+/// vertices in parallel (each on its own, so the results do not depend on the threads), larger
+/// ones one after the other outside any parallel region (CHOLMOD, which factorizes them, spins
+/// inside one: measured 11.5 s instead of 3.5 s on 327k triangles). The first exception is
+/// rethrown.
+template <typename Process>
+void forEachPiece(const PieceSet& set, Process process)
+{
+  std::vector<Index> small, large;
+  for (Index p = 0; p < static_cast<Index>(set.pieces.size()); ++p)
+  {
+    (set.pieces[p].interior.size() >= 50000 ? large : small).push_back(p);
+  }
+  for (const Index p : large)
+  {
+    process(p);
+  }
+  std::exception_ptr failure;
+#pragma omp parallel for schedule(dynamic, 1)
+  for (Index k = 0; k < static_cast<Index>(small.size()); ++k)
+  {
+    try
+    {
+      process(small[k]);
+    }
+    catch (...)
+    {
+#pragma omp critical(developabilityFlattenFailure)
+      if (!failure)
+      {
+        failure = std::current_exception();
+      }
+    }
+  }
+  if (failure)
+  {
+    std::rethrow_exception(failure);
+  }
+}
+
 /// A part of a mesh as a mesh of its own: the given faces (in that order) over their vertices,
 /// numbered in increasing order of the mesh's vertex numbers (so that "smaller" agrees).
 struct Submesh
@@ -936,38 +976,7 @@ GluedMesh glueCracks(const TriangleMesh& mesh, const std::vector<Index>& identit
     edges[p] = gluing.edges;
     length[p] = gluing.length;
   };
-  // Small pieces in parallel (each on its own: the result does not depend on the threads);
-  // large ones alone, since CHOLMOD inside an OpenMP region spins.
-  std::vector<Index> small, large;
-  for (Index p = 0; p < numberOfPieces; ++p)
-  {
-    (set.pieces[p].interior.size() >= 50000 ? large : small).push_back(p);
-  }
-  for (const Index p : large)
-  {
-    gluePiece(p);
-  }
-  std::exception_ptr failure;
-#pragma omp parallel for schedule(dynamic, 1)
-  for (Index k = 0; k < static_cast<Index>(small.size()); ++k)
-  {
-    try
-    {
-      gluePiece(small[k]);
-    }
-    catch (...)
-    {
-#pragma omp critical(developabilityCrackGluingFailure)
-      if (!failure)
-      {
-        failure = std::current_exception();
-      }
-    }
-  }
-  if (failure)
-  {
-    std::rethrow_exception(failure);
-  }
+  forEachPiece(set, gluePiece);
 
   GluedMesh glued;
   std::vector<Index> newIndex(static_cast<size_t>(nV), -1);
@@ -1000,65 +1009,30 @@ GluedMesh glueCracks(const TriangleMesh& mesh, const std::vector<Index>& identit
   return glued;
 }
 
-} // namespace
-
-FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& options,
-  const std::vector<Index>& pointIdentity)
+/// What overlap splitting and re-gluing made of one piece.
+struct PieceOutcome
 {
-  requireValidTriangleMesh(input);
-  if (!std::isfinite(options.pieceMargin) || options.pieceMargin < 0.0)
-  {
-    throw InvalidInputError("pieceMargin must be finite and non-negative");
-  }
-  if (options.maximumOverlapSplits < 0)
-  {
-    throw InvalidInputError("maximumOverlapSplits must be non-negative");
-  }
-  if (!std::isfinite(options.crackTolerance) || options.crackTolerance < 0.0)
-  {
-    throw InvalidInputError("crackTolerance must be finite and non-negative");
-  }
-  if (options.boundaryMode != BoundaryMode::BoundaryLengths &&
-    options.boundaryMode != BoundaryMode::BoundaryAngles)
-  {
-    throw InvalidInputError("unknown boundaryMode");
-  }
-  if (!pointIdentity.empty() &&
-    static_cast<Index>(pointIdentity.size()) != input.numberOfVertices())
-  {
-    throw InvalidInputError("pointIdentity has " + std::to_string(pointIdentity.size()) +
-      " entries for " + std::to_string(input.numberOfVertices()) + " vertices");
-  }
-  FlattenResult result;
-  result.mesh = input;
-  result.originalVertex.resize(static_cast<size_t>(input.numberOfVertices()));
-  std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
-  if (input.numberOfFaces() == 0)
-  {
-    result.layout = Eigen::MatrixX2d::Zero(input.numberOfVertices(), 2);
-    result.logConformalFactor = Eigen::VectorXd::Zero(input.numberOfVertices());
-    return result;
-  }
+  TriangleMesh mesh;                 ///< the piece cut along its kept splits; face i = face i
+  std::vector<Index> originalVertex; ///< per vertex of mesh: the vertex of the piece it copies
+  Eigen::MatrixX2d layout;           ///< per vertex of mesh (each part at its own place)
+  PieceSet set;                      ///< the parts
+  std::vector<double> closingCorrection;                    ///< per part
+  std::vector<std::vector<std::pair<Index, Index>>> crossings; ///< per part
+  Index overlapSplits = 0;
+  Index regluedSplits = 0;
+};
 
-  // Crack gluing first; everything after works on the glued mesh.
-  GluedMesh gluedInput;
-  if (options.glueCracks)
-  {
-    gluedInput = glueCracks(input,
-      pointIdentity.empty() ? mergeCoincidentVertices(input).inputToOutput : pointIdentity,
-      options);
-    result.gluedCrackEdges = gluedInput.edges;
-    result.gluedCrackLength = gluedInput.length;
-  }
-  else
-  {
-    gluedInput.mesh = input;
-    gluedInput.inputVertex = result.originalVertex;
-  }
-  const TriangleMesh& mesh = gluedInput.mesh;
+/// Flattens one disk (a piece, as a mesh of its own) and, while a part of it overlaps itself,
+/// splits that part between two crossing boundary segments; then glues back the splits that
+/// turn out unnecessary (step 5 of the file comment of Flatten.h).
+PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& options)
+{
+  PieceOutcome result;
   result.mesh = mesh;
   result.originalVertex.resize(static_cast<size_t>(mesh.numberOfVertices()));
   std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
+  PieceSet& set = result.set;
+  std::vector<std::vector<std::pair<Index, Index>>>& crossings = result.crossings;
 
   // The splits are kept as edges of the input, and the current mesh is always the input cut
   // along all of them (cutting along paths one after the other or all at once is the same).
@@ -1079,9 +1053,13 @@ FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& opt
     result.originalVertex = std::move(cut.originalVertex);
   };
 
-  // Flattens every piece of result.mesh into result.layout.
-  PieceSet set;
-  std::vector<std::vector<std::pair<Index, Index>>> crossings;
+  // Flattens every part of result.mesh into result.layout. A part none of whose faces changed
+  // (changedFace) since the last call keeps its layout, kept per face corner (the vertex numbers
+  // change with every cut).
+  const Index nF = mesh.numberOfFaces();
+  std::vector<char> changedFace(static_cast<size_t>(nF), 1);
+  Eigen::MatrixX2d cornerLayout(3 * nF, 2);
+  std::vector<double> closingOfFace(static_cast<size_t>(nF), 0.0);
   const auto flattenAll = [&]()
   {
     const TriangleMesh& current = result.mesh;
@@ -1096,9 +1074,35 @@ FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& opt
     crossings.assign(static_cast<size_t>(numberOfPieces), {});
     for (Index p = 0; p < numberOfPieces; ++p)
     {
-      result.closingCorrection[p] =
-        flattenPiece(current, geometry, set.pieces[p], options.boundaryMode, local, result.layout);
+      const std::vector<Index>& faces = set.pieces[p].faces;
+      const bool changed =
+        std::any_of(faces.begin(), faces.end(), [&](Index f) { return changedFace[f] != 0; });
+      if (changed)
+      {
+        result.closingCorrection[p] = flattenPiece(
+          current, geometry, set.pieces[p], options.boundaryMode, local, result.layout);
+      }
+      else
+      {
+        for (const Index f : faces)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            result.layout.row(current.faces(f, c)) = cornerLayout.row(3 * f + c);
+          }
+        }
+        result.closingCorrection[p] = closingOfFace[faces.front()];
+      }
       crossings[p] = boundaryCrossings(set.pieces[p].boundary, result.layout);
+      for (const Index f : faces)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          cornerLayout.row(3 * f + c) = result.layout.row(current.faces(f, c));
+        }
+        closingOfFace[f] = result.closingCorrection[p];
+        changedFace[f] = 0;
+      }
     }
   };
 
@@ -1121,6 +1125,10 @@ FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& opt
           loopPosition, path))
       {
         continue;
+      }
+      for (const Index f : set.pieces[p].faces)
+      {
+        changedFace[f] = 1;
       }
       std::vector<Index> edges;
       for (const Index h : path)
@@ -1207,6 +1215,10 @@ FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& opt
       if (accepted)
       {
         ++result.regluedSplits;
+        for (const Index f : mergedFaces)
+        {
+          changedFace[f] = 1;
+        }
         for (const Index g : glued)
         {
           groups.unite(glued.front(), g);
@@ -1230,17 +1242,183 @@ FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& opt
     }
   }
 
+  return result;
+}
+
+} // namespace
+
+FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& options,
+  const std::vector<Index>& pointIdentity)
+{
+  requireValidTriangleMesh(input);
+  if (!std::isfinite(options.pieceMargin) || options.pieceMargin < 0.0)
+  {
+    throw InvalidInputError("pieceMargin must be finite and non-negative");
+  }
+  if (options.maximumOverlapSplits < 0)
+  {
+    throw InvalidInputError("maximumOverlapSplits must be non-negative");
+  }
+  if (!std::isfinite(options.crackTolerance) || options.crackTolerance < 0.0)
+  {
+    throw InvalidInputError("crackTolerance must be finite and non-negative");
+  }
+  if (options.boundaryMode != BoundaryMode::BoundaryLengths &&
+    options.boundaryMode != BoundaryMode::BoundaryAngles)
+  {
+    throw InvalidInputError("unknown boundaryMode");
+  }
+  if (!pointIdentity.empty() &&
+    static_cast<Index>(pointIdentity.size()) != input.numberOfVertices())
+  {
+    throw InvalidInputError("pointIdentity has " + std::to_string(pointIdentity.size()) +
+      " entries for " + std::to_string(input.numberOfVertices()) + " vertices");
+  }
+  FlattenResult result;
+  result.mesh = input;
+  result.originalVertex.resize(static_cast<size_t>(input.numberOfVertices()));
+  std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
+  if (input.numberOfFaces() == 0)
+  {
+    result.layout = Eigen::MatrixX2d::Zero(input.numberOfVertices(), 2);
+    result.logConformalFactor = Eigen::VectorXd::Zero(input.numberOfVertices());
+    return result;
+  }
+
+  // Crack gluing first; everything after works on the glued mesh.
+  GluedMesh gluedInput;
+  if (options.glueCracks)
+  {
+    gluedInput = glueCracks(input,
+      pointIdentity.empty() ? mergeCoincidentVertices(input).inputToOutput : pointIdentity,
+      options);
+    result.gluedCrackEdges = gluedInput.edges;
+    result.gluedCrackLength = gluedInput.length;
+  }
+  else
+  {
+    gluedInput.mesh = input;
+    gluedInput.inputVertex = result.originalVertex;
+  }
+  const TriangleMesh& mesh = gluedInput.mesh;
+  result.mesh = mesh;
+  result.originalVertex.resize(static_cast<size_t>(mesh.numberOfVertices()));
+  std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
+
+  // Every piece on its own: flattening, overlap splitting and re-gluing.
+  const HalfedgeMesh gluedConnectivity(mesh.faces, mesh.numberOfVertices());
+  const PieceSet inputSet = findPieces(mesh, gluedConnectivity);
+  const Index numberOfInputPieces = static_cast<Index>(inputSet.pieces.size());
+  std::vector<Submesh> parts(static_cast<size_t>(numberOfInputPieces));
+  std::vector<PieceOutcome> outcomes(static_cast<size_t>(numberOfInputPieces));
+  forEachPiece(inputSet,
+    [&](Index p)
+    {
+      parts[p] = extractSubmesh(mesh, inputSet.pieces[p].faces);
+      outcomes[p] = splitAndFlatten(parts[p].mesh, options);
+    });
+
+  // Assembled: vertices ordered by the (glued) vertex they copy, then by their order in the
+  // piece (isolated vertices kept); face f = face f; parts numbered by their smallest face.
+  struct VertexKey
+  {
+    Index copied, piece, local;
+  };
+  std::vector<VertexKey> keys;
+  for (Index p = 0; p < numberOfInputPieces; ++p)
+  {
+    for (Index w = 0; w < outcomes[p].mesh.numberOfVertices(); ++w)
+    {
+      keys.push_back({ parts[p].vertexOf[outcomes[p].originalVertex[w]], p, w });
+    }
+  }
+  for (Index v = 0; v < mesh.numberOfVertices(); ++v)
+  {
+    if (gluedConnectivity.isIsolatedVertex(v))
+    {
+      keys.push_back({ v, -1, 0 });
+    }
+  }
+  std::sort(keys.begin(), keys.end(), [](const VertexKey& a, const VertexKey& b)
+    { return a.copied != b.copied ? a.copied < b.copied : a.local < b.local; });
+  const Index nVertices = static_cast<Index>(keys.size());
+  result.mesh.vertices.resize(nVertices, 3);
+  result.mesh.faces.resize(mesh.numberOfFaces(), 3);
+  result.originalVertex.resize(static_cast<size_t>(nVertices));
+  result.layout = Eigen::MatrixX2d::Zero(nVertices, 2);
+  std::vector<std::vector<Index>> globalOf(static_cast<size_t>(numberOfInputPieces));
+  for (Index p = 0; p < numberOfInputPieces; ++p)
+  {
+    globalOf[p].resize(static_cast<size_t>(outcomes[p].mesh.numberOfVertices()));
+  }
+  for (Index k = 0; k < nVertices; ++k)
+  {
+    result.mesh.vertices.row(k) = mesh.vertices.row(keys[k].copied);
+    result.originalVertex[k] = keys[k].copied;
+    if (keys[k].piece >= 0)
+    {
+      globalOf[keys[k].piece][keys[k].local] = k;
+      result.layout.row(k) = outcomes[keys[k].piece].layout.row(keys[k].local);
+    }
+  }
+  struct PartKey
+  {
+    Index smallestFace, piece, part;
+  };
+  std::vector<PartKey> partKeys;
+  for (Index p = 0; p < numberOfInputPieces; ++p)
+  {
+    const PieceOutcome& outcome = outcomes[p];
+    for (Index i = 0; i < outcome.mesh.numberOfFaces(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        result.mesh.faces(inputSet.pieces[p].faces[i], c) = globalOf[p][outcome.mesh.faces(i, c)];
+      }
+    }
+    for (Index q = 0; q < static_cast<Index>(outcome.set.pieces.size()); ++q)
+    {
+      partKeys.push_back({ inputSet.pieces[p].faces[outcome.set.pieces[q].faces.front()], p, q });
+    }
+    result.overlapSplits += outcome.overlapSplits;
+    result.regluedSplits += outcome.regluedSplits;
+  }
+  std::sort(partKeys.begin(), partKeys.end(),
+    [](const PartKey& a, const PartKey& b) { return a.smallestFace < b.smallestFace; });
+  std::vector<std::vector<Index>> numberOf(static_cast<size_t>(numberOfInputPieces));
+  for (Index p = 0; p < numberOfInputPieces; ++p)
+  {
+    numberOf[p].resize(outcomes[p].set.pieces.size());
+  }
+  result.numberOfPieces = static_cast<Index>(partKeys.size());
+  result.closingCorrection.resize(partKeys.size());
+  result.boundaryCrossings.resize(partKeys.size());
+  for (Index k = 0; k < result.numberOfPieces; ++k)
+  {
+    const PieceOutcome& outcome = outcomes[partKeys[k].piece];
+    numberOf[partKeys[k].piece][partKeys[k].part] = k;
+    result.closingCorrection[k] = outcome.closingCorrection[partKeys[k].part];
+    result.boundaryCrossings[k] = static_cast<Index>(outcome.crossings[partKeys[k].part].size());
+    result.overlappingPieces += result.boundaryCrossings[k] > 0 ? 1 : 0;
+  }
+  result.patchId.resize(static_cast<size_t>(mesh.numberOfFaces()));
+  std::vector<Index> pieceOfVertex(static_cast<size_t>(nVertices), -1);
+  for (Index p = 0; p < numberOfInputPieces; ++p)
+  {
+    for (Index i = 0; i < outcomes[p].mesh.numberOfFaces(); ++i)
+    {
+      const Index f = inputSet.pieces[p].faces[i];
+      result.patchId[f] = numberOf[p][outcomes[p].set.patchId[i]];
+      for (int c = 0; c < 3; ++c)
+      {
+        pieceOfVertex[result.mesh.faces(f, c)] = result.patchId[f];
+      }
+    }
+  }
+
   for (Index& v : result.originalVertex)
   {
     v = gluedInput.inputVertex[v];
-  }
-  result.patchId = set.patchId;
-  result.numberOfPieces = static_cast<Index>(set.pieces.size());
-  result.boundaryCrossings.resize(static_cast<size_t>(result.numberOfPieces));
-  for (Index p = 0; p < result.numberOfPieces; ++p)
-  {
-    result.boundaryCrossings[p] = static_cast<Index>(crossings[p].size());
-    result.overlappingPieces += crossings[p].empty() ? 0 : 1;
   }
 
   const TriangleMesh& flat = result.mesh;
@@ -1318,9 +1496,9 @@ FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& opt
   std::vector<std::vector<Index>> pieceVertices(static_cast<size_t>(numberOfPieces));
   for (Index v = 0; v < nV; ++v)
   {
-    if (set.pieceOfVertex[v] >= 0)
+    if (pieceOfVertex[v] >= 0)
     {
-      pieceVertices[set.pieceOfVertex[v]].push_back(v);
+      pieceVertices[pieceOfVertex[v]].push_back(v);
     }
   }
   std::vector<Eigen::Vector2d> size(static_cast<size_t>(numberOfPieces));

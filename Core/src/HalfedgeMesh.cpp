@@ -29,27 +29,53 @@ HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices
     }
   }
 
-  // Pair the 3F face halfedges into undirected edges by sorting (low, high, face, corner).
+  // Pair the 3F face halfedges into undirected edges in the order (low, high, face, corner): a
+  // counting sort by low (corners enter in (face, corner) order), then a stable insertion sort by
+  // high within each low vertex's few corners (measured: the plain std::sort was 18 % of a
+  // flattening, which builds many small meshes).
   struct Corner
   {
     Index low, high, face;
     int corner;
   };
-  std::vector<Corner> corners;
-  corners.reserve(static_cast<size_t>(3 * nF));
+  std::vector<Index> bucketStart(static_cast<size_t>(nV) + 1, 0);
   for (Index f = 0; f < nF; ++f)
   {
     for (int c = 0; c < 3; ++c)
     {
-      const Index a = faces(f, c);
-      const Index b = faces(f, (c + 1) % 3);
-      corners.push_back({ std::min(a, b), std::max(a, b), f, c });
+      ++bucketStart[std::min(faces(f, c), faces(f, (c + 1) % 3)) + 1];
     }
   }
-  std::sort(corners.begin(), corners.end(),
-    [](const Corner& x, const Corner& y) {
-      return std::tie(x.low, x.high, x.face, x.corner) < std::tie(y.low, y.high, y.face, y.corner);
-    });
+  for (Index v = 0; v < nV; ++v)
+  {
+    bucketStart[v + 1] += bucketStart[v];
+  }
+  std::vector<Corner> corners(static_cast<size_t>(3 * nF));
+  {
+    std::vector<Index> fill(bucketStart.begin(), bucketStart.end() - 1);
+    for (Index f = 0; f < nF; ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const Index a = faces(f, c);
+        const Index b = faces(f, (c + 1) % 3);
+        corners[fill[std::min(a, b)]++] = { std::min(a, b), std::max(a, b), f, c };
+      }
+    }
+  }
+  for (Index v = 0; v < nV; ++v)
+  {
+    for (Index i = bucketStart[v] + 1; i < bucketStart[v + 1]; ++i)
+    {
+      const Corner moving = corners[i];
+      Index j = i;
+      for (; j > bucketStart[v] && corners[j - 1].high > moving.high; --j)
+      {
+        corners[j] = corners[j - 1];
+      }
+      corners[j] = moving;
+    }
+  }
 
   std::vector<Index> faceCornerHalfedge(static_cast<size_t>(3 * nF), -1);
   halfedgeTail_.reserve(corners.size() + corners.size() / 2 + 2);

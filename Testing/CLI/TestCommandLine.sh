@@ -164,6 +164,7 @@ expect_status 0 "cut after flow" "$cli" cut "$work/flowed.vtp" -o "$work/flowed-
 [ -s "$work/flowed-cut.vtp" ] && [ -s "$work/flowed-cut.seams.vtp" ] || fail "flow -> cut did not write both files"
 flowed_punctures=$(summary_field punctures)
 pieces=$(summary_field pieces)
+cut_points=$(sed -n 's/^cut: \([0-9][0-9]*\) vertices.*/\1/p' "$work/stdout")
 cut_edges=$(sed -n 's/^cut: .*(\([0-9]*\) cut edges).*/\1/p' "$work/stdout")
 echo "flow -> cut on bumpy_icosphere: $(grep '^cut:' "$work/stdout") (raw mesh: $raw_punctures punctures)"
 [ "${pieces:-0}" -ge 1 ] || fail "flow -> cut: no pieces: $(cat "$work/stdout")"
@@ -175,11 +176,12 @@ echo "flow -> cut on bumpy_icosphere: $(grep '^cut:' "$work/stdout") (raw mesh: 
 # OUT.layout.vtp), the SVG cutting pattern, usage and input errors.
 py=/usr/bin/python3
 expect_status 0 "flatten --help" "$cli" flatten --help
-for option in --piece-margin --resolve-overlaps --no-resolve-overlaps --svg --units; do
+for option in --piece-margin --resolve-overlaps --no-resolve-overlaps --glue-cracks --no-glue-cracks --crack-tolerance --boundary-mode --svg --units --glue-tabs --tab-width --score-lines; do
   grep -q -- "$option" "$work/stdout" || fail "--help does not document flatten's $option"
 done
 grep -q "default 0.05" "$work/stdout" || fail "--help does not give the --piece-margin default"
 grep -q "mm (default)" "$work/stdout" || fail "--help does not give the --units default"
+grep -q "default 2 % of" "$work/stdout" || fail "--help does not give the --tab-width default"
 rm -f "$work/flat.vtp" "$work/flat.layout.vtp" "$work/pattern.svg"
 expect_status 0 "flatten the cut" "$cli" flatten "$work/flowed-cut.vtp" -o "$work/flat.vtp" --svg "$work/pattern.svg"
 echo "flow -> cut -> flatten on bumpy_icosphere: $(grep '^flatten:' "$work/stdout")"
@@ -187,9 +189,10 @@ echo "flow -> cut -> flatten on bumpy_icosphere: $(grep '^flatten:' "$work/stdou
 [ -s "$work/flat.layout.vtp" ] || fail "flatten did not write flat.layout.vtp"
 [ -s "$work/pattern.svg" ] || fail "flatten did not write pattern.svg"
 number='[0-9.e+-]*'
-grep -q "^flatten: [0-9]* vertices, 1280 triangles, [0-9]* pieces, flipped 0, mean |log σ| $number, max |log σ| $number, max QC $number, [0-9]* overlap splits, 0 overlapping, $number s, wrote $work/flat.vtp, $work/flat.layout.vtp and $work/pattern.svg$" "$work/stdout" ||
+grep -q "^flatten: [0-9]* vertices, 1280 triangles, [0-9]* pieces, flipped 0, mean |log σ| $number, max |log σ| $number, max QC $number, [0-9]* overlap splits, [0-9]* crack edges glued, 0 overlapping, $number s, wrote $work/flat.vtp, $work/flat.layout.vtp and $work/pattern.svg$" "$work/stdout" ||
   fail "flatten summary: $(cat "$work/stdout")"
 flat_pieces=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) pieces.*/\1/p' "$work/stdout")
+glued_default=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) crack edges glued.*/\1/p' "$work/stdout")
 splits=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) overlap splits.*/\1/p' "$work/stdout")
 # Every overlap split cuts one disk into two.
 [ "${flat_pieces:-0}" -eq "$((${pieces:-0} + ${splits:-0}))" ] ||
@@ -231,7 +234,7 @@ PY
 cat "$work/svg-check"
 # Without overlap splitting the pieces are the cut's (the overlaps reported, with a warning).
 expect_status 0 "flatten --no-resolve-overlaps" "$cli" flatten "$work/flowed-cut.vtp" --no-resolve-overlaps
-grep -q "^flatten: [0-9]* vertices, 1280 triangles, ${pieces:-x} pieces, flipped 0, .*, 0 overlap splits, [0-9]* overlapping," "$work/stdout" ||
+grep -q "^flatten: [0-9]* vertices, 1280 triangles, ${pieces:-x} pieces, flipped 0, .*, 0 overlap splits, [0-9]* crack edges glued, [0-9]* overlapping," "$work/stdout" ||
   fail "flatten --no-resolve-overlaps: $(cat "$work/stdout")"
 overlapping=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) overlapping.*/\1/p' "$work/stdout")
 if [ "${overlapping:-0}" -gt 0 ]; then
@@ -240,6 +243,23 @@ if [ "${overlapping:-0}" -gt 0 ]; then
 fi
 [ "${splits:-0}" -eq 0 ] || [ "${overlapping:-0}" -gt 0 ] ||
   fail "flatten split pieces that --no-resolve-overlaps does not find overlapping"
+# Crack gluing: off keeps every seam (the points of the cut); on, the glued points are gone.
+expect_status 0 "flatten --no-glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --no-glue-cracks --no-resolve-overlaps
+grep -q "^flatten: $cut_points vertices, .* 0 crack edges glued," "$work/stdout" ||
+  fail "flatten --no-glue-cracks changed the points ($cut_points in the cut): $(cat "$work/stdout")"
+expect_status 0 "flatten --glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --glue-cracks --no-resolve-overlaps
+kept=$(sed -n 's/^flatten: \([0-9][0-9]*\) vertices, .* \([0-9][0-9]*\) crack edges glued.*/\1 \2/p' "$work/stdout")
+[ -n "$kept" ] && [ "$(echo "$kept" | awk '{ print $1 + $2 }')" -eq "$cut_points" ] && [ "${kept#* }" -gt 0 ] ||
+  fail "flatten --glue-cracks: every glued crack edge should remove one of the cut's $cut_points points: $(cat "$work/stdout")"
+expect_status 0 "flatten --crack-tolerance 0.5" "$cli" flatten "$work/flowed-cut.vtp" --crack-tolerance 0.5
+loose=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) crack edges glued.*/\1/p' "$work/stdout")
+[ -n "$loose" ] && [ "$loose" -ge "${glued_default:-0}" ] ||
+  fail "a looser --crack-tolerance glued fewer crack edges ($loose < ${glued_default:-?})"
+expect_status 2 "flatten --crack-tolerance 2" "$cli" flatten "$work/flowed-cut.vtp" --crack-tolerance 2
+expect_status 0 "flatten --boundary-mode BoundaryAngles" "$cli" flatten "$work/flowed-cut.vtp" --boundary-mode BoundaryAngles
+grep -q "^flatten: .* flipped 0," "$work/stdout" || fail "flatten --boundary-mode BoundaryAngles: $(cat "$work/stdout")"
+expect_status 2 "flatten --boundary-mode Angles" "$cli" flatten "$work/flowed-cut.vtp" --boundary-mode Angles
+grep -q "unknown --boundary-mode 'Angles'" "$work/stderr" || fail "no message for an unknown boundary mode: $(cat "$work/stderr")"
 # The layout is flat with the same connectivity: flattening it again is an isometry.
 expect_status 0 "flatten the layout" "$cli" flatten "$work/flat.layout.vtp"
 max_log=$(sed -n 's/^flatten: .*max |log σ| \([^,]*\),.*/\1/p' "$work/stdout")
@@ -257,6 +277,87 @@ assert m.get("width").endswith("mm") and inch.get("width").endswith("in"), (m.ge
 assert abs(float(m.get("width")[:-2]) - 1000 * float(mm.get("width")[:-2])) <= 1e-6 * float(m.get("width")[:-2])
 assert inch.get("width")[:-2] == mm.get("width")[:-2]
 PY
+# Glue tabs and score lines on the flowed + cut mesh: the counts of the summary are the drawn
+# paths; every tab starts on an outline segment (its fold line) and has no point inside a piece;
+# every score line is dashed and lies inside (or on) the outline of the piece it names; with
+# --tab-width W no tab point is farther than W from the outline, and some reach W/2 (the half
+# width a covering tab falls back to).
+expect_status 0 "flatten --glue-tabs --score-lines" "$cli" flatten "$work/flowed-cut.vtp" \
+  --svg "$work/pattern-tabs.svg" --glue-tabs --score-lines
+pattern_line=$(grep '^cutting pattern:' "$work/stdout")
+echo "flow -> cut -> flatten --glue-tabs --score-lines on bumpy_icosphere: $pattern_line"
+tab_count=$(echo "$pattern_line" | sed -n 's/.* \([0-9]*\) glue tabs (\([0-9]*\) at half width, \([0-9]*\) left out).*/\1/p')
+score_count=$(echo "$pattern_line" | sed -n 's/.* \([0-9]*\) score lines$/\1/p')
+[ -n "$tab_count" ] && [ -n "$score_count" ] || fail "flatten --glue-tabs --score-lines summary: $(cat "$work/stdout")"
+expect_status 0 "flatten --tab-width" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-narrow.svg" \
+  --glue-tabs --tab-width 0.05 -q
+"$py" - "$work/pattern-tabs.svg" "${tab_count:--1}" "${score_count:--1}" "$work/pattern-narrow.svg" 0.05 \
+  >"$work/svg-check" 2>&1 <<'PY' || fail "glue tabs / score lines: $(cat "$work/svg-check")"
+import math, re, sys
+import xml.etree.ElementTree as E
+ns = "{http://www.w3.org/2000/svg}"
+pair = re.compile(r"([-+0-9.eE]+),([-+0-9.eE]+)")
+
+def loops(d):  # the closed subpaths of a path, as point lists
+    return [[(float(x), float(y)) for x, y in pair.findall(part)] for part in d.split("M") if part.strip()]
+
+def distance_to_segment(p, a, b):
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    t = ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / (dx * dx + dy * dy) if dx or dy else 0.0
+    t = min(1.0, max(0.0, t))
+    return math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy)
+
+def inside(p, piece_loops):  # even-odd, as the outlines are filled
+    crossings = 0
+    for loop in piece_loops:
+        for (ax, ay), (bx, by) in zip(loop, loop[1:] + loop[:1]):
+            if (ay > p[1]) != (by > p[1]) and p[0] < ax + (p[1] - ay) * (bx - ax) / (by - ay):
+                crossings += 1
+    return crossings % 2 == 1
+
+def read(path):
+    root = E.parse(path).getroot()
+    view = [float(v) for v in root.get("viewBox").split()]
+    tolerance = 1e-6 * math.hypot(view[2], view[3])
+    pieces = {p.get("id"): loops(p.get("d")) for p in root.iter(ns + "path") if p.get("class") == "outline"}
+    segments = [(a, b) for piece in pieces.values() for loop in piece for a, b in zip(loop, loop[1:] + loop[:1])]
+    paths = lambda name: [p for p in root.iter(ns + "path") if p.get("class") == name]
+    return tolerance, pieces, segments, paths
+
+def outline_distance(p, segments):
+    return min(distance_to_segment(p, a, b) for a, b in segments)
+
+tolerance, pieces, segments, paths = read(sys.argv[1])
+tabs, scores = paths("glue-tab"), paths("score-line")
+assert len(tabs) >= 1, "no glue tab"
+assert len(tabs) == int(sys.argv[2]), "%d glue-tab paths, the summary says %s" % (len(tabs), sys.argv[2])
+assert len(scores) >= 1, "no score line"
+assert len(scores) == int(sys.argv[3]), "%d score-line paths, the summary says %s" % (len(scores), sys.argv[3])
+for tab in tabs:
+    points = loops(tab.get("d"))[0]
+    assert tab.get("d").strip().endswith("Z") and len(points) >= 4, "tab %s is no polygon" % tab.get("id")
+    assert any(distance_to_segment(points[0], a, b) <= tolerance and distance_to_segment(points[1], a, b) <= tolerance
+               for a, b in segments), "tab %s does not start on an outline segment: %r" % (tab.get("id"), points[:2])
+    for p in points:
+        if outline_distance(p, segments) > tolerance:
+            covered = [name for name, piece in pieces.items() if inside(p, piece)]
+            assert not covered, "tab %s has the point %r inside %s" % (tab.get("id"), p, covered)
+for line in scores:
+    assert line.get("stroke-dasharray"), "score line %s is not dashed" % line.get("id")
+    piece = pieces[line.get("id").split("-")[0]]
+    points = loops(line.get("d"))[0]
+    assert len(points) == 2, line.get("d")
+    for p in points:
+        assert inside(p, piece) or outline_distance(p, segments) <= tolerance, \
+            "score line %s leaves its piece at %r" % (line.get("id"), p)
+# --tab-width W: tabs within W of the outline, the widest reaching at least W/2.
+tolerance, pieces, segments, paths = read(sys.argv[4])
+width = float(sys.argv[5])
+reach = max(outline_distance(p, segments) for tab in paths("glue-tab") for p in loops(tab.get("d"))[0])
+assert 0.5 * width - tolerance <= reach <= width + tolerance, "--tab-width %g: tabs reach %g from the outline" % (width, reach)
+print("%d glue tabs, %d score lines; --tab-width %g reaches %g" % (len(tabs), len(scores), width, reach))
+PY
+cat "$work/svg-check"
 # .obj output: the texture coordinates go along; the layout still goes to OUT.layout.vtp.
 rm -f "$work/flat.obj" "$work/flat.layout.vtp"
 expect_status 0 "flatten -> .obj" "$cli" flatten "$work/flowed-cut.vtp" -o "$work/flat.obj" --piece-margin 0.2
@@ -291,6 +392,16 @@ expect_status 2 "flatten missing margin value" "$cli" flatten "$work/two-squares
 expect_status 2 "flatten missing svg value" "$cli" flatten "$work/two-squares.obj" --svg
 expect_status 2 "flatten unknown units" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --units km
 expect_status 2 "flatten units without svg" "$cli" flatten "$work/two-squares.obj" --units cm
+expect_status 2 "flatten glue tabs without svg" "$cli" flatten "$work/two-squares.obj" --glue-tabs
+grep -q -- "--glue-tabs .*needs --svg" "$work/stderr" || fail "flatten: --glue-tabs without --svg not explained: $(cat "$work/stderr")"
+expect_status 2 "flatten negative tab width" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --glue-tabs --tab-width -1
+grep -q -- "--tab-width" "$work/stderr" || fail "flatten: negative --tab-width not named: $(cat "$work/stderr")"
+expect_status 2 "flatten zero tab width" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --glue-tabs --tab-width 0
+expect_status 2 "flatten tab width without tabs" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --tab-width 1
+expect_status 2 "flatten score lines without svg" "$cli" flatten "$work/two-squares.obj" --score-lines
+grep -q -- "--score-lines .*needs --svg" "$work/stderr" || fail "flatten: --score-lines without --svg not explained: $(cat "$work/stderr")"
+expect_status 1 "flatten score lines without rulings" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --score-lines
+grep -q "RulingDirection" "$work/stderr" || fail "flatten --score-lines on an .obj does not name RulingDirection: $(cat "$work/stderr")"
 expect_status 2 "flatten merge option" "$cli" flatten "$work/two-squares.obj" --merge-coincident-points
 grep -q "flatten never merges coincident points" "$work/stderr" || fail "flatten: merge option not explained"
 expect_status 2 "flatten no-merge option" "$cli" flatten "$work/two-squares.obj" --no-merge-coincident-points
