@@ -727,6 +727,7 @@ struct TrialLayout
   std::vector<Index> boundary; ///< counter-clockwise loop
   Index flippedTriangles = 0;
   Index boundaryCrossings = 0;
+  double closingCorrection = 0.0;
 };
 
 /// Flattens @p mesh as one piece. False when it is not one manifold disk or the solve fails (the
@@ -744,7 +745,8 @@ bool flattenAsOnePiece(const TriangleMesh& mesh, BoundaryMode mode, TrialLayout&
     const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
     trial.positions = Eigen::MatrixX2d::Zero(mesh.numberOfVertices(), 2);
     std::vector<Index> local(static_cast<size_t>(mesh.numberOfVertices()), -1);
-    flattenPiece(mesh, geometry, set.pieces[0], mode, local, trial.positions);
+    trial.closingCorrection =
+      flattenPiece(mesh, geometry, set.pieces[0], mode, local, trial.positions);
     if (!trial.positions.allFinite())
     {
       return false;
@@ -791,7 +793,38 @@ struct PieceGluing
   std::vector<Index> mergedInto; ///< per submesh vertex: the submesh vertex it became
   Index edges = 0;
   double length = 0.0;
+  /// The layout of the glued piece per face corner (row 3f + c), when it was flattened (no
+  /// crack tip at all: not flattened, 0 rows), and its closing correction.
+  Eigen::MatrixX2d cornerLayout;
+  double closingCorrection = 0.0;
 };
+
+/// Whether the boundary of @p piece has a crack tip: a vertex whose two boundary neighbours are
+/// different copies of one point (no flattening is needed to know there is nothing to glue).
+bool hasCrackTip(const TriangleMesh& piece, const std::vector<Index>& identity)
+{
+  try
+  {
+    const HalfedgeMesh connectivity(piece.faces, piece.numberOfVertices());
+    for (Index h = 0; h < connectivity.numberOfHalfedges(); ++h)
+    {
+      if (connectivity.isBoundaryHalfedge(h))
+      {
+        const Index before = connectivity.tail(h);
+        const Index after = connectivity.head(connectivity.next(h));
+        if (before != after && identity[before] == identity[after])
+        {
+          return true;
+        }
+      }
+    }
+  }
+  catch (const std::exception&)
+  {
+    return false; // not a manifold piece: nothing to glue (findPieces has reported it already)
+  }
+  return false;
+}
 
 /// Crack gluing of one disk (FlattenOptions::glueCracks). @p identity: per vertex, the 3D point
 /// it is a copy of.
@@ -803,7 +836,7 @@ PieceGluing glueCracksOfPiece(
   DisjointSets merged(nV); // the smaller vertex represents
   TriangleMesh current = piece;
   TrialLayout layout;
-  if (!flattenAsOnePiece(current, options.boundaryMode, layout))
+  if (!hasCrackTip(piece, identity) || !flattenAsOnePiece(current, options.boundaryMode, layout))
   {
     gluing.mergedInto.resize(static_cast<size_t>(nV));
     std::iota(gluing.mergedInto.begin(), gluing.mergedInto.end(), 0);
@@ -936,6 +969,15 @@ PieceGluing glueCracksOfPiece(
   {
     gluing.mergedInto[v] = merged.find(v);
   }
+  gluing.cornerLayout.resize(3 * current.numberOfFaces(), 2);
+  for (Index f = 0; f < current.numberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      gluing.cornerLayout.row(3 * f + c) = layout.positions.row(current.faces(f, c));
+    }
+  }
+  gluing.closingCorrection = layout.closingCorrection;
   return gluing;
 }
 
@@ -947,6 +989,10 @@ struct GluedMesh
   std::vector<Index> inputVertex; ///< per vertex of mesh, the input vertex
   Index edges = 0;
   double length = 0.0;
+  /// Per piece (numbered as findPieces numbers them, which gluing does not change): the layout
+  /// crack gluing ended with, per face corner of the piece's faces in order (0 rows: none).
+  std::vector<Eigen::MatrixX2d> cornerLayouts;
+  std::vector<double> closingCorrections;
 };
 
 GluedMesh glueCracks(const TriangleMesh& mesh, const std::vector<Index>& identity,
@@ -960,6 +1006,9 @@ GluedMesh glueCracks(const TriangleMesh& mesh, const std::vector<Index>& identit
   std::iota(into.begin(), into.end(), 0);
   std::vector<Index> edges(static_cast<size_t>(numberOfPieces), 0);
   std::vector<double> length(static_cast<size_t>(numberOfPieces), 0.0);
+  GluedMesh glued;
+  glued.cornerLayouts.resize(static_cast<size_t>(numberOfPieces));
+  glued.closingCorrections.resize(static_cast<size_t>(numberOfPieces), 0.0);
   const auto gluePiece = [&](Index p)
   {
     const Submesh part = extractSubmesh(mesh, set.pieces[p].faces);
@@ -975,10 +1024,11 @@ GluedMesh glueCracks(const TriangleMesh& mesh, const std::vector<Index>& identit
     }
     edges[p] = gluing.edges;
     length[p] = gluing.length;
+    glued.cornerLayouts[p] = gluing.cornerLayout;
+    glued.closingCorrections[p] = gluing.closingCorrection;
   };
   forEachPiece(set, gluePiece);
 
-  GluedMesh glued;
   std::vector<Index> newIndex(static_cast<size_t>(nV), -1);
   for (Index v = 0; v < nV; ++v)
   {
@@ -1025,7 +1075,10 @@ struct PieceOutcome
 /// Flattens one disk (a piece, as a mesh of its own) and, while a part of it overlaps itself,
 /// splits that part between two crossing boundary segments; then glues back the splits that
 /// turn out unnecessary (step 5 of the file comment of Flatten.h).
-PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& options)
+/// @p initialCornerLayout (3 rows per face, or none): the piece's layout per face corner when it
+/// is known already (crack gluing's last flattening), with its closing correction.
+PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& options,
+  const Eigen::MatrixX2d& initialCornerLayout, double initialClosingCorrection)
 {
   PieceOutcome result;
   result.mesh = mesh;
@@ -1060,6 +1113,12 @@ PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& opt
   std::vector<char> changedFace(static_cast<size_t>(nF), 1);
   Eigen::MatrixX2d cornerLayout(3 * nF, 2);
   std::vector<double> closingOfFace(static_cast<size_t>(nF), 0.0);
+  if (initialCornerLayout.rows() == 3 * nF && nF > 0)
+  {
+    cornerLayout = initialCornerLayout;
+    std::fill(changedFace.begin(), changedFace.end(), 0);
+    std::fill(closingOfFace.begin(), closingOfFace.end(), initialClosingCorrection);
+  }
   const auto flattenAll = [&]()
   {
     const TriangleMesh& current = result.mesh;
@@ -1315,7 +1374,10 @@ FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& opt
     [&](Index p)
     {
       parts[p] = extractSubmesh(mesh, inputSet.pieces[p].faces);
-      outcomes[p] = splitAndFlatten(parts[p].mesh, options);
+      const bool known = options.glueCracks && p < static_cast<Index>(gluedInput.cornerLayouts.size());
+      outcomes[p] = splitAndFlatten(parts[p].mesh, options,
+        known ? gluedInput.cornerLayouts[p] : Eigen::MatrixX2d(),
+        known ? gluedInput.closingCorrections[p] : 0.0);
     });
 
   // Assembled: vertices ordered by the (glued) vertex they copy, then by their order in the
