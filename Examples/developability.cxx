@@ -9,11 +9,15 @@
 //   developability flatten INPUT [-o OUT.vtp] [--piece-margin M] [--[no-]resolve-overlaps]
 //                                [--svg FILE] [--units U] [--glue-tabs] [--tab-width W]
 //                                [--score-lines] [-q]              (layout: OUT.layout.vtp)
+//   developability pipeline INPUT --output-dir DIR [flow options] [-q]
+//                                flow -> cut -> flatten, DIR/flow.vtp ... pattern.svg, metrics.json
+//   developability metrics INPUT [REFERENCE] [--metrics-json FILE] [-q]     (SPEC §6 metrics)
 //
 // Reads .obj .ply .stl .vtp .vtk, writes .vtp .obj .ply. Errors go to stderr with exit code 1
 // (2 for usage errors).
 
 #include "CuttingPattern.h"
+#include "DesignMetrics.h"
 
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityFlattenFilter.h"
@@ -52,11 +56,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -81,6 +87,8 @@ Commands:
   subdivide   regular 4-1 midpoint subdivision, no smoothing (Developability Subdivide)
   cut         cut the mesh open along its seams into disk-like pieces (Developability Seam Cut)
   flatten     flatten disk-like pieces into a true-scale layout (Developability Flatten)
+  pipeline    flow -> cut -> flatten in one go, every result and metrics.json into a directory
+  metrics     the quality metrics of a design (SPEC §6), optionally against a reference surface
 
 INPUT: a surface mesh (.obj .ply .stl .vtp .vtk). Coincident points split by the reader (e.g. at
 OBJ texture seams) are merged unless --no-merge-coincident-points is given (flow, subdivide,
@@ -88,9 +96,10 @@ cut); flatten never merges them.
 
 Options of every command:
   -o, --output FILE               write the result (.vtp .obj .ply); without it only the summary
-                                  is printed
-  --merge-coincident-points       merge points with identical coordinates (default; not flatten)
-  --no-merge-coincident-points    keep coincident points apart (not flatten)
+                                  is printed (not pipeline, metrics)
+  --merge-coincident-points       merge points with identical coordinates (default; not flatten,
+                                  metrics)
+  --no-merge-coincident-points    keep coincident points apart (not flatten, metrics)
   -q, --quiet                     no progress bar, no summary
   -h, --help                      show this help
 
@@ -166,6 +175,65 @@ Options of `flatten` (defaults equal those of the Developability Flatten filter)
                                   `flow` in INPUT (kept by `cut`)
   With -o OUT.vtp (or .obj, .ply) the 3D mesh with its texture coordinates goes to OUT.vtp and
   the flat layout (z = 0) to OUT.layout.vtp (always .vtp).
+
+Options of `pipeline` (developability pipeline INPUT --output-dir DIR [options]):
+  Runs flow -> cut -> flatten with the filters' defaults, printing each stage's summary as it
+  finishes and the metrics table (see `metrics`) at the end, and writes into DIR (created when
+  missing): flow.vtp, cut.vtp, seams.vtp, flat.vtp, layout.vtp, the cutting pattern pattern.svg
+  (mm, with glue tabs and score lines, as flatten --glue-tabs --score-lines) and metrics.json.
+  --output-dir DIR                the directory of the results (required; -o does not apply)
+  The options of `flow` above (--energy-type, --optimizer, --maximum-iterations,
+  --gradient-tolerance, --subdivision-levels, --remesh, --no-remesh, --small-angle-threshold,
+  --fidelity-weight, --fixed-points-array, --step-size) and --[no-]merge-coincident-points
+  apply to the flow (and the merge flags to the cut); -q prints nothing.
+  metrics.json is one JSON object: "input", "output_dir", "energy" (the flow's EnergyType), the
+  metrics of flat.vtp against INPUT (the keys of `metrics` below), "stages" with one object per
+  stage, each with its wall time "seconds" — "flow" (also "vertices", "triangles",
+  "iterations", "initial_energy", "final_energy" of the flow's energy), "cut" ("punctures",
+  "pieces", "seam_length"), "flatten" ("pieces", "overlap_splits", "glued_crack_edges"),
+  "pattern" ("outlines", "seam_label_pairs", "glue_tabs", "score_lines"), "metrics" — and
+  "seconds", the wall time of the whole pipeline (reading and writing included).
+
+Options of `metrics` (developability metrics INPUT [REFERENCE] [options]):
+  Prints the metrics of INPUT (a flow, cut or flattened mesh; with REFERENCE, e.g. the mesh the
+  design was made from, also its distance to that surface) as a table: label, value, JSON key.
+  The angle defects and Σλ are those of INPUT with its coincident points merged (a cut or
+  flattened mesh has one copy of every seam point per side: merged, it is the closed surface).
+  --metrics-json FILE             also write the metrics as one JSON object: "input",
+                                  "reference" (with REFERENCE) and the keys below
+  -q, --quiet                     no table
+  The metrics (JSON key: meaning), always:
+  vertices                        points of INPUT (polygons triangulated), as read
+  triangles                       its triangles
+  coincident_points_merged        points merged into another one at the same position
+  interior_vertices               merged vertices with faces and no boundary edge
+  max_abs_angle_defect            largest |Ω_i| over the interior vertices, Ω_i = 2π − Σθ_i the
+                                  angle defect (radians; 0 without interior vertices)
+  mean_abs_angle_defect           mean |Ω_i| over them (radians)
+  median_abs_angle_defect         median |Ω_i| over them (radians)
+  flat_fraction                   share of them with |Ω_i| < 1e-3 rad, in [0, 1] (the table shows
+                                  %; 1 without interior vertices)
+  energy_vertices                 interior vertices with at least 4 faces
+  covariance_energy               Σλ_i over those: the covariance energy (paper eq. 3–4), the
+                                  flow's TotalEnergy for EnergyType Covariance
+  min_angle_deg                   smallest corner angle of all triangles (degrees)
+  With REFERENCE:
+  max_distance_pct                largest distance of INPUT's points to the REFERENCE surface
+                                  (point to triangle), % of REFERENCE's bounding-box diagonal
+  mean_distance_pct               mean of these distances, % of that diagonal
+  reference_diagonal              REFERENCE's bounding-box diagonal (length units)
+  When INPUT is cut (cell data PatchId and field data NumberOfPieces) or has seams:
+  pieces                          NumberOfPieces (after `flatten`: its pieces, overlap splits
+                                  included)
+  seam_edges                      cut edges: edges of the merged mesh whose two sides are boundary
+                                  edges of INPUT
+  seam_length                     their total length (length units)
+  When INPUT carries Flatten's field data (each when present):
+  mean_abs_log_conformal_factor   MeanAbsLogConformalFactor: mean |log σ| of the flattening
+  max_abs_log_conformal_factor    MaxAbsLogConformalFactor: max |log σ|
+  max_quasi_conformal_distortion  MaxQuasiConformalDistortion (1 = conformal)
+  flipped_triangles               FlippedTriangles
+  overlapping_pieces              OverlappingPieces: pieces whose layout overlaps itself
 
 The flow output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and
 field data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). The cut mesh carries
@@ -526,17 +594,16 @@ CommonArguments parseArguments(const std::string& command,
   return common;
 }
 
-/// Reads the input, runs @p filter on it with a progress bar, reports its warnings, turns its
-/// errors into RunError and writes the output. Returns the wall time in seconds.
-double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label)
+/// Runs @p filter on @p input with a progress bar (unless @p quiet), reports its warnings and
+/// turns its errors into RunError. Returns the wall time in seconds.
+double updateFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char* label, bool quiet)
 {
-  vtkSmartPointer<vtkPolyData> surface = readSurface(common.input);
-  filter->SetInputData(surface);
+  filter->SetInputData(input);
   MessageCollector messages;
   messages.observe(filter, true);
   const auto start = std::chrono::steady_clock::now();
   {
-    ProgressBar bar(filter, label, !common.quiet);
+    ProgressBar bar(filter, label, !quiet);
     filter->Update();
   }
   const double seconds =
@@ -549,6 +616,15 @@ double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, co
   {
     throw RunError{ messages.errors().front() };
   }
+  return seconds;
+}
+
+/// Reads the input, runs @p filter on it (updateFilter()) and writes the output. Returns the wall
+/// time of the filter in seconds.
+double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label)
+{
+  vtkSmartPointer<vtkPolyData> surface = readSurface(common.input);
+  const double seconds = updateFilter(filter, surface, label, common.quiet);
   if (!common.output.empty())
   {
     writeSurface(filter->GetOutput(), common.output);
@@ -556,79 +632,73 @@ double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, co
   return seconds;
 }
 
-int runFlow(const std::vector<std::string>& arguments)
+/// Applies the flow option @p a (value() fetches its value) to @p flow; false for an option that
+/// is not one of the flow's.
+template <class Value>
+bool parseFlowOption(vtkDevelopabilityFlowFilter* flow, const std::string& a, const Value& value)
 {
-  vtkNew<vtkDevelopabilityFlowFilter> flow;
-  const CommonArguments common = parseArguments("flow", arguments, flow.Get(),
-    [&flow](const std::string& a, const auto& value)
+  if (a == "--energy-type")
+  {
+    flow->SetEnergyType(parseEnergyType(value()));
+  }
+  else if (a == "--maximum-iterations")
+  {
+    flow->SetMaximumIterations(parseInteger(a, value(), 0, 100000));
+  }
+  else if (a == "--gradient-tolerance")
+  {
+    flow->SetGradientTolerance(parseNumber(a, value(), 0.0, 1.0));
+  }
+  else if (a == "--optimizer")
+  {
+    const std::string name = value();
+    const int type = vtkDevelopabilityFlowFilter::GetOptimizerFromName(name.c_str());
+    if (type < 0)
     {
-      if (a == "--energy-type")
-      {
-        flow->SetEnergyType(parseEnergyType(value()));
-      }
-      else if (a == "--maximum-iterations")
-      {
-        flow->SetMaximumIterations(parseInteger(a, value(), 0, 100000));
-      }
-      else if (a == "--gradient-tolerance")
-      {
-        flow->SetGradientTolerance(parseNumber(a, value(), 0.0, 1.0));
-      }
-      else if (a == "--optimizer")
-      {
-        const std::string name = value();
-        const int type = vtkDevelopabilityFlowFilter::GetOptimizerFromName(name.c_str());
-        if (type < 0)
-        {
-          throw UsageError{ "unknown --optimizer '" + name +
-            "' (available: LBFGS, GradientDescent, FixedStep)" };
-        }
-        flow->SetOptimizer(type);
-      }
-      else if (a == "--step-size")
-      {
-        flow->SetStepSize(parseNumber(a, value(), 1e-6, 0.1));
-      }
-      else if (a == "--subdivision-levels")
-      {
-        flow->SetSubdivisionLevels(parseInteger(a, value(), 0, 4));
-      }
-      else if (a == "--remesh")
-      {
-        flow->RemeshOn();
-      }
-      else if (a == "--no-remesh")
-      {
-        flow->RemeshOff();
-      }
-      else if (a == "--small-angle-threshold")
-      {
-        flow->SetSmallAngleThreshold(parseNumber(a, value(), 0.01, 20.0));
-      }
-      else if (a == "--fidelity-weight")
-      {
-        flow->SetFidelityWeight(parseNumber(a, value(), 0.0, 1e9));
-      }
-      else if (a == "--fixed-points-array")
-      {
-        flow->SetFixedPointsArray(value().c_str());
-      }
-      else
-      {
-        return false;
-      }
-      return true;
-    });
-  if (common.help)
-  {
-    std::cout << kUsage;
-    return 0;
+      throw UsageError{ "unknown --optimizer '" + name +
+        "' (available: LBFGS, GradientDescent, FixedStep)" };
+    }
+    flow->SetOptimizer(type);
   }
-  const double seconds = runFilter(flow, common, "flow");
-  if (common.quiet)
+  else if (a == "--step-size")
   {
-    return 0;
+    flow->SetStepSize(parseNumber(a, value(), 1e-6, 0.1));
   }
+  else if (a == "--subdivision-levels")
+  {
+    flow->SetSubdivisionLevels(parseInteger(a, value(), 0, 4));
+  }
+  else if (a == "--remesh")
+  {
+    flow->RemeshOn();
+  }
+  else if (a == "--no-remesh")
+  {
+    flow->RemeshOff();
+  }
+  else if (a == "--small-angle-threshold")
+  {
+    flow->SetSmallAngleThreshold(parseNumber(a, value(), 0.01, 20.0));
+  }
+  else if (a == "--fidelity-weight")
+  {
+    flow->SetFidelityWeight(parseNumber(a, value(), 0.0, 1e9));
+  }
+  else if (a == "--fixed-points-array")
+  {
+    flow->SetFixedPointsArray(value().c_str());
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The summary line of a finished flow; @p written names the file written (may be empty).
+std::string flowSummary(
+  vtkDevelopabilityFlowFilter* flow, double seconds, const std::string& written)
+{
   vtkPolyData* result = flow->GetOutput();
   const double initial = fieldValue(result, vtkDevelopabilityArrayNames::EnergyHistory, 0);
   const double final = fieldValue(result, vtkDevelopabilityArrayNames::TotalEnergy, 0);
@@ -648,11 +718,30 @@ int runFlow(const std::vector<std::string>& arguments)
   summary.unsetf(std::ios::fixed);
   summary.precision(3);
   summary << ", " << iterations << " iterations, " << seconds << " s";
-  if (!common.output.empty())
+  if (!written.empty())
   {
-    summary << ", wrote " << common.output;
+    summary << ", wrote " << written;
   }
-  std::cout << summary.str() << std::endl;
+  return summary.str();
+}
+
+int runFlow(const std::vector<std::string>& arguments)
+{
+  vtkNew<vtkDevelopabilityFlowFilter> flow;
+  const CommonArguments common = parseArguments("flow", arguments, flow.Get(),
+    [&flow](const std::string& a, const auto& value)
+    { return parseFlowOption(flow.Get(), a, value); });
+  if (common.help)
+  {
+    std::cout << kUsage;
+    return 0;
+  }
+  const double seconds = runFilter(flow, common, "flow");
+  if (common.quiet)
+  {
+    return 0;
+  }
+  std::cout << flowSummary(flow, seconds, common.output) << std::endl;
   return 0;
 }
 
@@ -693,6 +782,9 @@ std::string seamsPath(const std::string& output)
   const std::string extension = lowerExtension(output);
   return output.substr(0, output.size() - extension.size()) + ".seams.vtp";
 }
+
+std::string cutSummary(
+  vtkDevelopabilitySeamCutFilter* cut, double seconds, const std::string& written);
 
 int runCut(const std::vector<std::string>& arguments)
 {
@@ -745,6 +837,16 @@ int runCut(const std::vector<std::string>& arguments)
   {
     return 0;
   }
+  std::cout << cutSummary(cut, seconds,
+                 common.output.empty() ? std::string() : common.output + " and " + seamsFile)
+            << std::endl;
+  return 0;
+}
+
+/// The summary line of a finished cut; @p written names the files written (may be empty).
+std::string cutSummary(
+  vtkDevelopabilitySeamCutFilter* cut, double seconds, const std::string& written)
+{
   vtkPolyData* result = cut->GetOutput(0);
   vtkPolyData* seams = cut->GetOutput(1);
   // Every cut edge lies in exactly one seam polyline: a polyline of n points has n - 1 of them.
@@ -769,12 +871,11 @@ int runCut(const std::vector<std::string>& arguments)
           << " cut edges)";
   summary.precision(3);
   summary << ", " << seconds << " s";
-  if (!common.output.empty())
+  if (!written.empty())
   {
-    summary << ", wrote " << common.output << " and " << seamsFile;
+    summary << ", wrote " << written;
   }
-  std::cout << summary.str() << std::endl;
-  return 0;
+  return summary.str();
 }
 
 /// The layout file of a flatten written to @p output: OUT.layout.vtp for OUT.vtp, OUT.obj or
@@ -859,6 +960,32 @@ developability::CuttingPatternInput cuttingPatternInput(vtkPolyData* mesh, bool 
   }
   return pattern;
 }
+
+/// Writes the SVG cutting pattern of @p input to @p svgFile; a file that cannot be written is a
+/// RunError.
+developability::CuttingPatternSummary writeCuttingPattern(
+  const developability::CuttingPatternInput& input,
+  const developability::CuttingPatternOptions& options, const std::string& svgFile)
+{
+  std::ofstream svg(svgFile);
+  if (!svg)
+  {
+    throw RunError{ "cannot write '" + svgFile + "'" };
+  }
+  const developability::CuttingPatternSummary pattern =
+    developability::writeCuttingPatternSvg(input, options, svg);
+  svg.close();
+  if (!svg)
+  {
+    throw RunError{ "cannot write '" + svgFile + "'" };
+  }
+  return pattern;
+}
+
+std::string flattenSummary(
+  vtkDevelopabilityFlattenFilter* flatten, double seconds, const std::vector<std::string>& written);
+std::string patternSummary(const developability::CuttingPatternSummary& pattern,
+  const developability::CuttingPatternOptions& options);
 
 int runFlatten(const std::vector<std::string>& arguments)
 {
@@ -991,17 +1118,7 @@ int runFlatten(const std::vector<std::string>& arguments)
     {
       patternOptions.units = units;
     }
-    std::ofstream svg(svgFile);
-    if (!svg)
-    {
-      throw RunError{ "cannot write '" + svgFile + "'" };
-    }
-    pattern = developability::writeCuttingPatternSvg(patternInput, patternOptions, svg);
-    svg.close();
-    if (!svg)
-    {
-      throw RunError{ "cannot write '" + svgFile + "'" };
-    }
+    pattern = writeCuttingPattern(patternInput, patternOptions, svgFile);
   }
   if (common.quiet)
   {
@@ -1016,6 +1133,19 @@ int runFlatten(const std::vector<std::string>& arguments)
   {
     written.push_back(svgFile);
   }
+  std::cout << flattenSummary(flatten, seconds, written) << std::endl;
+  if (!svgFile.empty())
+  {
+    std::cout << patternSummary(pattern, patternOptions) << std::endl;
+  }
+  return 0;
+}
+
+/// The summary line of a finished flatten; @p written names the files written.
+std::string flattenSummary(
+  vtkDevelopabilityFlattenFilter* flatten, double seconds, const std::vector<std::string>& written)
+{
+  vtkPolyData* result = flatten->GetOutput(0);
   std::ostringstream summary;
   summary.precision(4);
   summary << "flatten: " << result->GetNumberOfPoints() << " vertices, "
@@ -1042,21 +1172,281 @@ int runFlatten(const std::vector<std::string>& arguments)
   {
     summary << (k == 0 ? ", wrote " : k + 1 == written.size() ? " and " : ", ") << written[k];
   }
-  std::cout << summary.str() << std::endl;
-  if (!svgFile.empty())
+  return summary.str();
+}
+
+/// The summary line of a written cutting pattern.
+std::string patternSummary(const developability::CuttingPatternSummary& pattern,
+  const developability::CuttingPatternOptions& options)
+{
+  std::ostringstream summary;
+  summary << "cutting pattern: " << pattern.outlines << " outlines, " << pattern.seamLabelPairs
+          << " seam label pairs";
+  if (options.glueTabs)
   {
-    std::cout << "cutting pattern: " << pattern.outlines << " outlines, " << pattern.seamLabelPairs
-              << " seam label pairs";
-    if (patternOptions.glueTabs)
+    summary << ", " << pattern.glueTabs << " glue tabs (" << pattern.glueTabsHalved
+            << " at half width, " << pattern.glueTabsDropped << " left out)";
+  }
+  if (options.scoreLines)
+  {
+    summary << ", " << pattern.scoreLines << " score lines";
+  }
+  return summary.str();
+}
+
+/// The metrics of @p design (against @p reference, may be null), errors as RunError naming
+/// @p name.
+developability::DesignMetrics measureDesign(
+  vtkPolyData* design, vtkPolyData* reference, const std::string& name)
+{
+  try
+  {
+    return developability::computeDesignMetrics(design, reference);
+  }
+  catch (const std::exception& error)
+  {
+    throw RunError{ "cannot measure '" + name + "': " + error.what() };
+  }
+}
+
+/// Writes @p text to @p path; a file that cannot be written is a RunError.
+void writeTextFile(const std::string& path, const std::string& text)
+{
+  std::ofstream file(path);
+  file << text;
+  file.close();
+  if (!file)
+  {
+    throw RunError{ "cannot write '" + path + "'" };
+  }
+}
+
+int runMetrics(const std::vector<std::string>& arguments)
+{
+  std::vector<std::string> meshes;
+  std::string jsonFile;
+  bool quiet = false;
+  for (size_t k = 0; k < arguments.size(); ++k)
+  {
+    const std::string& a = arguments[k];
+    if (a == "-h" || a == "--help")
     {
-      std::cout << ", " << pattern.glueTabs << " glue tabs (" << pattern.glueTabsHalved
-                << " at half width, " << pattern.glueTabsDropped << " left out)";
+      std::cout << kUsage;
+      return 0;
     }
-    if (patternOptions.scoreLines)
+    else if (a == "--metrics-json")
     {
-      std::cout << ", " << pattern.scoreLines << " score lines";
+      if (k + 1 >= arguments.size())
+      {
+        throw UsageError{ a + " needs a value" };
+      }
+      jsonFile = arguments[++k];
     }
-    std::cout << std::endl;
+    else if (a == "-q" || a == "--quiet")
+    {
+      quiet = true;
+    }
+    else if (!a.empty() && a[0] == '-')
+    {
+      throw UsageError{ "unknown option '" + a + "' for metrics" };
+    }
+    else if (meshes.size() < 2)
+    {
+      meshes.push_back(a);
+    }
+    else
+    {
+      throw UsageError{ "unexpected argument '" + a + "' (INPUT and at most one REFERENCE)" };
+    }
+  }
+  if (meshes.empty())
+  {
+    throw UsageError{ "metrics needs an INPUT mesh" };
+  }
+  vtkSmartPointer<vtkPolyData> design = readSurface(meshes[0]);
+  vtkSmartPointer<vtkPolyData> reference = meshes.size() > 1 ? readSurface(meshes[1]) : nullptr;
+  const std::vector<developability::MetricEntry> entries =
+    developability::listDesignMetrics(measureDesign(design, reference, meshes[0]));
+  if (!jsonFile.empty())
+  {
+    std::ostringstream json;
+    json << "{\n  \"input\": " << developability::jsonString(meshes[0]) << ",\n";
+    if (reference)
+    {
+      json << "  \"reference\": " << developability::jsonString(meshes[1]) << ",\n";
+    }
+    developability::writeJsonMembers(entries, "  ", json);
+    json << "}\n";
+    writeTextFile(jsonFile, json.str());
+  }
+  if (!quiet)
+  {
+    developability::printMetricsTable(
+      "metrics of " + meshes[0] + (reference ? " against " + meshes[1] : std::string()) + ":",
+      entries, std::cout);
+  }
+  return 0;
+}
+
+/// A JSON member of a pipeline stage.
+developability::MetricEntry stageValue(const char* key, double value, bool isCount = false)
+{
+  developability::MetricEntry entry;
+  entry.key = key;
+  entry.value = value;
+  entry.isCount = isCount;
+  return entry;
+}
+
+int runPipeline(const std::vector<std::string>& arguments)
+{
+  using Clock = std::chrono::steady_clock;
+  using developability::MetricEntry;
+  const auto start = Clock::now();
+  vtkNew<vtkDevelopabilityFlowFilter> flow;
+  std::string outputDir;
+  const CommonArguments common = parseArguments("pipeline", arguments, flow.Get(),
+    [&](const std::string& a, const auto& value)
+    {
+      if (a == "--output-dir")
+      {
+        outputDir = value();
+        return true;
+      }
+      return parseFlowOption(flow.Get(), a, value);
+    });
+  if (common.help)
+  {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!common.output.empty())
+  {
+    throw UsageError{ "pipeline writes its results into --output-dir DIR: -o does not apply" };
+  }
+  if (outputDir.empty())
+  {
+    throw UsageError{ "pipeline needs --output-dir DIR" };
+  }
+  std::error_code error;
+  std::filesystem::create_directories(outputDir, error);
+  if (error || !std::filesystem::is_directory(outputDir))
+  {
+    throw RunError{ "cannot create the output directory '" + outputDir + "'" +
+      (error ? ": " + error.message() : std::string()) };
+  }
+  auto inDir = [&outputDir](const char* name)
+  { return (std::filesystem::path(outputDir) / name).string(); };
+  const std::string flowFile = inDir("flow.vtp");
+  const std::string cutFile = inDir("cut.vtp");
+  const std::string seamsFile = inDir("seams.vtp");
+  const std::string flatFile = inDir("flat.vtp");
+  const std::string layoutFile = inDir("layout.vtp");
+  const std::string svgFile = inDir("pattern.svg");
+  const std::string jsonFile = inDir("metrics.json");
+  auto print = [&common](const std::string& line)
+  {
+    if (!common.quiet)
+    {
+      std::cout << line << std::endl;
+    }
+  };
+
+  // Flow.
+  vtkSmartPointer<vtkPolyData> surface = readSurface(common.input);
+  const double flowSeconds = updateFilter(flow, surface, "flow", common.quiet);
+  vtkPolyData* flowed = flow->GetOutput();
+  if (flowed->GetNumberOfPolys() == 0)
+  {
+    throw RunError{ "'" + common.input + "' has no surface triangles" };
+  }
+  writeSurface(flowed, flowFile);
+  print(flowSummary(flow, flowSeconds, flowFile));
+
+  // Seam Cut of the flowed mesh (its DevelopabilityEnergy), with the flow's merge setting.
+  vtkNew<vtkDevelopabilitySeamCutFilter> cut;
+  cut->SetMergeCoincidentPoints(flow->GetMergeCoincidentPoints());
+  const double cutSeconds = updateFilter(cut, flowed, "cut", common.quiet);
+  writeSurface(cut->GetOutput(0), cutFile);
+  writeSurface(cut->GetOutput(1), seamsFile);
+  print(cutSummary(cut, cutSeconds, cutFile + " and " + seamsFile));
+
+  // Flatten and the cutting pattern with glue tabs and score lines.
+  vtkNew<vtkDevelopabilityFlattenFilter> flatten;
+  const double flattenSeconds = updateFilter(flatten, cut->GetOutput(0), "flatten", common.quiet);
+  vtkPolyData* flat = flatten->GetOutput(0);
+  writeSurface(flat, flatFile);
+  writeSurface(flatten->GetOutput(1), layoutFile);
+  print(flattenSummary(flatten, flattenSeconds, { flatFile, layoutFile }));
+  const auto patternStart = Clock::now();
+  developability::CuttingPatternOptions patternOptions;
+  patternOptions.glueTabs = true;
+  patternOptions.scoreLines = true;
+  const developability::CuttingPatternSummary pattern =
+    writeCuttingPattern(cuttingPatternInput(flat, true), patternOptions, svgFile);
+  const double patternSeconds = std::chrono::duration<double>(Clock::now() - patternStart).count();
+  print(patternSummary(pattern, patternOptions) + ", wrote " + svgFile);
+
+  // Metrics of the result against INPUT.
+  const auto metricsStart = Clock::now();
+  const std::vector<MetricEntry> entries =
+    developability::listDesignMetrics(measureDesign(flat, surface, flatFile));
+  const double metricsSeconds = std::chrono::duration<double>(Clock::now() - metricsStart).count();
+
+  namespace names = vtkDevelopabilityArrayNames;
+  vtkPolyData* cutMesh = cut->GetOutput(0);
+  const std::vector<std::pair<const char*, std::vector<MetricEntry>>> stages = {
+    { "flow",
+      { stageValue("seconds", flowSeconds),
+        stageValue("vertices", static_cast<double>(flowed->GetNumberOfPoints()), true),
+        stageValue("triangles", static_cast<double>(flowed->GetNumberOfPolys()), true),
+        stageValue("iterations", fieldValue(flowed, names::Iterations, 0), true),
+        stageValue("initial_energy", fieldValue(flowed, names::EnergyHistory, 0)),
+        stageValue("final_energy", fieldValue(flowed, names::TotalEnergy, 0)) } },
+    { "cut",
+      { stageValue("seconds", cutSeconds),
+        stageValue("punctures", fieldValue(cutMesh, names::NumberOfPunctures, 0), true),
+        stageValue("pieces", fieldValue(cutMesh, names::NumberOfPieces, 0), true),
+        stageValue("seam_length", fieldValue(cutMesh, names::SeamLength, 0)) } },
+    { "flatten",
+      { stageValue("seconds", flattenSeconds),
+        stageValue("pieces", fieldValue(flat, names::NumberOfPieces, 0), true),
+        stageValue("overlap_splits", fieldValue(flat, names::OverlapSplits, 0), true),
+        stageValue("glued_crack_edges", fieldValue(flat, names::GluedCrackEdges, 0), true) } },
+    { "pattern",
+      { stageValue("seconds", patternSeconds),
+        stageValue("outlines", static_cast<double>(pattern.outlines), true),
+        stageValue("seam_label_pairs", static_cast<double>(pattern.seamLabelPairs), true),
+        stageValue("glue_tabs", static_cast<double>(pattern.glueTabs), true),
+        stageValue("score_lines", static_cast<double>(pattern.scoreLines), true) } },
+    { "metrics", { stageValue("seconds", metricsSeconds) } },
+  };
+  std::ostringstream json;
+  json << "{\n  \"input\": " << developability::jsonString(common.input) << ",\n"
+       << "  \"output_dir\": " << developability::jsonString(outputDir) << ",\n"
+       << "  \"energy\": "
+       << developability::jsonString(
+            vtkDevelopabilityFlowFilter::GetEnergyTypeName(flow->GetEnergyType()))
+       << ",\n";
+  developability::writeJsonMembers(entries, "  ", json, true);
+  json << "  \"stages\": {\n";
+  for (size_t k = 0; k < stages.size(); ++k)
+  {
+    json << "    \"" << stages[k].first << "\": {\n";
+    developability::writeJsonMembers(stages[k].second, "      ", json);
+    json << "    }" << (k + 1 < stages.size() ? "," : "") << "\n";
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  json << "  },\n  \"seconds\": " << developability::jsonNumber(seconds) << "\n}\n";
+  writeTextFile(jsonFile, json.str());
+  if (!common.quiet)
+  {
+    std::ostringstream total;
+    total.precision(3);
+    total << "pipeline: " << seconds << " s in total, wrote " << jsonFile;
+    print(total.str());
+    developability::printMetricsTable(
+      "metrics of " + flatFile + " against " + common.input + ":", entries, std::cout);
   }
   return 0;
 }
@@ -1092,8 +1482,16 @@ int main(int argc, char* argv[])
     {
       return runFlatten(arguments);
     }
+    if (command == "pipeline")
+    {
+      return runPipeline(arguments);
+    }
+    if (command == "metrics")
+    {
+      return runMetrics(arguments);
+    }
     throw UsageError{ "unknown command '" + command +
-      "' (available: flow, subdivide, cut, flatten)" };
+      "' (available: flow, subdivide, cut, flatten, pipeline, metrics)" };
   }
   catch (const UsageError& error)
   {

@@ -1,7 +1,8 @@
 """Renders a Developability Seam Cut result: the seams as dark tubes on the cut surface, coloured by
 the flow's GaussianCurvature when present (else by PatchId).
 
-usage: pvpython render_cut.py CUT.vtp CUT.seams.vtp OUTPUT.png
+usage: pvpython render_cut.py CUT.vtp SEAMS.vtp OUTPUT.png   (e.g. the cut.vtp and seams.vtp of
+`developability pipeline`, or OUT.vtp and OUT.seams.vtp of `developability cut -o OUT.vtp`)
 (run under xvfb-run: Debian's ParaView renders through GLX only)
 
 Prints the number of pieces and the seam length read from the field data.
@@ -37,12 +38,12 @@ if omega is not None:
     lut = GetColorTransferFunction("GaussianCurvature")
     lut.ApplyPreset("Cool to Warm", True)
     scale = max(1e-3, max(abs(omega.GetRange()[0]), abs(omega.GetRange()[1])) * 0.25)
-    lut.RescaleTransferFunction(-scale, scale)
+    lut_range = (-scale, scale)
 else:
     ColorBy(surface, ("CELLS", "PatchId"))
     lut = GetColorTransferFunction("PatchId")
     lut.ApplyPreset("Rainbow Uniform", True)
-    lut.RescaleTransferFunction(0.0, max(1.0, float(pieces - 1)))
+    lut_range = (0.0, max(1.0, float(pieces - 1)))
 tubes = Tube(Input=seams)
 tubes.Radius = 0.004 * diagonal
 tubes.NumberofSides = 8
@@ -50,6 +51,10 @@ tube_display = Show(tubes, view)
 tube_display.ColorArrayName = ["POINTS", ""]
 tube_display.AmbientColor = [0.05, 0.05, 0.05]
 tube_display.DiffuseColor = [0.05, 0.05, 0.05]
+# Showing the tubes (whose points carry GaussianCurvature too) grows the shared colour map to their
+# data range: fix the surface's symmetric range again and keep it.
+lut.AutomaticRescaleRangeMode = "Never"
+lut.RescaleTransferFunction(*lut_range)
 Render(view)
 centre = [0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])]
 view.CameraFocalPoint = centre

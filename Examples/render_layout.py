@@ -1,7 +1,8 @@
 """Renders a Developability Flatten layout: the flat pieces coloured by LogConformalFactor (the
 local scale change of the flattening, 0 = true scale), their outlines in black.
 
-usage: pvpython render_layout.py FLAT.layout.vtp OUTPUT.png
+usage: pvpython render_layout.py LAYOUT.vtp OUTPUT.png   (e.g. the layout.vtp of `developability
+pipeline`, or OUT.layout.vtp of `developability flatten -o OUT.vtp`)
 (run under xvfb-run: Debian's ParaView renders through GLX only)
 
 Prints the number of pieces and the distortion figures read from the field data.

@@ -2,3 +2,7 @@ add_test(NAME CLI.CommandLine
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestCommandLine.sh" $<TARGET_FILE:developability>
     "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work")
 set_tests_properties(CLI.CommandLine PROPERTIES TIMEOUT 300)
+add_test(NAME CLI.MetricsPipeline
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestMetricsPipeline.sh" $<TARGET_FILE:developability>
+    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work-metrics")
+set_tests_properties(CLI.MetricsPipeline PROPERTIES TIMEOUT 300)
