@@ -10,6 +10,12 @@ option(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN
 option(DEVELOPABILITY_BUILD_TESTING "Build the GoogleTest and pvpython tests" ON)
 option(DEVELOPABILITY_USE_OPENMP "Parallelize the Core with OpenMP" ON)
 option(BUILD_SHARED_LIBS "Build the VTK module and the plugin as shared libraries" ON)
+option(DEVELOPABILITY_CORE_ONLY
+  "Build only the VTK-free Core and its GoogleTest tests: no VTK, no filters, plugin or CLI" OFF)
+option(DEVELOPABILITY_SANITIZE
+  "Build everything with AddressSanitizer + UndefinedBehaviorSanitizer (Core-only builds)" OFF)
+option(DEVELOPABILITY_BUILD_FUZZING
+  "Build the libFuzzer targets of Testing/Fuzz (Core-only builds, clang)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -38,9 +44,44 @@ if(DEVELOPABILITY_BUILD_TESTING)
 endif()
 
 # ---------------------------------------------------------------------------
+# Sanitizers and fuzzing: only the VTK-free Core is instrumented (VTK, Qt and OpenMPI are not
+# built with sanitizers, so they stay out of these builds).
+# ---------------------------------------------------------------------------
+if((DEVELOPABILITY_SANITIZE OR DEVELOPABILITY_BUILD_FUZZING) AND NOT DEVELOPABILITY_CORE_ONLY)
+  message(FATAL_ERROR
+    "DEVELOPABILITY_SANITIZE and DEVELOPABILITY_BUILD_FUZZING need DEVELOPABILITY_CORE_ONLY=ON")
+endif()
+if(DEVELOPABILITY_BUILD_FUZZING)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR
+      "DEVELOPABILITY_BUILD_FUZZING needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage instrumentation everywhere; the fuzz targets link libFuzzer's main themselves.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+elseif(DEVELOPABILITY_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---------------------------------------------------------------------------
 # Core: pure C++17 + Eigen (+ OpenMP), no VTK.
 # ---------------------------------------------------------------------------
 add_subdirectory(Core)
+
+if(DEVELOPABILITY_CORE_ONLY)
+  if(DEVELOPABILITY_BUILD_TESTING)
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+    add_subdirectory(Testing/Core)
+  endif()
+  if(DEVELOPABILITY_BUILD_FUZZING)
+    add_subdirectory(Testing/Fuzz)
+  endif()
+  return()
+endif()
 
 # ---------------------------------------------------------------------------
 # Filters (one VTK module) and, in the ParaView mode, the plugin.
@@ -66,16 +107,29 @@ if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
     LIBRARY_SUBDIRECTORY "paraview-${ParaView_VERSION_MAJOR}.${ParaView_VERSION_MINOR}/plugins"
     PLUGINS ${developability_plugins})
 else()
-  find_package(VTK REQUIRED COMPONENTS ${DEVELOPABILITY_VTK_COMPONENTS})
+  # WrappingPythonCore + Python: optional, for the wrapping (cmake/DevelopabilityPackage.cmake).
+  # The wrapping must compile against Debian's Python (VTK's), not a pyenv python3 first on PATH.
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python of the VTK wrapping")
+  endif()
+  find_package(VTK REQUIRED COMPONENTS ${DEVELOPABILITY_VTK_COMPONENTS}
+    OPTIONAL_COMPONENTS WrappingPythonCore Python)
   vtk_module_scan(
     MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Filters/vtk.module"
     REQUEST_MODULES Developability::Filters
     PROVIDES_MODULES developability_modules
     ENABLE_TESTS OFF)
+  # Installs the library, the headers (include/developability) and the exported targets
+  # (lib/cmake/Developability) for find_package(Developability).
   vtk_module_build(
     MODULES ${developability_modules}
-    INSTALL_HEADERS OFF
+    INSTALL_HEADERS ON
+    HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/developability"
+    CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/Developability"
+    INSTALL_EXPORT DevelopabilityTargets
+    TARGET_NAMESPACE Developability
     PACKAGE DevelopabilityFilters)
+  include(cmake/DevelopabilityPackage.cmake)
 endif()
 
 # ---------------------------------------------------------------------------

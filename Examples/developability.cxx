@@ -115,6 +115,8 @@ Options of `flow` (defaults equal those of the Developability Flow filter):
   --remesh, --no-remesh           flip/collapse small-angle triangles (default on)
   --small-angle-threshold DEG     corner angle below which remeshing acts (default 0.5)
   --fidelity-weight W             penalty on the distance to the start positions (default 0)
+  --maximum-displacement D        largest distance a point may move, as a fraction of the
+                                  bounding-box diagonal, in [0, 1] (default 0.02; 0 = no limit)
   --fixed-points-array NAME       point-data array whose non-zero points stay fixed
   --step-size S                   FixedStep: largest move per step, fraction of the diagonal
                                   (default 0.001)
@@ -683,6 +685,10 @@ bool parseFlowOption(vtkDevelopabilityFlowFilter* flow, const std::string& a, co
   else if (a == "--fidelity-weight")
   {
     flow->SetFidelityWeight(parseNumber(a, value(), 0.0, 1e9));
+  }
+  else if (a == "--maximum-displacement")
+  {
+    flow->SetMaximumDisplacement(parseNumber(a, value(), 0.0, 1.0));
   }
   else if (a == "--fixed-points-array")
   {

@@ -119,6 +119,8 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
   pointData->RemoveArray(names::TextureCoordinates);
   pointData->SetTCoords(textureCoordinates); // replaces the input's active texture coordinates
   conversion::setPointArray(mesh, names::LogConformalFactor, result.logConformalFactor);
+  // The active scalars, so that ParaView colours a new Flatten output by the scale distortion.
+  pointData->SetActiveScalars(names::LogConformalFactor);
 
   const auto perFace = [](const Eigen::VectorXd& values)
   { return std::vector<double>(values.data(), values.data() + values.size()); };

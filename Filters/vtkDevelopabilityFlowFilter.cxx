@@ -6,18 +6,97 @@
 #include "developability/DevelopabilityFlow.h"
 #include "developability/Errors.h"
 
+#include "vtkDataObject.h"
 #include "vtkInformation.h"
+#include "vtkInformationDoubleVectorKey.h"
 #include "vtkInformationVector.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkTimeStamp.h"
+#include "vtkWeakPointer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
+#include <vector>
 
 vtkStandardNewMacro(vtkDevelopabilityFlowFilter);
 
+/// The last run: the output for the result and one per snapshot, and what they were computed from.
+struct vtkDevelopabilityFlowFilter::FlowCache
+{
+  vtkSmartPointer<vtkPolyData> result;
+  /// Snapshot outputs in increasing iteration order; the last one is `result` (empty when the
+  /// run had no snapshots).
+  std::vector<int> iterations;
+  std::vector<vtkSmartPointer<vtkPolyData>> snapshots;
+  vtkWeakPointer<vtkPolyData> input;
+  vtkMTimeType inputTime = 0;
+  vtkTimeStamp built;   ///< after the run: a later filter MTime means a parameter changed
+  bool reusable = true; ///< false after an aborted run: served once, then run again
+};
+
+namespace
+{
+namespace conversion = vtkDevelopabilityMeshConversion;
+
+/// The planned time steps for a snapshot interval @p interval: 0, N, 2N, ... up to the iteration
+/// budget MaximumIterations × (levels + 1), and the budget itself (the latest possible result).
+std::vector<double> plannedSnapshotTimes(int interval, int maximumIterations, int levels)
+{
+  const long long budget = static_cast<long long>(maximumIterations) * (levels + 1);
+  std::vector<double> times;
+  for (long long t = 0; t <= budget; t += interval)
+  {
+    times.push_back(static_cast<double>(t));
+  }
+  if (times.back() < static_cast<double>(budget))
+  {
+    times.push_back(static_cast<double>(budget));
+  }
+  return times;
+}
+
+/// The flow's output arrays on @p output (SPEC §4), GaussianCurvature as the active scalars.
+void addFlowArrays(vtkPolyData* output, const Eigen::VectorXd& vertexEnergy,
+  const Eigen::VectorXd& gaussianCurvature, const Eigen::MatrixX3d& rulingDirection,
+  double totalEnergy, const std::vector<double>& energyHistory, int iterations)
+{
+  namespace names = vtkDevelopabilityArrayNames;
+  conversion::setPointArray(output, names::DevelopabilityEnergy, vertexEnergy);
+  conversion::setPointArray(output, names::GaussianCurvature, gaussianCurvature);
+  conversion::setPointArray(output, names::RulingDirection, rulingDirection);
+  output->GetPointData()->SetActiveScalars(names::GaussianCurvature);
+  conversion::setFieldArray(output, names::TotalEnergy, std::vector<double>{ totalEnergy });
+  conversion::setFieldArray(output, names::EnergyHistory, energyHistory);
+  conversion::setFieldArray(output, names::Iterations, iterations);
+}
+} // namespace
+
 //------------------------------------------------------------------------------
 vtkDevelopabilityFlowFilter::vtkDevelopabilityFlowFilter() = default;
+
+//------------------------------------------------------------------------------
+vtkDevelopabilityFlowFilter::~vtkDevelopabilityFlowFilter() = default;
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlowFilter::GetNumberOfSnapshots() const
+{
+  return this->Cache ? static_cast<int>(this->Cache->iterations.size()) : 0;
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlowFilter::GetSnapshotIteration(int k) const
+{
+  if (k < 0 || k >= this->GetNumberOfSnapshots())
+  {
+    return -1;
+  }
+  return this->Cache->iterations[static_cast<size_t>(k)];
+}
 
 //------------------------------------------------------------------------------
 const char* vtkDevelopabilityFlowFilter::GetEnergyTypeName(int energyType)
@@ -69,10 +148,68 @@ void vtkDevelopabilityFlowFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Remesh: " << (this->Remesh ? "On" : "Off") << "\n";
   os << indent << "SmallAngleThreshold: " << this->SmallAngleThreshold << " degrees\n";
   os << indent << "FidelityWeight: " << this->FidelityWeight << "\n";
+  os << indent << "MaximumDisplacement: " << this->MaximumDisplacement << "\n";
   os << indent
      << "FixedPointsArray: " << (this->FixedPointsArray.empty() ? "(none)" : this->FixedPointsArray)
      << "\n";
   os << indent << "MergeCoincidentPoints: " << (this->MergeCoincidentPoints ? "On" : "Off") << "\n";
+  os << indent << "SnapshotInterval: " << this->SnapshotInterval
+     << (this->SnapshotInterval > 0 ? "" : " (off)") << "\n";
+  os << indent << "NumberOfFlowRuns: " << this->NumberOfFlowRuns << "\n";
+  os << indent << "NumberOfSnapshots: " << this->GetNumberOfSnapshots() << "\n";
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlowFilter::RequestInformation(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  using Pipeline = vtkStreamingDemandDrivenPipeline;
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  if (this->SnapshotInterval <= 0)
+  {
+    // No snapshots: the input's time information passes through, and nothing else.
+    vtkInformation* inInfo = inputVector[0]->GetInformationObject(0);
+    for (vtkInformationDoubleVectorKey* key : { Pipeline::TIME_STEPS(), Pipeline::TIME_RANGE() })
+    {
+      if (inInfo && inInfo->Has(key))
+      {
+        outInfo->CopyEntry(inInfo, key);
+      }
+      else
+      {
+        outInfo->Remove(key);
+      }
+    }
+    return 1;
+  }
+  // The snapshot count is known only after the run: advertise every multiple of the interval
+  // within the iteration budget (RequestData serves the latest snapshot at or before a time).
+  const std::vector<double> times =
+    plannedSnapshotTimes(this->SnapshotInterval, this->MaximumIterations, this->SubdivisionLevels);
+  outInfo->Set(Pipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+  const double range[2] = { times.front(), times.back() };
+  outInfo->Set(Pipeline::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlowFilter::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  if (this->SnapshotInterval > 0)
+  {
+    // The requested time counts iterations of this flow: the input is not asked for it, so that
+    // scrubbing does not re-execute (or re-time) the upstream pipeline.
+    if (vtkInformation* inInfo = inputVector[0]->GetInformationObject(0))
+    {
+      inInfo->Remove(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+    }
+  }
+  return 1;
 }
 
 //------------------------------------------------------------------------------
@@ -86,14 +223,67 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
     vtkErrorMacro("Missing input or output vtkPolyData.");
     return 0;
   }
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  const bool timeRequested = this->SnapshotInterval > 0 && outInfo &&
+    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  const double requestedTime =
+    timeRequested ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()) : 0.0;
+  if (timeRequested)
+  {
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requestedTime);
+  }
   if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
   {
+    this->Cache.reset();
     return 1; // empty input gives empty output
   }
 
+  // Run the flow unless the cache holds this input and these parameters (e.g. only the requested
+  // time changed).
+  const bool cached = this->Cache && this->Cache->reusable && this->Cache->input == input &&
+    this->Cache->inputTime == input->GetMTime() && this->GetMTime() < this->Cache->built.GetMTime();
+  if (!cached && !this->RunFlow(input))
+  {
+    this->Cache.reset();
+    output->Initialize();
+    return 0;
+  }
+  if (!this->Cache)
+  {
+    return 1; // no surface cells: empty output
+  }
+
+  vtkPolyData* served = this->Cache->result;
+  if (this->SnapshotInterval > 0 && !this->Cache->snapshots.empty())
+  {
+    // The latest snapshot at or before the requested time (the result when no time is asked).
+    size_t k = this->Cache->snapshots.size() - 1;
+    if (timeRequested)
+    {
+      const double tolerance = 1e-6 * std::max(1.0, std::abs(requestedTime));
+      const auto after = std::upper_bound(this->Cache->iterations.begin(),
+        this->Cache->iterations.end(), requestedTime + tolerance,
+        [](double time, int iteration) { return time < static_cast<double>(iteration); });
+      k = after == this->Cache->iterations.begin()
+        ? 0
+        : static_cast<size_t>(after - this->Cache->iterations.begin()) - 1;
+    }
+    served = this->Cache->snapshots[k];
+  }
+  output->ShallowCopy(served);
+  if (timeRequested)
+  {
+    output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requestedTime);
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlowFilter::RunFlow(vtkPolyData* input)
+{
+  this->Cache.reset();
   try
   {
-    namespace conversion = vtkDevelopabilityMeshConversion;
     const conversion::TriangleMeshInput source =
       conversion::extractTriangleMesh(input, this->MergeCoincidentPoints);
     if (source.ignoredVertexCells > 0 || source.ignoredLineCells > 0)
@@ -103,7 +293,7 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
     }
     if (source.mesh.empty())
     {
-      return 1; // no surface cells: empty output
+      return 1; // no surface cells: empty output, nothing cached
     }
     const developability::MeshValidationReport report =
       developability::validateTriangleMesh(source.mesh);
@@ -125,42 +315,91 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
     options.remesh = this->Remesh;
     options.remeshMinimumAngle = vtkMath::RadiansFromDegrees(this->SmallAngleThreshold);
     options.fidelityWeight = this->FidelityWeight;
+    options.maximumDisplacement = this->MaximumDisplacement;
     if (!this->FixedPointsArray.empty())
     {
       options.fixedVertices = conversion::markedVertices(source, this->FixedPointsArray);
+    }
+
+    // Snapshots become outputs as they arrive (their EnergyHistory is set after the run); the
+    // final one is the result, built below, superseding a snapshot of the same iteration.
+    auto cache = std::make_unique<FlowCache>();
+    std::vector<double> snapshotEnergies;
+    if (this->SnapshotInterval > 0)
+    {
+      options.snapshotInterval = this->SnapshotInterval;
+      options.onSnapshot = [&](const developability::DevelopabilityFlowSnapshot& snapshot)
+      {
+        if (!cache->iterations.empty() && cache->iterations.back() == snapshot.iteration)
+        {
+          cache->iterations.pop_back();
+          cache->snapshots.pop_back();
+          snapshotEnergies.pop_back();
+        }
+        vtkSmartPointer<vtkPolyData> mesh;
+        if (!snapshot.final)
+        {
+          const bool changed = snapshot.mesh.faces.rows() != source.mesh.faces.rows() ||
+            snapshot.mesh.faces != source.mesh.faces;
+          mesh = conversion::buildOutput(source, snapshot.mesh.vertices, snapshot.mesh.faces, input,
+            changed ? &snapshot.vertexOrigin : nullptr, changed ? &snapshot.faceOrigin : nullptr);
+        }
+        cache->iterations.push_back(snapshot.iteration);
+        cache->snapshots.push_back(mesh);
+        snapshotEnergies.push_back(snapshot.totalEnergy);
+        if (mesh)
+        {
+          addFlowArrays(mesh, snapshot.vertexEnergy, snapshot.gaussianCurvature,
+            snapshot.rulingDirection, snapshot.totalEnergy, {}, snapshot.iteration);
+        }
+      };
     }
     developability::Progress progress;
     progress.report = [this](double fraction) { this->UpdateProgress(fraction); };
     progress.shouldAbort = [this]() { return this->GetAbortExecute() != 0; };
 
+    ++this->NumberOfFlowRuns;
     const developability::DevelopabilityFlowResult result =
       developability::runDevelopabilityFlow(source.mesh, options, progress);
 
-    vtkSmartPointer<vtkPolyData> flowed = conversion::buildOutput(source, result.mesh.vertices,
-      result.mesh.faces, input, result.connectivityChanged ? &result.vertexOrigin : nullptr,
+    cache->result = conversion::buildOutput(source, result.mesh.vertices, result.mesh.faces, input,
+      result.connectivityChanged ? &result.vertexOrigin : nullptr,
       result.connectivityChanged ? &result.faceOrigin : nullptr);
-    conversion::setPointArray(
-      flowed, vtkDevelopabilityArrayNames::DevelopabilityEnergy, result.vertexEnergy);
-    conversion::setPointArray(
-      flowed, vtkDevelopabilityArrayNames::GaussianCurvature, result.gaussianCurvature);
-    conversion::setPointArray(
-      flowed, vtkDevelopabilityArrayNames::RulingDirection, result.rulingDirection);
-    conversion::setFieldArray(
-      flowed, vtkDevelopabilityArrayNames::TotalEnergy, std::vector<double>{ result.totalEnergy });
-    conversion::setFieldArray(
-      flowed, vtkDevelopabilityArrayNames::EnergyHistory, result.energyHistory);
-    conversion::setFieldArray(flowed, vtkDevelopabilityArrayNames::Iterations, result.iterations);
-    output->ShallowCopy(flowed);
+    addFlowArrays(cache->result, result.vertexEnergy, result.gaussianCurvature,
+      result.rulingDirection, result.totalEnergy, result.energyHistory, result.iterations);
+    for (size_t k = 0; k < cache->snapshots.size(); ++k)
+    {
+      if (!cache->snapshots[k])
+      {
+        cache->snapshots[k] = cache->result; // the final snapshot
+        continue;
+      }
+      // The energy history up to the snapshot, ending on its own total.
+      const size_t count =
+        std::min(result.energyHistory.size(), static_cast<size_t>(cache->iterations[k]) + 1);
+      std::vector<double> history(
+        result.energyHistory.begin(), result.energyHistory.begin() + count);
+      if (!history.empty())
+      {
+        history.back() = snapshotEnergies[k];
+      }
+      conversion::setFieldArray(
+        cache->snapshots[k], vtkDevelopabilityArrayNames::EnergyHistory, history);
+    }
     if (result.aborted)
     {
       vtkWarningMacro("Developability Flow aborted after "
         << result.iterations << " iterations; returning the best mesh so far.");
     }
+    cache->input = input;
+    cache->inputTime = input->GetMTime();
+    cache->built.Modified();
+    cache->reusable = !result.aborted;
+    this->Cache = std::move(cache);
   }
   catch (const std::exception& error)
   {
     vtkErrorMacro("Developability Flow failed: " << error.what());
-    output->Initialize();
     return 0;
   }
   return 1;

@@ -29,6 +29,21 @@
  *
  * Progress is reported every iteration; the abort flag (SetAbortExecute) is checked every
  * iteration and the best mesh reached so far is returned with valid arrays.
+ *
+ * Snapshots as time steps: with SnapshotInterval N > 0 the flow records the mesh every N
+ * iterations (time value = the global iteration across the schedule) and the output advertises
+ * the time steps 0, N, 2N, ... up to MaximumIterations × (SubdivisionLevels + 1) (and that
+ * bound itself), so that ParaView's animation controls scrub through the evolution. A requested
+ * time gets the latest recorded snapshot at or before it; times at or after the last iteration get
+ * the result. The snapshots carry the same point data (input attributes carried over,
+ * DevelopabilityEnergy, GaussianCurvature, RulingDirection) and field data (TotalEnergy,
+ * EnergyHistory up to the snapshot, Iterations = the snapshot's iteration) as the result. The
+ * flow runs once: as long as neither the filter's parameters nor the input change, updates for
+ * other times (and for the same time) are served from the cached result and snapshots
+ * (GetNumberOfFlowRuns() counts the runs). With snapshots on, the requested time is not passed
+ * upstream (it means iterations, not the input's time).
+ *
+ * GaussianCurvature is the output's active scalars, so that viewers colour by it by default.
  */
 #ifndef vtkDevelopabilityFlowFilter_h
 #define vtkDevelopabilityFlowFilter_h
@@ -36,6 +51,7 @@
 #include "DevelopabilityFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include <memory> // for the flow cache
 #include <string> // for FixedPointsArray
 
 class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilityFlowFilter : public vtkPolyDataAlgorithm
@@ -176,6 +192,17 @@ public:
 
   ///@{
   /**
+   * Largest distance a point may move from its start position, as a fraction of the input's
+   * bounding-box diagonal (a stiff penalty beyond it; so the result stays within about this
+   * distance of the input surface). The pure flow grows SPIKE vertices at horns, fins and
+   * fingertips; 0 turns the limit off (the paper's pure flow). Default 0.02; range [0, 1].
+   */
+  vtkSetClampMacro(MaximumDisplacement, double, 0.0, 1.0);
+  vtkGetMacro(MaximumDisplacement, double);
+  ///@}
+
+  ///@{
+  /**
    * Name of an input point-data array whose non-zero entries mark points that must not move
    * (e.g. a boundary or a mounting face). Empty (default): no fixed points.
    */
@@ -193,11 +220,42 @@ public:
   vtkBooleanMacro(MergeCoincidentPoints, bool);
   ///@}
 
+  ///@{
+  /**
+   * Record the mesh every N accepted iterations (counted across all levels) and expose the
+   * snapshots as time steps (see the class documentation). 0 (default) = off: no time steps, no
+   * snapshots kept. Default 0; range [0, 100000]. Each snapshot keeps a copy of the mesh.
+   */
+  vtkSetClampMacro(SnapshotInterval, int, 0, 100000);
+  vtkGetMacro(SnapshotInterval, int);
+  ///@}
+
+  /**
+   * The number of times the flow has run since construction: updates served from the cache (only
+   * the requested time changed) do not count.
+   */
+  int GetNumberOfFlowRuns() const { return this->NumberOfFlowRuns; }
+
+  ///@{
+  /**
+   * The snapshots of the last run, in increasing iteration order (the last one is the result):
+   * their number (0 when SnapshotInterval was 0) and the iteration of snapshot k (-1 outside
+   * [0, GetNumberOfSnapshots() - 1]).
+   */
+  int GetNumberOfSnapshots() const;
+  int GetSnapshotIteration(int k) const;
+  ///@}
+
 protected:
   vtkDevelopabilityFlowFilter();
-  ~vtkDevelopabilityFlowFilter() override = default;
+  ~vtkDevelopabilityFlowFilter() override;
 
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /// Runs the flow on @p input and fills the cache (result and snapshots). Returns 1 on success.
+  int RunFlow(vtkPolyData* input);
 
   int EnergyType = COVARIANCE;
   int Optimizer = LBFGS;
@@ -208,12 +266,18 @@ protected:
   bool Remesh = true;
   double SmallAngleThreshold = 0.5;
   double FidelityWeight = 0.0;
+  double MaximumDisplacement = 0.02;
   std::string FixedPointsArray;
   bool MergeCoincidentPoints = true;
+  int SnapshotInterval = 0;
 
 private:
   vtkDevelopabilityFlowFilter(const vtkDevelopabilityFlowFilter&) = delete;
   void operator=(const vtkDevelopabilityFlowFilter&) = delete;
+
+  int NumberOfFlowRuns{ 0 };
+  struct FlowCache; // the last run's result and snapshots, and what they were computed from
+  std::unique_ptr<FlowCache> Cache;
 };
 
 #endif

@@ -15,8 +15,11 @@
         GaussianCurvature (angle defect 2 pi minus the angle sum, radians; zero on the boundary),
         RulingDirection (unit eigenvector of the smallest eigenvalue of A_i, sign arbitrary; the
         ruling line at hinge vertices). Field data: TotalEnergy, EnergyHistory (initial energy,
-        then one value per accepted iteration), Iterations. The input is never modified;
-        interrupting the filter returns the best mesh reached so far.
+        then one value per accepted iteration), Iterations. The output is coloured by
+        GaussianCurvature (its active scalars): the curvature gathers on the seams. With
+        SnapshotInterval, the evolution is recorded and exposed as time steps (time = iteration),
+        to be scrubbed with the animation controls without running the flow again. The input is
+        never modified; interrupting the filter returns the best mesh reached so far.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -53,7 +56,8 @@
           normals (App. B.5.1). The max and combinatorial energies are only piecewise smooth; the
           flow then follows a subgradient. Default Covariance, chosen by measurement: after 200
           iterations on the bunny, spot and hand meshes it leaves the largest share of vertices
-          with an angle defect below 1e-3 rad of all six energies.
+          with an angle defect below 1e-3 rad of all six energies. Values: the six entries
+          (0 to 5).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Optimizer" command="SetOptimizer" number_of_elements="1" default_values="0">
@@ -67,7 +71,7 @@
           weak-Wolfe line search, which the paper recommends for these nonsmooth energies; a failed
           line search returns to the best point and resets the memory. GradientDescent: steepest
           descent with Armijo backtracking. FixedStep: steepest descent with the step StepSize.
-          Default LBFGS.
+          Default LBFGS; values: the three entries (0 to 2).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="200">
@@ -75,22 +79,26 @@
         <Documentation>
           Number of accepted steps per resolution level. 0 evaluates only: no iteration, no
           remeshing, no subdivision; the output points are the input points (triangulated and
-          merged), with the energy arrays computed. Default 200.
+          merged), with the energy arrays computed. Default 200; range [0, 100000].
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="GradientTolerance" command="SetGradientTolerance" number_of_elements="1" default_values="0.001">
+      <DoubleVectorProperty name="GradientTolerance" command="SetGradientTolerance" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>
-          Stop when the norm of the energy gradient falls below this fraction of its value at the
-          start. Default 0.001.
+          Stop a level when the norm of the energy gradient falls below this fraction of its
+          value at the start of the level. Default 0.001; range [0, 1].
         </Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="StepSize" command="SetStepSize" number_of_elements="1" default_values="0.001">
+      <DoubleVectorProperty name="StepSize" command="SetStepSize" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1e-06" max="0.1"/>
         <Documentation>
-          FixedStep only: how far the fastest-moving vertex coordinate moves per step, as a fraction
-          of the bounding-box diagonal. Default 0.001.
+          FixedStep only (shown when Optimizer is FixedStep): how far the fastest-moving vertex
+          coordinate moves per step, as a fraction of the bounding-box diagonal. Default 0.001;
+          range [1e-06, 0.1].
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
+        </Hints>
       </DoubleVectorProperty>
       <IntVectorProperty name="SubdivisionLevels" command="SetSubdivisionLevels" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="4"/>
@@ -98,8 +106,8 @@
           0: no subdivision. L greater than 0: the coarse-to-fine schedule of the paper (sections
           4.2, 5.2): optimize until the gradient tolerance, stagnation or MaximumIterations, apply
           regular 4-1 subdivision, continue, L times. Each level multiplies the triangle count by 4.
-          Default 1: one level makes many more vertices flat than none, for about ten times the
-          time (measured in the README).
+          Default 1 (one level makes many more vertices flat than none, for about ten times the
+          time, measured in the README); range [0, 4].
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Remesh" command="SetRemesh" number_of_elements="1" default_values="1">
@@ -110,11 +118,15 @@
           Boundaries stay boundaries and fixed points stay. Default on.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SmallAngleThreshold" command="SetSmallAngleThreshold" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="SmallAngleThreshold" command="SetSmallAngleThreshold" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="20"/>
         <Documentation>
-          The corner angle, in degrees, below which Remesh flips or collapses. Default 0.5.
+          The corner angle, in degrees, below which Remesh flips or collapses. Default 0.5;
+          range [0.01, 20].
         </Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Remesh" value="1"/>
+        </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FidelityWeight" command="SetFidelityWeight" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0" max="1e+09"/>
@@ -122,25 +134,81 @@
           Weight of a penalty on the squared distance of each vertex to its start position
           (lengths in units of the bounding-box diagonal, weighted by the vertex's area relative
           to the mean, summed over vertices like the energy), to trade developability for
-          fidelity to the design. Default 0: the paper's pure flow; about 10-100 visibly holds
-          the shape.
+          fidelity to the design. Default 0 (the paper's pure flow); range [0, 1e9]; about 10-100
+          visibly holds the shape.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MaximumDisplacement" command="SetMaximumDisplacement" number_of_elements="1" default_values="0.02">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          Largest distance a point may move from its start position, as a fraction of the input's
+          bounding-box diagonal: a stiff penalty beyond it keeps the result within about this
+          distance of the input surface (the pure flow grows needle-like SPIKE vertices at horns,
+          fins and fingertips, 4-7 % of the diagonal away on real meshes). 0 turns the limit off
+          (the paper's pure flow). Default 0.02; range [0, 1].
         </Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="FixedPointsArray" command="SetFixedPointsArray" number_of_elements="1" default_values="">
         <Documentation>
           Name of an input point-data array whose non-zero entries mark points that must not move
-          (a boundary, a mounting face). Empty (default): no fixed points.
+          (a boundary, a mounting face). Default empty (no fixed points); any numeric point-data
+          array of the input.
         </Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
           Merge points with identical coordinates before building the connectivity (readers such
           as OBJ split points at texture seams, which would leave cracks). Default on.
         </Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SnapshotInterval" command="SetSnapshotInterval" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>
+          Record the mesh every N accepted iterations, counted across the whole schedule, and
+          expose the records as time steps (time = iteration: 0 is the input, then N, 2N, ... up
+          to MaximumIterations x (SubdivisionLevels + 1)), so that the animation controls scrub
+          through the evolution. A time gets the latest record at or before it, times after the
+          last iteration get the result (the animation starts at time 0, the input: Last Frame
+          shows the result). Changing only the time never runs the flow again; the time is not
+          passed on to the input. Each record keeps a copy of the mesh. Default 0 (off: no time
+          steps); range [0, 100000].
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+        <Documentation>The time steps (iterations) the output offers when SnapshotInterval is on.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="NumberOfFlowRuns" command="GetNumberOfFlowRuns" information_only="1">
+        <SimpleIntInformationHelper/>
+        <Documentation>How many times the flow has run (updates served from the cache do not count).</Documentation>
+      </IntVectorProperty>
+      <PropertyGroup label="Energy">
+        <Property name="EnergyType"/>
+      </PropertyGroup>
+      <PropertyGroup label="Optimization">
+        <Property name="Optimizer"/>
+        <Property name="MaximumIterations"/>
+        <Property name="GradientTolerance"/>
+        <Property name="StepSize"/>
+      </PropertyGroup>
+      <PropertyGroup label="Refinement">
+        <Property name="SubdivisionLevels"/>
+        <Property name="Remesh"/>
+        <Property name="SmallAngleThreshold"/>
+      </PropertyGroup>
+      <PropertyGroup label="Constraints">
+        <Property name="FidelityWeight"/>
+        <Property name="MaximumDisplacement"/>
+        <Property name="FixedPointsArray"/>
+      </PropertyGroup>
+      <PropertyGroup label="Input/output">
+        <Property name="MergeCoincidentPoints"/>
+        <Property name="SnapshotInterval"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Developability"/>
+        <RepresentationType view="RenderView" type="Surface"/>
       </Hints>
     </SourceProxy>
     <SourceProxy name="DevelopabilitySubdivide" class="vtkDevelopabilitySubdivideFilter" label="Developability Subdivide">
@@ -173,16 +241,22 @@
         <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>
           Number of regular 4-1 subdivisions: the output has 4^n times as many triangles as the
-          triangulated input. 0 returns the triangulated, merged input. Default 1.
+          triangulated input. 0 returns the triangulated, merged input. Default 1; range [0, 8].
         </Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
           Merge points with identical coordinates before building the connectivity (readers such
           as OBJ split points at texture seams, which would leave cracks). Default on.
         </Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Subdivision">
+        <Property name="NumberOfSubdivisions"/>
+      </PropertyGroup>
+      <PropertyGroup label="Input">
+        <Property name="MergeCoincidentPoints"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Developability"/>
       </Hints>
@@ -242,7 +316,7 @@
           [0, 1e9] (a large value disables the test).
         </Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="EnergyType" command="SetEnergyType" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="EnergyType" command="SetEnergyType" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Covariance"/>
           <Entry value="1" text="CovarianceMax"/>
@@ -254,10 +328,10 @@
         <Documentation>
           The developability energy computed when the input has no point array
           DevelopabilityEnergy (ignored otherwise), with the same entries and definitions as the
-          EnergyType of Developability Flow. Default Covariance.
+          EnergyType of Developability Flow. Default Covariance; values: the six entries (0 to 5).
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1e+09"/>
         <Documentation>
           Weight of the edge length in the cut's edge weight |e| (LengthWeight + RulingWeight
@@ -272,13 +346,25 @@
           rulings. Default 1; range [0, 1e9].
         </Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>
           Merge points with identical coordinates before building the connectivity (readers such
           as OBJ split points at texture seams, which would leave cracks). Default on.
         </Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Punctures">
+        <Property name="EnergyThreshold"/>
+        <Property name="AngleDefectThreshold"/>
+        <Property name="EnergyType"/>
+      </PropertyGroup>
+      <PropertyGroup label="Cut weights">
+        <Property name="LengthWeight"/>
+        <Property name="RulingWeight"/>
+      </PropertyGroup>
+      <PropertyGroup label="Input">
+        <Property name="MergeCoincidentPoints"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Developability"/>
       </Hints>
@@ -373,9 +459,20 @@
           the least area distortion, isometric on developable pieces). BoundaryAngles: the
           layout's boundary turns by the 3D geodesic curvature at every boundary point (plus the
           piece's interior angle defect spread by length, so that the curve closes) and the
-          lengths follow. Default BoundaryLengths.
+          lengths follow. Default BoundaryLengths; values: the two entries (0, 1).
         </Documentation>
       </IntVectorProperty>
+      <PropertyGroup label="Flattening">
+        <Property name="BoundaryMode"/>
+      </PropertyGroup>
+      <PropertyGroup label="Pieces">
+        <Property name="ResolveOverlaps"/>
+        <Property name="GlueCracks"/>
+        <Property name="CrackTolerance"/>
+      </PropertyGroup>
+      <PropertyGroup label="Layout">
+        <Property name="PieceMargin"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Developability"/>
       </Hints>

@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <numeric>
@@ -29,17 +30,39 @@ struct Normalization
   double scale = 1.0;
 };
 
-Normalization unitDiagonalNormalization(const Eigen::MatrixX3d& vertices)
+/// The normalization of the bounding box of the vertices that @p referenced marks (those of the
+/// faces: isolated vertices, however far away, must not shrink the surface to nothing). Without
+/// overflow or underflow for any finite coordinates whose box diagonal is finite; throws
+/// InvalidInputError when that diagonal exceeds the largest double.
+Normalization unitDiagonalNormalization(
+  const Eigen::MatrixX3d& vertices, const std::vector<char>& referenced)
 {
   Normalization n;
-  if (vertices.rows() == 0)
+  Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::RowVector3d hi = -lo;
+  for (Index v = 0; v < vertices.rows(); ++v)
+  {
+    if (referenced[v])
+    {
+      lo = lo.cwiseMin(vertices.row(v));
+      hi = hi.cwiseMax(vertices.row(v));
+    }
+  }
+  if (!(lo.array() <= hi.array()).all())
   {
     return n;
   }
-  const Eigen::RowVector3d lo = vertices.colwise().minCoeff();
-  const Eigen::RowVector3d hi = vertices.colwise().maxCoeff();
-  n.centre = 0.5 * (lo + hi);
-  const double diagonal = (hi - lo).norm();
+  n.centre = 0.5 * lo + 0.5 * hi; // = 0.5 (lo + hi) bit for bit, without overflow
+  double diagonal = (hi - lo).norm();
+  if (!(diagonal > 1e-150 && diagonal < 1e150))
+  {
+    diagonal = (hi - lo).stableNorm(); // no overflow or underflow of the squares
+  }
+  if (!std::isfinite(diagonal))
+  {
+    throw InvalidInputError("coordinates too large: the bounding-box diagonal of the mesh "
+                            "exceeds the largest double; scale the mesh down");
+  }
   n.scale = diagonal > 0.0 ? diagonal : 1.0;
   return n;
 }
@@ -212,7 +235,43 @@ RemeshingResult remeshState(FlowState& state, double minimumAngle)
   return result;
 }
 
+/// The per-vertex outputs of SPEC §4 of @p vertices, stored in @p snapshot: E_i with @p energy
+/// (built on @p faces and @p stars), Ω_i and the rulings. All are scale invariant, so normalized
+/// coordinates give the values of the input's. Returns Σ_i E_i.
+void evaluateSnapshotArrays(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces,
+  const VertexStars& stars, DevelopabilityEnergy& energy, DevelopabilityFlowSnapshot& snapshot)
+{
+  snapshot.totalEnergy = energy.evaluate(vertices, nullptr, &snapshot.vertexEnergy);
+  snapshot.gaussianCurvature = computeAngleDefects(computeFaceGeometry(vertices, faces), stars);
+  snapshot.rulingDirection = computeNormalCovariance(vertices, faces, stars).rulingDirection;
+}
+
 } // namespace
+
+double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3d& anchor,
+  double limit, Eigen::MatrixX3d* gradient)
+{
+  if (!(limit > 0.0))
+  {
+    return 0.0;
+  }
+  double penalty = 0.0;
+  for (Index v = 0; v < static_cast<Index>(positions.rows()); ++v)
+  {
+    const Eigen::RowVector3d displacement = positions.row(v) - anchor.row(v);
+    const double distance = displacement.norm();
+    if (distance > limit)
+    {
+      const double excess = distance - limit;
+      penalty += displacementLimitStiffness * excess * excess;
+      if (gradient)
+      {
+        gradient->row(v) += (2.0 * displacementLimitStiffness * excess / distance) * displacement;
+      }
+    }
+  }
+  return penalty;
+}
 
 DevelopabilityFlowResult runDevelopabilityFlow(
   const TriangleMesh& input, const DevelopabilityFlowOptions& options, const Progress& progress)
@@ -230,6 +289,14 @@ DevelopabilityFlowResult runDevelopabilityFlow(
   if (options.subdivisionLevels < 0)
   {
     throw InvalidInputError("subdivisionLevels must be non-negative");
+  }
+  if (!std::isfinite(options.maximumDisplacement) || options.maximumDisplacement < 0.0)
+  {
+    throw InvalidInputError("maximumDisplacement must be finite and non-negative");
+  }
+  if (options.snapshotInterval < 0)
+  {
+    throw InvalidInputError("snapshotInterval must be non-negative");
   }
   if (!options.fixedVertices.empty() &&
     static_cast<Index>(options.fixedVertices.size()) != input.numberOfVertices())
@@ -256,10 +323,39 @@ DevelopabilityFlowResult runDevelopabilityFlow(
   const bool evaluateOnly = options.maximumIterations <= 0;
   if (!evaluateOnly)
   {
-    // Optimize on normalized coordinates (f − c)/s.
-    const Normalization normalization = unitDiagonalNormalization(input.vertices);
+    // Optimize on normalized coordinates (f − c)/s. Isolated vertices take no part (no face, no
+    // energy term, no area): they wait at the centre and get their input positions back.
+    std::vector<char> referenced(static_cast<size_t>(input.numberOfVertices()), 0);
+    for (Index f = 0; f < input.numberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        referenced[input.faces(f, c)] = 1;
+      }
+    }
+    const Normalization normalization = unitDiagonalNormalization(input.vertices, referenced);
     FlowState state;
     state.mesh.vertices = (input.vertices.rowwise() - normalization.centre) / normalization.scale;
+    for (Index v = 0; v < input.numberOfVertices(); ++v)
+    {
+      if (!referenced[v])
+      {
+        state.mesh.vertices.row(v).setZero();
+      }
+    }
+    // Back to the input's frame, isolated vertices to their input positions.
+    auto mapBack = [&](const Eigen::MatrixX3d& normalized, const std::vector<Index>& origin)
+    {
+      Eigen::MatrixX3d mapped = (normalized * normalization.scale).rowwise() + normalization.centre;
+      for (Index v = 0; v < mapped.rows(); ++v)
+      {
+        if (!referenced[origin[v]])
+        {
+          mapped.row(v) = input.vertices.row(origin[v]);
+        }
+      }
+      return mapped;
+    };
     state.mesh.faces = input.faces;
     state.fixed = options.fixedVertices.empty()
       ? std::vector<char>(static_cast<size_t>(input.numberOfVertices()), 0)
@@ -267,6 +363,20 @@ DevelopabilityFlowResult runDevelopabilityFlow(
     state.anchor = state.mesh.vertices;
     state.vertexOrigin = result.vertexOrigin;
     state.faceOrigin = result.faceOrigin;
+
+    // Snapshots (snapshotInterval): the input, then every N-th accepted iteration over all levels.
+    const bool recording = options.snapshotInterval > 0 && static_cast<bool>(options.onSnapshot);
+    if (recording)
+    {
+      TopologyState topology(state, options.energyType);
+      DevelopabilityFlowSnapshot snapshot;
+      snapshot.mesh = input;
+      snapshot.vertexOrigin = state.vertexOrigin;
+      snapshot.faceOrigin = state.faceOrigin;
+      evaluateSnapshotArrays(
+        state.mesh.vertices, state.mesh.faces, topology.stars, *topology.energy, snapshot);
+      options.onSnapshot(snapshot);
+    }
 
     const int levels = options.subdivisionLevels;
     bool stop = false;
@@ -288,12 +398,20 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         Eigen::MatrixX3d positions(nV, 3);
         Eigen::MatrixX3d gradientMatrix(nV, 3);
         const double weight = options.fidelityWeight;
-        // Objective: E(f) + w Σ a_i |f_i − f_i⁰|², fixed rows of the gradient zeroed.
+        const bool penalized = weight > 0.0 || options.maximumDisplacement > 0.0;
+        Eigen::VectorXd lastEvaluated;
+        double lastEnergy = 0.0;
+        // Objective: E(f) + displacement limit + w Σ a_i |f_i − f_i⁰|², fixed rows of the
+        // gradient zeroed.
         const Objective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* gradient)
         {
           positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
           double value =
             topology.energy->evaluate(positions, gradient ? &gradientMatrix : nullptr, nullptr);
+          lastEvaluated = x; // the energy alone, for the history
+          lastEnergy = value;
+          value += displacementLimitPenalty(positions, state.anchor, options.maximumDisplacement,
+            gradient ? &gradientMatrix : nullptr);
           if (weight > 0.0)
           {
             const Eigen::MatrixX3d displacement = positions - state.anchor;
@@ -330,11 +448,28 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         // After each step: record the energy alone, and stop for remeshing when new small angles
         // appeared (more than the last remeshing could not fix).
         std::vector<double> energyAfterSteps;
-        optimizer.afterIteration = [&](const Eigen::VectorXd& x, double value, int)
+        const int iterationsBefore = result.iterations;
+        optimizer.afterIteration = [&](const Eigen::VectorXd& x, double value, int iteration)
         {
           positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
-          energyAfterSteps.push_back(
-            weight > 0.0 ? topology.energy->evaluate(positions, nullptr, nullptr) : value);
+          energyAfterSteps.push_back(!penalized ? value
+              : x == lastEvaluated               ? lastEnergy
+                                                 : topology.energy->evaluate(positions, nullptr, nullptr));
+          const int globalIteration = iterationsBefore + iteration;
+          if (recording && globalIteration % options.snapshotInterval == 0)
+          {
+            // The mesh after this step, before any remeshing, mapped back to the input's frame.
+            DevelopabilityFlowSnapshot snapshot;
+            snapshot.iteration = globalIteration;
+            snapshot.level = level;
+            snapshot.mesh.vertices = mapBack(positions, state.vertexOrigin);
+            snapshot.mesh.faces = state.mesh.faces;
+            snapshot.vertexOrigin = state.vertexOrigin;
+            snapshot.faceOrigin = state.faceOrigin;
+            evaluateSnapshotArrays(
+              positions, state.mesh.faces, topology.stars, *topology.energy, snapshot);
+            options.onSnapshot(snapshot);
+          }
           return options.remesh &&
             countSmallAngles(positions, state.mesh.faces, options.remeshMinimumAngle) >
             unfixableSmallAngles;
@@ -354,7 +489,7 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         if (!historyStarted)
         {
           positions = state.mesh.vertices;
-          result.energyHistory.push_back(weight > 0.0
+          result.energyHistory.push_back(penalized
               ? topology.energy->evaluate(positions, nullptr, nullptr)
               : run.valueHistory.front());
           historyStarted = true;
@@ -395,8 +530,7 @@ DevelopabilityFlowResult runDevelopabilityFlow(
     }
     result.converged = result.stopReason == StopReason::GradientTolerance ||
       result.stopReason == StopReason::Stagnation;
-    result.mesh.vertices =
-      (state.mesh.vertices * normalization.scale).rowwise() + normalization.centre;
+    result.mesh.vertices = mapBack(state.mesh.vertices, state.vertexOrigin);
     result.mesh.faces = state.mesh.faces;
     result.vertexOrigin = state.vertexOrigin;
     result.faceOrigin = state.faceOrigin;
@@ -423,6 +557,21 @@ DevelopabilityFlowResult runDevelopabilityFlow(
     computeAngleDefects(computeFaceGeometry(result.mesh.vertices, result.mesh.faces), stars);
   result.rulingDirection =
     computeNormalCovariance(result.mesh.vertices, result.mesh.faces, stars).rulingDirection;
+  if (options.snapshotInterval > 0 && options.onSnapshot)
+  {
+    DevelopabilityFlowSnapshot snapshot;
+    snapshot.iteration = result.iterations;
+    snapshot.level = result.levels;
+    snapshot.final = true;
+    snapshot.mesh = result.mesh;
+    snapshot.vertexEnergy = result.vertexEnergy;
+    snapshot.gaussianCurvature = result.gaussianCurvature;
+    snapshot.rulingDirection = result.rulingDirection;
+    snapshot.totalEnergy = result.totalEnergy;
+    snapshot.vertexOrigin = result.vertexOrigin;
+    snapshot.faceOrigin = result.faceOrigin;
+    options.onSnapshot(snapshot);
+  }
   progress.reportFraction(1.0);
   return result;
 }

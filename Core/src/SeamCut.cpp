@@ -29,7 +29,8 @@ void validateInput(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy
   if (!report.isValid())
   {
     const std::string message = "invalid triangle mesh: " + report.describe();
-    if (report.outOfRangeIndices || report.nonFiniteVertices || report.repeatedIndexFaces)
+    if (report.outOfRangeIndices || report.nonFiniteVertices || report.repeatedIndexFaces ||
+      report.outOfScaleFaces)
     {
       throw InvalidInputError(message);
     }

@@ -45,7 +45,7 @@ struct DirectedEdge
 bool MeshValidationReport::isValid() const
 {
   return outOfRangeIndices == 0 && nonFiniteVertices == 0 && repeatedIndexFaces == 0 &&
-    zeroAreaFaces == 0 && nonManifoldEdges == 0 && inconsistentEdges == 0 &&
+    zeroAreaFaces == 0 && outOfScaleFaces == 0 && nonManifoldEdges == 0 && inconsistentEdges == 0 &&
     nonManifoldVertices == 0;
 }
 
@@ -61,6 +61,9 @@ std::string MeshValidationReport::describe() const
     "degenerate triangles with a repeated vertex");
   appendCount(out, first, zeroAreaFaces, "degenerate (zero-area) triangle",
     "degenerate (zero-area) triangles");
+  appendCount(out, first, outOfScaleFaces,
+    "triangle with edges outside 1e-75 ... 1e75 (beyond double precision; rescale the mesh)",
+    "triangles with edges outside 1e-75 ... 1e75 (beyond double precision; rescale the mesh)");
   appendCount(out, first, nonManifoldEdges, "non-manifold edge (more than two faces)",
     "non-manifold edges (more than two faces)");
   appendCount(out, first, inconsistentEdges, "edge with inconsistent face orientation",
@@ -125,7 +128,11 @@ MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
     const double doubleArea = (b - a).cross(c - a).norm();
     const double longest2 =
       std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
-    if (!(doubleArea > 1e-14 * longest2))
+    if (longest2 > 1e150 || (longest2 > 0.0 && longest2 < 1e-150))
+    {
+      ++report.outOfScaleFaces;
+    }
+    else if (!(doubleArea > 1e-14 * longest2))
     {
       ++report.zeroAreaFaces;
     }
@@ -265,7 +272,7 @@ void requireValidTriangleMesh(const TriangleMesh& mesh)
   }
   const std::string message = "invalid triangle mesh: " + report.describe();
   if (report.outOfRangeIndices || report.nonFiniteVertices || report.repeatedIndexFaces ||
-    report.zeroAreaFaces)
+    report.zeroAreaFaces || report.outOfScaleFaces)
   {
     throw InvalidInputError(message);
   }
@@ -276,30 +283,49 @@ VertexMergeResult mergeCoincidentVertices(const TriangleMesh& mesh)
 {
   const Index nV = mesh.numberOfVertices();
   const Index nF = mesh.numberOfFaces();
+  Index outOfRange = 0;
   for (Index f = 0; f < nF; ++f)
   {
     for (int c = 0; c < 3; ++c)
     {
-      if (mesh.faces(f, c) < 0 || mesh.faces(f, c) >= nV)
-      {
-        throw InvalidInputError("mergeCoincidentVertices: face index out of range");
-      }
+      outOfRange += mesh.faces(f, c) < 0 || mesh.faces(f, c) >= nV ? 1 : 0;
     }
+  }
+  if (outOfRange > 0)
+  {
+    // The count and wording of validateTriangleMesh(), so callers can pass the message on.
+    MeshValidationReport report;
+    report.outOfRangeIndices = outOfRange;
+    throw InvalidInputError("mergeCoincidentVertices: " + report.describe());
   }
 
   // Sort vertex indices by coordinates (ties by index), so equal points are adjacent and the
-  // first of each run is the smallest index.
+  // first of each run is the smallest index. The order must be a strict weak ordering also with
+  // NaN coordinates (plain < on them is not, and then std::sort leaves equal points apart): numbers
+  // ascending (−0 = +0), every NaN after them and equivalent to any other NaN.
   std::vector<Index> order(static_cast<size_t>(nV));
   std::iota(order.begin(), order.end(), 0);
   auto key = [&mesh](Index v) {
     return std::array<double, 3>{ mesh.vertices(v, 0), mesh.vertices(v, 1), mesh.vertices(v, 2) };
   };
+  auto coordinateLess = [](double x, double y) { return std::isnan(y) ? !std::isnan(x) : x < y; };
   std::sort(order.begin(), order.end(),
     [&](Index a, Index b)
     {
       const auto ka = key(a);
       const auto kb = key(b);
-      return ka != kb ? ka < kb : a < b;
+      for (int c = 0; c < 3; ++c)
+      {
+        if (coordinateLess(ka[c], kb[c]))
+        {
+          return true;
+        }
+        if (coordinateLess(kb[c], ka[c]))
+        {
+          return false;
+        }
+      }
+      return a < b;
     });
   std::vector<Index> representative(static_cast<size_t>(nV));
   for (size_t k = 0; k < order.size(); ++k)

@@ -11,6 +11,7 @@ add_executable(DevelopabilityCoreTests
   TestMeshGeometry.cpp
   TestOptimizer.cpp
   TestProceduralMeshes.cpp
+  TestRegressions.cpp
   TestRemeshing.cpp
   TestSeamCut.cpp
   TestSubdivision.cpp

@@ -5,10 +5,14 @@
 #include "developability/Optimizer.h"
 #include "developability/ProceduralMeshes.h"
 
+#include "TestUtilities.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <vector>
 
 using namespace developability;
 
@@ -72,11 +76,19 @@ TEST(DevelopabilityFlow, ResultIsScaleEquivariant)
   scaled.vertices *= 1000.0;
   DevelopabilityFlowOptions options;
   options.maximumIterations = 20;
+  options.maximumDisplacement = 0.0; // the pure flow: equal to rounding
   const DevelopabilityFlowResult a = runDevelopabilityFlow(mesh, options);
   const DevelopabilityFlowResult b = runDevelopabilityFlow(scaled, options);
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_LT((a.mesh.vertices * 1000.0 - b.mesh.vertices).cwiseAbs().maxCoeff(), 1e-8);
   EXPECT_NEAR(a.totalEnergy, b.totalEnergy, 1e-10);
+  // With the displacement limit (a stiff penalty, which amplifies rounding a little).
+  options.maximumDisplacement = 0.02;
+  const DevelopabilityFlowResult c = runDevelopabilityFlow(mesh, options);
+  const DevelopabilityFlowResult d = runDevelopabilityFlow(scaled, options);
+  EXPECT_EQ(c.iterations, d.iterations);
+  EXPECT_LT((c.mesh.vertices * 1000.0 - d.mesh.vertices).cwiseAbs().maxCoeff(), 1e-6);
+  EXPECT_NEAR(c.totalEnergy, d.totalEnergy, 1e-8);
 }
 
 TEST(DevelopabilityFlow, AbortReturnsAValidBestMesh)
@@ -149,6 +161,7 @@ TEST(DevelopabilityFlow, EveryOptimizerLowersTheEnergy)
     DevelopabilityFlowOptions options;
     options.optimizer = optimizer;
     options.maximumIterations = 30;
+    options.maximumDisplacement = 0.0; // the energy alone is minimized: monotone history
     const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options);
     EXPECT_LT(r.totalEnergy, 0.9 * r.energyHistory.front()) << optimizerTypeName(optimizer);
     EXPECT_EQ(static_cast<int>(r.energyHistory.size()), r.iterations + 1);
@@ -268,6 +281,7 @@ TEST(DevelopabilityFlow, FidelityWeightKeepsTheShapeCloser)
   DevelopabilityFlowOptions options;
   options.maximumIterations = 60;
   options.subdivisionLevels = 0;
+  options.maximumDisplacement = 0.0; // the pure flow
   const DevelopabilityFlowResult free = runDevelopabilityFlow(mesh, options);
   options.fidelityWeight = 100.0;
   const DevelopabilityFlowResult held = runDevelopabilityFlow(mesh, options);
@@ -278,4 +292,199 @@ TEST(DevelopabilityFlow, FidelityWeightKeepsTheShapeCloser)
   EXPECT_LT(heldMove, 0.5 * freeMove);
   EXPECT_LT(held.totalEnergy, held.energyHistory.front()); // still more developable
   EXPECT_GT(held.totalEnergy, free.totalEnergy);
+}
+
+TEST(DevelopabilityFlow, DisplacementLimitPenaltyMatchesFiniteDifferences)
+{
+  // Random positions around random anchors, about half of them beyond the limit.
+  const Eigen::MatrixX3d anchor = Eigen::MatrixX3d::Random(40, 3);
+  const Eigen::MatrixX3d positions = anchor + 0.08 * Eigen::MatrixX3d::Random(40, 3);
+  const double limit = 0.07;
+  Index beyond = 0;
+  for (Index v = 0; v < 40; ++v)
+  {
+    beyond += (positions.row(v) - anchor.row(v)).norm() > limit ? 1 : 0;
+  }
+  ASSERT_GT(beyond, 5);
+  ASSERT_LT(beyond, 35);
+  Eigen::MatrixX3d gradient = Eigen::MatrixX3d::Zero(40, 3);
+  const double value = displacementLimitPenalty(positions, anchor, limit, &gradient);
+  EXPECT_GT(value, 0.0);
+  const Eigen::MatrixX3d reference = developability::testing::finiteDifferenceGradient(
+    [&](const Eigen::MatrixX3d& x) { return displacementLimitPenalty(x, anchor, limit, nullptr); },
+    positions, 1e-7);
+  EXPECT_LT(developability::testing::relativeError(gradient, reference), 1e-6);
+  // Inside the limit, and with the limit off: nothing.
+  EXPECT_EQ(displacementLimitPenalty(anchor, anchor, limit, nullptr), 0.0);
+  EXPECT_EQ(displacementLimitPenalty(positions, anchor, 0.0, nullptr), 0.0);
+}
+
+TEST(DevelopabilityFlow, MaximumDisplacementBoundsHowFarVerticesMove)
+{
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(2), 0.02, 9);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 80;
+  options.subdivisionLevels = 0;
+  options.remesh = false; // vertex i of the result is vertex i of the input
+  options.maximumDisplacement = 0.0;
+  const DevelopabilityFlowResult free = runDevelopabilityFlow(mesh, options);
+  const Eigen::Vector3d extent =
+    mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff();
+  const double diagonal = extent.norm();
+  const double freeMove = (free.mesh.vertices - mesh.vertices).rowwise().norm().maxCoeff();
+  const double limit = 0.25 * freeMove / diagonal;
+  options.maximumDisplacement = limit;
+  const DevelopabilityFlowResult held = runDevelopabilityFlow(mesh, options);
+  const double heldMove = (held.mesh.vertices - mesh.vertices).rowwise().norm().maxCoeff();
+  std::printf("largest move: free %.4f, limited to %.4f: %.4f (diagonals)\n", freeMove / diagonal,
+    limit, heldMove / diagonal);
+  EXPECT_LT(heldMove / diagonal, 1.1 * limit); // a stiff penalty: barely beyond
+  EXPECT_GT(heldMove / diagonal, 0.5 * limit); // and it is reached
+  EXPECT_LT(held.totalEnergy, 0.7 * held.energyHistory.front()); // still more developable
+  options.maximumDisplacement = -0.1;
+  EXPECT_THROW(runDevelopabilityFlow(mesh, options), InvalidInputError);
+}
+
+namespace
+{
+/// Runs the flow with snapshots every @p interval iterations and returns them (a final snapshot
+/// supersedes an earlier one of the same iteration, as documented).
+std::vector<DevelopabilityFlowSnapshot> runWithSnapshots(const TriangleMesh& mesh,
+  DevelopabilityFlowOptions options, int interval, DevelopabilityFlowResult& result)
+{
+  std::vector<DevelopabilityFlowSnapshot> snapshots;
+  options.snapshotInterval = interval;
+  options.onSnapshot = [&snapshots](const DevelopabilityFlowSnapshot& snapshot)
+  {
+    if (!snapshots.empty() && snapshots.back().iteration == snapshot.iteration)
+    {
+      EXPECT_TRUE(snapshot.final) << "only the final snapshot may repeat an iteration";
+      snapshots.pop_back();
+    }
+    snapshots.push_back(snapshot);
+  };
+  result = runDevelopabilityFlow(mesh, options);
+  return snapshots;
+}
+} // namespace
+
+TEST(DevelopabilityFlow, SnapshotsRecordEveryNthIterationWithTheHistoryEnergies)
+{
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(1), 0.02, 7);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 12;
+  options.gradientTolerance = 0.0;
+  options.subdivisionLevels = 1;
+  DevelopabilityFlowResult r;
+  const std::vector<DevelopabilityFlowSnapshot> snapshots = runWithSnapshots(mesh, options, 5, r);
+  ASSERT_GE(r.iterations, 13); // both levels ran
+  ASSERT_EQ(static_cast<int>(r.energyHistory.size()), r.iterations + 1);
+  // 0, 5, 10, ... ≤ iterations, then the result (unless it fell on a multiple).
+  std::vector<int> expected;
+  for (int k = 0; k <= r.iterations; k += 5)
+  {
+    expected.push_back(k);
+  }
+  if (expected.back() != r.iterations)
+  {
+    expected.push_back(r.iterations);
+  }
+  ASSERT_EQ(snapshots.size(), expected.size());
+  for (size_t k = 0; k < snapshots.size(); ++k)
+  {
+    const DevelopabilityFlowSnapshot& s = snapshots[k];
+    EXPECT_EQ(s.iteration, expected[k]);
+    EXPECT_EQ(s.final, k + 1 == snapshots.size());
+    // The snapshot's energy is the history's entry for its iteration.
+    EXPECT_NEAR(s.totalEnergy, r.energyHistory[static_cast<size_t>(s.iteration)], 1e-12) << k;
+    EXPECT_NEAR(s.vertexEnergy.sum(), s.totalEnergy, 1e-12) << k;
+    EXPECT_EQ(s.vertexEnergy.size(), s.mesh.numberOfVertices());
+    EXPECT_EQ(s.gaussianCurvature.size(), s.mesh.numberOfVertices());
+    EXPECT_EQ(s.rulingDirection.rows(), s.mesh.numberOfVertices());
+    EXPECT_EQ(static_cast<Index>(s.vertexOrigin.size()), s.mesh.numberOfVertices());
+    EXPECT_EQ(static_cast<Index>(s.faceOrigin.size()), s.mesh.numberOfFaces());
+    EXPECT_TRUE(validateTriangleMesh(s.mesh).isValid()) << k;
+    // Angle defects of the snapshot's own mesh (closed genus 0: they sum to 4π).
+    const HalfedgeMesh hm(s.mesh.faces, s.mesh.numberOfVertices());
+    const Eigen::VectorXd defects =
+      computeAngleDefects(computeFaceGeometry(s.mesh.vertices, s.mesh.faces), buildVertexStars(hm));
+    EXPECT_LT((s.gaussianCurvature - defects).cwiseAbs().maxCoeff(), 1e-12) << k;
+    EXPECT_NEAR(s.gaussianCurvature.sum(), 4.0 * M_PI, 1e-9) << k;
+  }
+  // The first snapshot is the input, bit for bit; the last is the result.
+  EXPECT_EQ(snapshots.front().mesh.vertices, mesh.vertices);
+  EXPECT_EQ(snapshots.front().mesh.faces, mesh.faces);
+  EXPECT_EQ(snapshots.front().level, 0);
+  EXPECT_EQ(snapshots.back().mesh.vertices, r.mesh.vertices);
+  EXPECT_EQ(snapshots.back().mesh.faces, r.mesh.faces);
+  EXPECT_EQ(snapshots.back().totalEnergy, r.totalEnergy);
+  // Subdivision makes the later snapshots finer: levels never decrease, level 1 has about 4×
+  // the vertices of level 0 (remeshing may remove a few).
+  int fine = 0;
+  for (size_t k = 0; k < snapshots.size(); ++k)
+  {
+    const DevelopabilityFlowSnapshot& s = snapshots[k];
+    EXPECT_LE(s.iteration, (s.level + 1) * options.maximumIterations) << k;
+    if (k > 0)
+    {
+      EXPECT_GE(s.level, snapshots[k - 1].level);
+    }
+    if (s.level == 1)
+    {
+      ++fine;
+      EXPECT_GT(s.mesh.numberOfVertices(), 3 * mesh.numberOfVertices()) << s.iteration;
+    }
+    else
+    {
+      EXPECT_EQ(s.level, 0);
+      EXPECT_LE(s.mesh.numberOfVertices(), mesh.numberOfVertices()) << s.iteration;
+    }
+  }
+  EXPECT_GE(fine, 1);
+  // Snapshots do not change the flow.
+  options.snapshotInterval = 0;
+  const DevelopabilityFlowResult plain = runDevelopabilityFlow(mesh, options);
+  EXPECT_EQ(plain.mesh.vertices, r.mesh.vertices);
+  EXPECT_EQ(plain.energyHistory, r.energyHistory);
+}
+
+TEST(DevelopabilityFlow, SnapshotsWithFidelityAndEvaluateOnly)
+{
+  const TriangleMesh mesh = makeNoisyDevelopableSheet(10, 10, 1.5, 0.3, 4);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 9;
+  options.subdivisionLevels = 0;
+  options.fidelityWeight = 10.0; // the history holds the energy alone, so do the snapshots
+  DevelopabilityFlowResult r;
+  std::vector<DevelopabilityFlowSnapshot> snapshots = runWithSnapshots(mesh, options, 3, r);
+  ASSERT_GE(snapshots.size(), 2u);
+  for (const DevelopabilityFlowSnapshot& s : snapshots)
+  {
+    EXPECT_NEAR(s.totalEnergy, r.energyHistory[static_cast<size_t>(s.iteration)], 1e-12);
+  }
+  EXPECT_LT(snapshots.back().totalEnergy, snapshots.front().totalEnergy);
+  // MaximumIterations 0: a single snapshot, the input, which is also the result.
+  options.maximumIterations = 0;
+  snapshots = runWithSnapshots(mesh, options, 3, r);
+  ASSERT_EQ(snapshots.size(), 1u);
+  EXPECT_TRUE(snapshots[0].final);
+  EXPECT_EQ(snapshots[0].iteration, 0);
+  EXPECT_EQ(snapshots[0].mesh.vertices, mesh.vertices);
+  EXPECT_EQ(snapshots[0].totalEnergy, r.totalEnergy);
+}
+
+TEST(DevelopabilityFlow, SnapshotIntervalMustBeNonNegative)
+{
+  const TriangleMesh mesh = makeIcosphere(1);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 3;
+  options.snapshotInterval = -1;
+  EXPECT_THROW(runDevelopabilityFlow(mesh, options), InvalidInputError);
+  // An interval without a callback records nothing and changes nothing.
+  options.snapshotInterval = 2;
+  options.subdivisionLevels = 0;
+  const DevelopabilityFlowResult withInterval = runDevelopabilityFlow(mesh, options);
+  options.snapshotInterval = 0;
+  const DevelopabilityFlowResult without = runDevelopabilityFlow(mesh, options);
+  EXPECT_EQ(withInterval.mesh.vertices, without.mesh.vertices);
 }

@@ -12,6 +12,7 @@
 #include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
+#include "vtkInformation.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -20,6 +21,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSphereSource.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <algorithm>
 #include <array>
@@ -48,7 +50,7 @@ TEST(DevelopabilityFlowFilter, PrintSelfMentionsEveryParameter)
   filter->Print(out);
   for (const char* name : { "EnergyType", "Optimizer", "MaximumIterations", "GradientTolerance",
          "StepSize", "SubdivisionLevels", "Remesh", "SmallAngleThreshold", "FidelityWeight",
-         "FixedPointsArray", "MergeCoincidentPoints" })
+         "MaximumDisplacement", "FixedPointsArray", "MergeCoincidentPoints", "SnapshotInterval", "NumberOfFlowRuns" })
   {
     EXPECT_NE(out.str().find(name), std::string::npos) << name;
   }
@@ -67,7 +69,20 @@ TEST(DevelopabilityFlowFilter, DefaultsAreTheDocumentedOnes)
   EXPECT_TRUE(filter->GetRemesh());
   EXPECT_DOUBLE_EQ(filter->GetSmallAngleThreshold(), 0.5);
   EXPECT_DOUBLE_EQ(filter->GetFidelityWeight(), 0.0);
+  EXPECT_DOUBLE_EQ(filter->GetMaximumDisplacement(), 0.02);
+  filter->SetMaximumDisplacement(2.0);
+  EXPECT_EQ(filter->GetMaximumDisplacement(), 1.0);
+  filter->SetMaximumDisplacement(-1.0);
+  EXPECT_EQ(filter->GetMaximumDisplacement(), 0.0);
   EXPECT_STREQ(filter->GetFixedPointsArray(), "");
+  EXPECT_EQ(filter->GetSnapshotInterval(), 0);
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 0);
+  EXPECT_EQ(filter->GetNumberOfSnapshots(), 0);
+  EXPECT_EQ(filter->GetSnapshotIteration(0), -1);
+  filter->SetSnapshotInterval(-3);
+  EXPECT_EQ(filter->GetSnapshotInterval(), 0);
+  filter->SetSnapshotInterval(100001);
+  EXPECT_EQ(filter->GetSnapshotInterval(), 100000);
   EXPECT_STREQ(vtkDevelopabilityFlowFilter::GetOptimizerName(0), "LBFGS");
   EXPECT_STREQ(vtkDevelopabilityFlowFilter::GetOptimizerName(2), "FixedStep");
   EXPECT_EQ(vtkDevelopabilityFlowFilter::GetOptimizerFromName("GradientDescent"), 1);
@@ -383,11 +398,19 @@ TEST(DevelopabilityFlowFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   EXPECT_DOUBLE_EQ(
     std::stod(property("SmallAngleThreshold").first), filter->GetSmallAngleThreshold());
   EXPECT_DOUBLE_EQ(std::stod(property("FidelityWeight").first), filter->GetFidelityWeight());
+  EXPECT_EQ(std::stoi(property("SnapshotInterval").first), filter->GetSnapshotInterval());
+  EXPECT_NE(
+    property("SnapshotInterval").second.find("min=\"0\" max=\"100000\""), std::string::npos);
   EXPECT_NE(property("StepSize").second.find("min=\"1e-06\" max=\"0.1\""), std::string::npos);
   EXPECT_NE(property("SubdivisionLevels").second.find("min=\"0\" max=\"4\""), std::string::npos);
   EXPECT_NE(
     property("SmallAngleThreshold").second.find("min=\"0.01\" max=\"20\""), std::string::npos);
   EXPECT_NE(property("FidelityWeight").second.find("min=\"0\" max=\"1e+09\""), std::string::npos);
+  EXPECT_DOUBLE_EQ(
+    std::stod(property("MaximumDisplacement").first), filter->GetMaximumDisplacement());
+  EXPECT_NE(property("MaximumDisplacement").second.find("min=\"0\" max=\"1\""), std::string::npos);
+  EXPECT_NE(property("MaximumDisplacement").second.find("Default 0.02; range [0, 1]"),
+    std::string::npos);
   // Ranges equal the clamp ranges of the setters.
   EXPECT_NE(
     property("MaximumIterations").second.find("min=\"0\" max=\"100000\""), std::string::npos);
@@ -470,4 +493,155 @@ TEST(DevelopabilityFlowFilter, SubdivisionLevelsRefineAndMapAttributes)
   EXPECT_EQ(
     out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::EnergyHistory)->GetNumberOfTuples(),
     iterations + 1);
+}
+
+namespace
+{
+std::vector<double> OutputTimeSteps(vtkAlgorithm* filter)
+{
+  vtkInformation* info = filter->GetOutputInformation(0);
+  if (!info->Has(vtkStreamingDemandDrivenPipeline::TIME_STEPS()))
+  {
+    return {};
+  }
+  const double* values = info->Get(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
+  return std::vector<double>(
+    values, values + info->Length(vtkStreamingDemandDrivenPipeline::TIME_STEPS()));
+}
+
+double FieldValue(vtkPolyData* data, const char* name)
+{
+  vtkDataArray* array = data->GetFieldData()->GetArray(name);
+  return array ? array->GetComponent(0, 0) : std::numeric_limits<double>::quiet_NaN();
+}
+} // namespace
+
+TEST(DevelopabilityFlowFilter, SnapshotsAreTimeStepsServedWithoutRunningAgain)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(12);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  MessageObserver messages(filter);
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(10);
+  filter->SetGradientTolerance(0.0);
+  filter->SetSubdivisionLevels(1);
+  // Off: no time steps.
+  filter->UpdateInformation();
+  EXPECT_TRUE(OutputTimeSteps(filter).empty());
+  // On: every multiple of 4 up to the budget 10 × 2, and the budget itself.
+  filter->SetSnapshotInterval(4);
+  filter->UpdateInformation();
+  EXPECT_EQ(OutputTimeSteps(filter), (std::vector<double>{ 0, 4, 8, 12, 16, 20 }));
+  const double* range =
+    filter->GetOutputInformation(0)->Get(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
+  ASSERT_NE(range, nullptr);
+  EXPECT_EQ(range[0], 0.0);
+  EXPECT_EQ(range[1], 20.0);
+
+  // The first update runs the flow once; later times are served from the snapshots.
+  ASSERT_TRUE(filter->UpdateTimeStep(0.0));
+  ASSERT_TRUE(messages.Errors.empty()) << messages.Errors[0];
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 1);
+  vtkPolyData* out = filter->GetOutput();
+  ExpectSamePoints(out, sphere); // time 0 is the input
+  EXPECT_EQ(FieldValue(out, vtkDevelopabilityArrayNames::Iterations), 0.0);
+  const int snapshots = filter->GetNumberOfSnapshots();
+  ASSERT_GE(snapshots, 3);
+  const int iterations = filter->GetSnapshotIteration(snapshots - 1);
+  ASSERT_GT(iterations, 10); // the fine level ran
+  std::vector<double> history;
+  {
+    // The result's history, at a time after the last iteration.
+    ASSERT_TRUE(filter->UpdateTimeStep(1000.0));
+    out = filter->GetOutput();
+    EXPECT_EQ(FieldValue(out, vtkDevelopabilityArrayNames::Iterations), iterations);
+    vtkDataArray* h = out->GetFieldData()->GetArray(vtkDevelopabilityArrayNames::EnergyHistory);
+    ASSERT_NE(h, nullptr);
+    for (vtkIdType k = 0; k < h->GetNumberOfTuples(); ++k)
+    {
+      history.push_back(h->GetComponent(k, 0));
+    }
+    ASSERT_EQ(static_cast<int>(history.size()), iterations + 1);
+    EXPECT_DOUBLE_EQ(out->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), 1000.0);
+    EXPECT_GT(out->GetNumberOfPoints(), 3 * sphere->GetNumberOfPoints());
+  }
+  // Times between snapshots get the latest snapshot at or before them.
+  const std::vector<std::pair<double, int>> requests = { { 5.5, 4 }, { 8.0, 8 }, { 13.0, 12 } };
+  for (const auto& request : requests)
+  {
+    ASSERT_TRUE(filter->UpdateTimeStep(request.first));
+    out = filter->GetOutput();
+    EXPECT_EQ(FieldValue(out, vtkDevelopabilityArrayNames::Iterations), request.second)
+      << request.first;
+    const double total = FieldValue(out, vtkDevelopabilityArrayNames::TotalEnergy);
+    EXPECT_NEAR(total, history[static_cast<size_t>(request.second)], 1e-12) << request.first;
+    vtkDataArray* energy = PointArray(out, vtkDevelopabilityArrayNames::DevelopabilityEnergy);
+    vtkDataArray* curvature = PointArray(out, vtkDevelopabilityArrayNames::GaussianCurvature);
+    ASSERT_NE(energy, nullptr);
+    ASSERT_NE(curvature, nullptr);
+    ASSERT_NE(PointArray(out, vtkDevelopabilityArrayNames::RulingDirection), nullptr);
+    EXPECT_EQ(energy->GetNumberOfTuples(), out->GetNumberOfPoints());
+    EXPECT_EQ(out->GetPointData()->GetScalars(), curvature);
+    double sum = 0.0;
+    for (vtkIdType p = 0; p < energy->GetNumberOfTuples(); ++p)
+    {
+      sum += energy->GetComponent(p, 0);
+    }
+    EXPECT_NEAR(sum, total, 1e-10);
+    EXPECT_EQ(out->GetFieldData()
+                ->GetArray(vtkDevelopabilityArrayNames::EnergyHistory)
+                ->GetNumberOfTuples(),
+      request.second + 1);
+    EXPECT_DOUBLE_EQ(out->GetInformation()->Get(vtkDataObject::DATA_TIME_STEP()), request.first);
+    // Level 0 snapshots have the input's vertex count, level 1 ones about 4 times as many.
+    if (request.second > 10)
+    {
+      EXPECT_GT(out->GetNumberOfPoints(), 3 * sphere->GetNumberOfPoints());
+    }
+    else
+    {
+      EXPECT_LE(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+    }
+  }
+  // Four time changes after the first update: still one run.
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 1);
+  ASSERT_TRUE(messages.Errors.empty()) << messages.Errors[0];
+
+  // A parameter change runs the flow again, once.
+  filter->SetFidelityWeight(1.0);
+  ASSERT_TRUE(filter->UpdateTimeStep(4.0));
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 2);
+  ASSERT_TRUE(filter->UpdateTimeStep(8.0));
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 2);
+  // So does a change of the input.
+  sphere->GetPoints()->SetPoint(0, 0.0, 0.0, 0.51);
+  sphere->Modified();
+  ASSERT_TRUE(filter->UpdateTimeStep(8.0));
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 3);
+  // Off again: no time steps, the result whatever the time.
+  filter->SetSnapshotInterval(0);
+  ASSERT_TRUE(filter->UpdateTimeStep(4.0));
+  EXPECT_TRUE(OutputTimeSteps(filter).empty());
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 4);
+  EXPECT_EQ(filter->GetNumberOfSnapshots(), 0);
+  EXPECT_GT(FieldValue(filter->GetOutput(), vtkDevelopabilityArrayNames::Iterations), 10.0);
+}
+
+TEST(DevelopabilityFlowFilter, UnchangedUpdatesAndSnapshotsOffDoNotRunAgain)
+{
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(10);
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(5);
+  filter->SetSubdivisionLevels(0);
+  filter->Update();
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 1);
+  // Without snapshots, asking for times (a time-aware consumer) serves the same result.
+  ASSERT_TRUE(filter->UpdateTimeStep(3.0));
+  ASSERT_TRUE(filter->UpdateTimeStep(7.0));
+  filter->Update();
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 1);
+  filter->Modified(); // an explicit Modified() runs it again, as in VTK
+  filter->Update();
+  EXPECT_EQ(filter->GetNumberOfFlowRuns(), 2);
 }

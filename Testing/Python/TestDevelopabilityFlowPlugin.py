@@ -122,7 +122,7 @@ sphere = Sphere(ThetaResolution=18, PhiResolution=14)
 flow = DevelopabilityFlow(Input=sphere)
 expected = {"EnergyType": "Covariance", "Optimizer": "LBFGS", "MaximumIterations": 200,
             "GradientTolerance": 0.001, "StepSize": 0.001, "SubdivisionLevels": 1, "Remesh": 1,
-            "SmallAngleThreshold": 0.5, "FidelityWeight": 0.0, "FixedPointsArray": "",
+            "SmallAngleThreshold": 0.5, "FidelityWeight": 0.0, "MaximumDisplacement": 0.02, "FixedPointsArray": "",
             "MergeCoincidentPoints": 1}
 for name, value in expected.items():
     check(flow.GetPropertyValue(name) == value,
@@ -407,10 +407,17 @@ header = os.path.join(os.path.dirname(os.path.abspath(xml_file)), "..", "Filters
                       "vtkDevelopabilityFlattenFilter.h")
 with open(header) as stream:
     header_text = stream.read()
+flatten_enum_values = dict(re.findall(r"^\s*([A-Z_]+) = (\d+),?", header_text, re.M))
 flatten_defaults = {}
 for kind, name, value in re.findall(r"^\s*(double|int|bool) (\w+) = ([^;]+);", header_text, re.M):
-    flatten_defaults[name] = float(value) if kind == "double" else (1 if value == "true" else 0) if kind == "bool" else int(value)
-expected_flatten = {"PieceMargin": 0.05, "ResolveOverlaps": 1}
+    if kind == "double":
+        flatten_defaults[name] = float(value)
+    elif kind == "bool":
+        flatten_defaults[name] = 1 if value == "true" else 0
+    else:
+        flatten_defaults[name] = int(flatten_enum_values.get(value, value))
+expected_flatten = {"PieceMargin": 0.05, "ResolveOverlaps": 1, "BoundaryMode": 0, "GlueCracks": 1,
+                    "CrackTolerance": 0.02}
 check(flatten_defaults == expected_flatten,
       "C++ defaults of Flatten %r, documented %r" % (flatten_defaults, expected_flatten))
 fine_sheet = globals()["DevelopabilitySubdivide"](Input=producer)
@@ -418,8 +425,12 @@ flowed_sheet = DevelopabilityFlow(Input=fine_sheet, MaximumIterations=20, Subdiv
 cut_sheet = DevelopabilitySeamCut(Input=flowed_sheet, EnergyThreshold=1e-4)
 flattened = DevelopabilityFlatten(Input=cut_sheet)
 for name, value in expected_flatten.items():
-    check(flattened.GetPropertyValue(name) == value,
-          "Flatten default of %s is %r, expected %r" % (name, flattened.GetPropertyValue(name), value))
+    actual = flattened.GetPropertyValue(name)
+    if isinstance(actual, servermanager.EnumerationProperty):  # the proxy gives the entry text
+        actual = actual.GetData()
+        actual = int(dict((e.get("text"), e.get("value")) for e in
+                          flatten_xml.findall(".//*[@name='%s']//Entry" % name)).get(actual, -1))
+    check(actual == value, "Flatten default of %s is %r, expected %r" % (name, actual, value))
     xml_property = flatten_xml.find(".//*[@name='%s']" % name)
     check(float(xml_property.get("default_values")) == value,
           "Flatten XML default of %s is %s, expected %r" % (name, xml_property.get("default_values"), value))

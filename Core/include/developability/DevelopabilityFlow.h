@@ -11,11 +11,32 @@
 #include "developability/Progress.h"
 #include "developability/TriangleMesh.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace developability
 {
+
+/// One recorded state of the flow (DevelopabilityFlowOptions::snapshotInterval): the mesh after
+/// `iteration` accepted iterations counted across all levels, in the input's coordinates, with the
+/// per-vertex outputs of SPEC §4 evaluated on it.
+struct DevelopabilityFlowSnapshot
+{
+  int iteration = 0; ///< accepted iterations so far, over all levels (0: the input)
+  int level = 0;     ///< subdivisions performed before it
+  /// The result itself (the last call of a run): the mesh after the final remeshing, equal to
+  /// DevelopabilityFlowResult::mesh. It supersedes an earlier snapshot of the same iteration.
+  bool final = false;
+  TriangleMesh mesh;
+  Eigen::VectorXd vertexEnergy;      ///< per-vertex term E_i of the selected energy
+  Eigen::VectorXd gaussianCurvature; ///< angle defect Ω_i (0 on the boundary)
+  Eigen::MatrixX3d rulingDirection;  ///< unit eigenvector of λ_min(A_i); 0 where no term
+  double totalEnergy = 0.0; ///< Σ_i E_i: DevelopabilityFlowResult::energyHistory[iteration]
+  /// For each vertex / face, the input vertex / face it descends from (as in the result).
+  std::vector<Index> vertexOrigin;
+  std::vector<Index> faceOrigin;
+};
 
 struct DevelopabilityFlowOptions
 {
@@ -37,10 +58,23 @@ struct DevelopabilityFlowOptions
   /// energies; f⁰: the start positions, subdivided with the mesh), in coordinates normalized to a
   /// unit bounding-box diagonal. 0 = the paper's pure flow; ~10–100 visibly holds the shape.
   double fidelityWeight = 0.0;
+  /// Displacement limit d, as a fraction of the input's bounding-box diagonal (0 = no limit): a
+  /// stiff penalty displacementLimitPenalty() beyond d keeps every vertex within about d of its
+  /// start position (subdivided with the mesh), and so within about d of the input surface.
+  /// The pure flow grows SPIKE vertices (§4.1, Fig. 9–10) at horns, fins and fingertips that end
+  /// 3.7–6.8 % of the diagonal away (measured, default flow on spot, fish, hand, torus); with
+  /// 0.02 every vertex stays within 2.0 % at a flat share 0–4 points lower.
+  double maximumDisplacement = 0.02;
   /// Optional, #V or empty: non-zero entries never move (nor are they removed by remeshing).
   std::vector<char> fixedVertices;
   int lbfgsMemory = 8;    ///< L-BFGS pairs
   double stepSize = 1e-3; ///< FixedStep: largest move of one coordinate per step (unit diagonal)
+  /// N > 0: call onSnapshot with the input (iteration 0), then after every accepted iteration
+  /// whose global number is a multiple of N (before any remeshing that follows it), and last
+  /// with the result (final = true). 0 (default) = no snapshots. Negative values are refused.
+  int snapshotInterval = 0;
+  /// Receives the snapshots in increasing iteration order (see snapshotInterval); may be empty.
+  std::function<void(const DevelopabilityFlowSnapshot&)> onSnapshot;
 };
 
 struct DevelopabilityFlowResult
@@ -72,8 +106,19 @@ struct DevelopabilityFlowResult
 /// Preconditions: a valid manifold, consistently oriented triangle mesh (see
 /// validateTriangleMesh()); throws InvalidInputError / TopologyError naming the problem otherwise,
 /// and InvalidInputError for bad options (unknown energy or optimizer, negative levels, a
-/// fixedVertices array of the wrong size). An empty mesh gives an empty result. Energies are scale
-/// invariant, so the reported values do not depend on the normalization.
+/// negative snapshotInterval, a fixedVertices array of the wrong size). An empty mesh gives an
+/// empty result. Energies are scale invariant, so the reported values do not depend on the
+/// normalization.
+/// Stiffness of the displacement limit (unit-diagonal coordinates): a vertex 0.1 % of the
+/// diagonal beyond the limit costs 0.01, as much as a clearly non-developable vertex term.
+constexpr double displacementLimitStiffness = 1e4;
+
+/// The penalty of FlowOptions::maximumDisplacement: K Σ_i max(0, |f_i − f_i⁰| − d)² with
+/// K = displacementLimitStiffness, f⁰ = @p anchor, d = @p limit (C¹: zero inside the limit).
+/// Adds its gradient to @p gradient when given (#V×3, not cleared). @p limit ≤ 0: 0.
+double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3d& anchor,
+  double limit, Eigen::MatrixX3d* gradient);
+
 DevelopabilityFlowResult runDevelopabilityFlow(const TriangleMesh& input,
   const DevelopabilityFlowOptions& options, const Progress& progress = Progress());
 

@@ -33,6 +33,7 @@ struct MeshValidationReport
   Index nonFiniteVertices = 0;    ///< vertices with a NaN or Inf coordinate
   Index repeatedIndexFaces = 0;   ///< faces using one vertex twice (combinatorially degenerate)
   Index zeroAreaFaces = 0;        ///< faces with (numerically) zero area
+  Index outOfScaleFaces = 0;      ///< faces with edges outside [1e-75, 1e75] (geometry overflows)
   Index nonManifoldEdges = 0;     ///< undirected edges shared by more than two faces
   Index inconsistentEdges = 0;    ///< interior edges traversed twice in the same direction
   Index nonManifoldVertices = 0;  ///< vertices whose faces form more than one edge-connected fan
@@ -46,12 +47,14 @@ struct MeshValidationReport
 };
 
 /// Checks indices, coordinates, degeneracy, edge- and vertex-manifoldness and orientation.
-/// A face is zero-area when |(f_j − f_i) × (f_k − f_i)| ≤ 1e-14 · (longest edge)².
+/// A face is zero-area when |(f_j − f_i) × (f_k − f_i)| ≤ 1e-14 · (longest edge)², out of scale
+/// when its longest edge is outside [1e-75, 1e75] (then not tested for zero area).
 /// Never throws; runs in O(#F log #F).
 MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh);
 
-/// Throws InvalidInputError (bad indices, coordinates or degenerate faces) or TopologyError
-/// (non-manifold or inconsistently oriented) whose message is validateTriangleMesh().describe().
+/// Throws InvalidInputError (bad indices, coordinates, degenerate or out-of-scale faces) or
+/// TopologyError (non-manifold or inconsistently oriented) whose message is
+/// validateTriangleMesh().describe().
 void requireValidTriangleMesh(const TriangleMesh& mesh);
 
 /// Result of mergeCoincidentVertices().

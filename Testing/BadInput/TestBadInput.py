@@ -1,0 +1,212 @@
+#!/usr/bin/env python3
+"""The bad-input corpus (generate_bad_inputs.py) through the CLI's flow, cut and flatten.
+
+usage: TestBadInput.py DEVELOPABILITY_EXECUTABLE SOURCE_DIR WORK_DIR
+
+For every case and command: no crash (no signal, exit status below 128, no sanitizer, abort or
+terminate output on stderr), no hang (a time limit per run); a refused input exits with status 1
+and a message containing the case's keyword; an accepted input writes its output files. Where cut
+accepts an input, flatten runs on the cut too and must accept it. The bumpy icosphere scaled by 1e6
+and 1e-6 gives the unscaled flow result after rescaling (energies and positions). EXPECTED below
+is the table of README.md's "Bad input" section.
+"""
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import generate_bad_inputs  # noqa: E402
+
+# EITHER: accepted (then with its outputs) or refused with status 1, both without a crash.
+OK, REFUSED, EITHER = "accepted", "refused", "either"
+DISK = "not a topological disk"
+# case: {command: (outcome, keywords: one of them must be on stderr when refused)}
+EXPECTED = {
+    "empty": dict.fromkeys(
+        ("flow", "cut", "flatten"), (REFUSED, ["contains no surface mesh", "cannot read"])),
+    # Refused by VTK 9.2's OBJ reader ("Line longer than 262144"); what other readers make of
+    # random bytes is theirs to decide, but it must not crash.
+    "random_bytes": dict.fromkeys(
+        ("flow", "cut", "flatten"), (EITHER, ["cannot read", "contains no surface mesh"])),
+    "out_of_range_index": dict.fromkeys(
+        ("flow", "cut", "flatten"), (REFUSED, ["1 face index out of range"])),
+    # vtkOBJReader (ParaView's VTK 9.2) reads "nan" as 0: the mesh that arrives is finite.
+    "nan_coordinates": {"flow": (EITHER, ["NaN"]), "cut": (EITHER, ["NaN"]),
+                        "flatten": (REFUSED, ["NaN", DISK])},
+    "nan_coordinates_ply": dict.fromkeys(
+        ("flow", "cut", "flatten"), (REFUSED, ["1 vertex with NaN/Inf"])),
+    "non_manifold_edge": dict.fromkeys(
+        ("flow", "cut", "flatten"), (REFUSED, ["1 non-manifold edge"])),
+    "bow_tie": dict.fromkeys(("flow", "cut", "flatten"), (REFUSED, ["1 non-manifold vertex"])),
+    "mobius_strip": dict.fromkeys(
+        ("flow", "cut", "flatten"), (REFUSED, ["1 edge with inconsistent face orientation"])),
+    "degenerate_faces": dict.fromkeys(
+        ("flow", "cut", "flatten"), (REFUSED, ["1 degenerate (zero-area) triangle"])),
+    "duplicate_faces": dict.fromkeys(("flow", "cut", "flatten"), (REFUSED, ["non-manifold edges"])),
+    "isolated_vertices": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
+    "single_triangle": dict.fromkeys(("flow", "cut", "flatten"), (OK, [])),
+    "unscaled": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
+    "scaled_1e6": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
+    "scaled_1e-6": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
+    "quads": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
+    "mixed_polygons": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
+}
+# The flow on the bumpy icosphere and its scaled copies: one level, 100 iterations (seconds).
+BUMPY_FLOW_OPTIONS = ["--subdivision-levels", "0", "--maximum-iterations", "100"]
+SCALES = {"unscaled": 1.0, "scaled_1e6": 1e6, "scaled_1e-6": 1e-6}
+CRASH_MARKERS = ("AddressSanitizer", "LeakSanitizer", "UndefinedBehaviorSanitizer",
+                 "runtime error:", "terminate called", "Segmentation fault", "Aborted",
+                 "core dumped")
+TIME_LIMIT = 600  # seconds per run: far above any case, so only a hang reaches it
+OUTPUTS = {"flow": [".vtp"], "cut": [".vtp", ".seams.vtp"], "flatten": [".vtp", ".layout.vtp"]}
+
+failures = []
+
+
+def fail(message):
+    print("FAIL: " + message)
+    failures.append(message)
+
+
+def run(cli, command, input_path, output_base, extension=".vtp", extra=()):
+    """Runs one CLI command; returns (status, stdout, stderr) or None after a crash or hang."""
+    for suffix in OUTPUTS[command]:
+        path = output_base + suffix.replace(".vtp", extension, 1)
+        if os.path.exists(path):
+            os.remove(path)
+    args = [cli, command, input_path, "-o", output_base + extension, *extra]
+    shown = " ".join(args)
+    try:
+        result = subprocess.run(args, capture_output=True, text=True, errors="replace",
+                                timeout=TIME_LIMIT)
+    except subprocess.TimeoutExpired:
+        fail("%s: no result after %d s (hang?)" % (shown, TIME_LIMIT))
+        return None
+    if result.returncode < 0 or result.returncode >= 128:
+        fail("%s: crashed (status %d): %s" % (shown, result.returncode, result.stderr[-500:]))
+        return None
+    markers = [m for m in CRASH_MARKERS if m in result.stderr]
+    if markers:
+        fail("%s: %s on stderr: %s" % (shown, markers[0], result.stderr[-500:]))
+        return None
+    return result.returncode, result.stdout, result.stderr
+
+
+def error_line(stderr):
+    lines = [line for line in stderr.splitlines() if line.startswith("developability: ")]
+    return lines[-1] if lines else stderr.strip()[-300:]
+
+
+def check(cli, case, command, input_path, output_base, extra=()):
+    """Runs and checks one (case, command) against EXPECTED; returns True when accepted."""
+    outcome, keywords = EXPECTED[case][command]
+    result = run(cli, command, input_path, output_base, extra=extra)
+    if result is None:
+        return False
+    status, stdout, stderr = result
+    label = "%s %s" % (command, case)
+    if status == 0:
+        if outcome == REFUSED:
+            fail("%s: accepted, expected refused (%s)" % (label, " / ".join(keywords)))
+        for suffix in OUTPUTS[command]:
+            path = output_base + suffix
+            if not os.path.exists(path) or os.path.getsize(path) == 0:
+                fail("%s: accepted but wrote no %s" % (label, path))
+        summary = stdout.strip().splitlines()[-1] if stdout.strip() else ""
+        print("%-30s accepted: %s" % (label, summary))
+        return True
+    message = error_line(stderr)
+    if outcome == OK:
+        fail("%s: refused (status %d), expected accepted: %s" % (label, status, message))
+    elif status != 1:
+        fail("%s: status %d, expected 1 for a refused input: %s" % (label, status, message))
+    elif outcome == REFUSED and not any(k in stderr for k in keywords):
+        fail("%s: message names none of %s: %s" % (label, keywords, message))
+    print("%-30s refused:  %s" % (label, message))
+    return False
+
+
+def read_obj_vertices(path):
+    with open(path) as f:
+        return [tuple(float(c) for c in line.split()[1:4]) for line in f if line.startswith("v ")]
+
+
+def summary_energies(stdout):
+    match = re.search(r"energy [A-Za-z]*: (\S+) -> (\S+) ", stdout)
+    return (float(match.group(1)), float(match.group(2))) if match else None
+
+
+def check_scale_invariance(cli, paths, work):
+    """The flow of the scaled icospheres, rescaled, against the unscaled flow."""
+    results = {}
+    for case, scale in SCALES.items():
+        output = os.path.join(work, "scale-" + case)
+        result = run(cli, "flow", paths[case], output, ".obj", BUMPY_FLOW_OPTIONS)
+        if result is not None and result[0] == 0 and not os.path.getsize(output + ".obj"):
+            fail("flow %s: accepted but wrote an empty %s.obj" % (case, output))
+        if result is None or result[0] != 0:
+            fail("flow %s %s failed: %s" % (case, " ".join(BUMPY_FLOW_OPTIONS),
+                                            result and error_line(result[2])))
+            return
+        results[case] = (summary_energies(result[1]),
+                         [tuple(c / scale for c in v) for v in read_obj_vertices(output + ".obj")])
+    energies, reference = results["unscaled"]
+    lows = [min(v[k] for v in reference) for k in range(3)]
+    highs = [max(v[k] for v in reference) for k in range(3)]
+    diagonal = sum((h - l) ** 2 for h, l in zip(highs, lows)) ** 0.5
+    for case in ("scaled_1e6", "scaled_1e-6"):
+        case_energies, vertices = results[case]
+        if energies is None or case_energies is None:
+            fail("flow %s: no energy summary" % case)
+            continue
+        for before_after, a, b in zip(("initial", "final"), energies, case_energies):
+            if abs(a - b) > 1e-4 * abs(a):
+                fail("flow %s: %s energy %g, unscaled %g" % (case, before_after, b, a))
+        if len(vertices) != len(reference):
+            fail("flow %s: %d vertices, unscaled %d" % (case, len(vertices), len(reference)))
+            continue
+        distance = max(abs(p - q) for u, v in zip(reference, vertices) for p, q in zip(u, v))
+        print("%-30s rescaled positions within %.2e of the unscaled flow (diagonal %.3g), "
+              "energy %g -> %g" % ("flow " + case, distance, diagonal, *case_energies))
+        if not distance <= 1e-5 * diagonal:
+            fail("flow %s: rescaled positions differ from the unscaled flow by %g (diagonal %g)"
+                 % (case, distance, diagonal))
+
+
+def main():
+    if len(sys.argv) != 4:
+        sys.exit("usage: TestBadInput.py DEVELOPABILITY_EXECUTABLE SOURCE_DIR WORK_DIR")
+    cli, source_dir, work = sys.argv[1:]
+    shutil.rmtree(work, ignore_errors=True)
+    corpus = os.path.join(work, "corpus")
+    paths = generate_bad_inputs.write_corpus(source_dir, corpus)
+    if set(paths) != set(EXPECTED):
+        fail("the corpus and EXPECTED list different cases: %s"
+             % sorted(set(paths) ^ set(EXPECTED)))
+    for case, path in paths.items():
+        for command in ("flow", "cut", "flatten"):
+            if command == "flow" and case in SCALES:
+                continue  # check_scale_invariance() runs and checks these
+            base = os.path.join(work, "%s-%s" % (command, case))
+            accepted = check(cli, case, command, path, base)
+            if command == "cut" and accepted:
+                # The cut is made of disks: flatten must accept it.
+                flat = os.path.join(work, "flatten-cut-%s" % case)
+                result = run(cli, "flatten", base + ".vtp", flat)
+                if result is not None and result[0] != 0:
+                    fail("flatten of cut %s: refused: %s" % (case, error_line(result[2])))
+                elif result is not None:
+                    print("%-30s accepted" % ("flatten (cut) " + case))
+    check_scale_invariance(cli, paths, work)
+    if failures:
+        print("%d failure(s)" % len(failures))
+        return 1
+    print("all bad-input cases behave as documented")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
