@@ -111,7 +111,7 @@ int main(int argc, char** argv)
   write("cube-merge", makeCube(1), false, 1, 1, true, 0, true);
   write("cylinder-cut", makeOpenCylinder(8, 2), true, 2, 2, true);
   write("cone", makeOpenCone(8, 2), true, 3, 1, true);
-  write("folded-sheet", makeFoldedSheet(3, 1.0), false, 4, 2, true);
+  write("folded-sheet", makeFoldedSheet(4, 1.0), false, 4, 2, true);
   write("noisy-sheet", makeNoisyDevelopableSheet(5, 5, 1.0, 0.1, 7), true, 5, 3, true);
   write("torus", makeTorus(6, 4), true, 0, 1, true);
   write("single-triangle", meshOf({ 0, 0, 0, 1, 0, 0, 0, 1, 0 }, { 0, 1, 2 }), false, 0, 0, true);
