@@ -56,7 +56,7 @@ EXPECTED = {
 }
 # The flow on the bumpy icosphere and its scaled copies: one level, 100 iterations (seconds).
 BUMPY_FLOW_OPTIONS = ["--subdivision-levels", "0", "--maximum-iterations", "100"]
-SCALES = {"unscaled": 1.0, "scaled_1e6": 1e6, "scaled_1e-6": 1e-6}
+SCALES = {"unscaled": 1.0, "scaled_1e6": 2.0 ** 20, "scaled_1e-6": 2.0 ** -20}  # about 1e±6
 CRASH_MARKERS = ("AddressSanitizer", "LeakSanitizer", "UndefinedBehaviorSanitizer",
                  "runtime error:", "terminate called", "Segmentation fault", "Aborted",
                  "core dumped")

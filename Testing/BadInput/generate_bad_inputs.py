@@ -4,13 +4,14 @@
 usage: generate_bad_inputs.py SOURCE_DIR OUTPUT_DIR
 
 Every case is small and generated here, never committed; the scaled cases are
-Data/bumpy_icosphere.obj with its coordinates multiplied by 1e6 and 1e-6. CASES lists the
+Data/bumpy_icosphere.obj with its coordinates (in single precision) multiplied by 2^20 and 2^-20. CASES lists the
 file names (without the extension: .obj, .ply for nan_coordinates_ply) in a fixed order, with
 a one-line description each.
 """
 
 import math
 import os
+import struct
 import random
 import sys
 
@@ -27,8 +28,8 @@ CASES = {
     "duplicate_faces": "an octahedron with one face listed twice",
     "isolated_vertices": "an octahedron plus three vertices no face uses",
     "single_triangle": "one triangle",
-    "scaled_1e6": "Data/bumpy_icosphere.obj times 1e6",
-    "scaled_1e-6": "Data/bumpy_icosphere.obj times 1e-6",
+    "scaled_1e6": "Data/bumpy_icosphere.obj times 2^20 (about 1e6)",
+    "scaled_1e-6": "Data/bumpy_icosphere.obj times 2^-20 (about 1e-6)",
     "unscaled": "Data/bumpy_icosphere.obj (the reference of the scaled cases)",
     "quads": "a cube of 6 x 2 x 2 quads",
     "mixed_polygons": "a closed surface of triangles, quads and pentagons (a pentagonal prism)",
@@ -169,9 +170,13 @@ def write_corpus(source_dir, output_dir):
         [(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(1, 2, 3)], CASES["single_triangle"])
     bumpy_vertices, bumpy_faces = read_obj_vertices_faces(
         os.path.join(source_dir, "Data", "bumpy_icosphere.obj"))
-    for name, scale in (("unscaled", 1.0), ("scaled_1e6", 1e6), ("scaled_1e-6", 1e-6)):
-        texts[name] = obj_text([tuple(scale * c for c in v) for v in bumpy_vertices], bumpy_faces,
-                               CASES[name])
+    # Coordinates rounded to single precision and scaled by powers of two (2^±20, about 1e±6):
+    # every reader, single precision (VTK 9.1's OBJ reader) or double, then reads exactly the
+    # scaled unscaled mesh, so that the flows must agree to rounding.
+    to_float = lambda c: struct.unpack("f", struct.pack("f", c))[0]
+    for name, scale in (("unscaled", 1.0), ("scaled_1e6", 2.0 ** 20), ("scaled_1e-6", 2.0 ** -20)):
+        texts[name] = obj_text([tuple(scale * to_float(c) for c in v) for v in bumpy_vertices],
+                               bumpy_faces, CASES[name])
     texts["quads"] = obj_text(*quad_cube(), CASES["quads"])
     texts["mixed_polygons"] = obj_text(*pentagonal_prism(), CASES["mixed_polygons"])
 

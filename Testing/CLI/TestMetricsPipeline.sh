@@ -95,9 +95,10 @@ check "distance to a square" "$work/lifted.json" <<'PY'
 import json, math, sys
 m = json.load(open(sys.argv[1]))
 d = [0.1] * 4 + [math.hypot(1.0, 0.1)]
-assert abs(m["max_distance_pct"] - 100 * max(d) / math.sqrt(2)) < 1e-12, m
-assert abs(m["mean_distance_pct"] - 100 * sum(d) / len(d) / math.sqrt(2)) < 1e-12, m
-assert abs(m["reference_diagonal"] - math.sqrt(2)) < 1e-12, m
+# 1e-6 (percent) and 1e-7: VTK 9.1's OBJ reader reads single precision (0.1 -> 0.10000000149).
+assert abs(m["max_distance_pct"] - 100 * max(d) / math.sqrt(2)) < 1e-6, m
+assert abs(m["mean_distance_pct"] - 100 * sum(d) / len(d) / math.sqrt(2)) < 1e-6, m
+assert abs(m["reference_diagonal"] - math.sqrt(2)) < 1e-7, m
 assert m["interior_vertices"] == 0 and m["flat_fraction"] == 1.0 and m["max_abs_angle_defect"] == 0.0, m
 assert m["energy_vertices"] == 0 and m["covariance_energy"] == 0.0, m
 PY
