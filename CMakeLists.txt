@@ -88,7 +88,7 @@ endif()
 # ---------------------------------------------------------------------------
 set(DEVELOPABILITY_VTK_COMPONENTS
   CommonCore CommonDataModel CommonExecutionModel FiltersCore FiltersGeneral
-  IOGeometry IOPLY IOXML IOLegacy FiltersSources)
+  IOGeometry IOPLY IOXML IOLegacy FiltersSources ParallelCore)
 
 if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
   find_package(ParaView REQUIRED)

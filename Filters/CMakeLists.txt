@@ -8,8 +8,8 @@ set(classes
 vtk_module_add_module(Developability::Filters
   CLASSES ${classes}
   NOWRAP_HEADERS vtkDevelopabilityArrayNames.h
-  PRIVATE_HEADERS vtkDevelopabilityMeshConversion.h
-  SOURCES vtkDevelopabilityMeshConversion.cxx)
+  PRIVATE_HEADERS vtkDevelopabilityDistributedInput.h vtkDevelopabilityMeshConversion.h
+  SOURCES vtkDevelopabilityDistributedInput.cxx vtkDevelopabilityMeshConversion.cxx)
 vtk_module_link(Developability::Filters PRIVATE Developability::Core)
 vtk_module_compile_options(Developability::Filters PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)

@@ -1,6 +1,7 @@
 #include "vtkDevelopabilityFlattenFilter.h"
 
 #include "vtkDevelopabilityArrayNames.h"
+#include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/Errors.h"
@@ -45,6 +46,7 @@ namespace
 {
 
 namespace conversion = vtkDevelopabilityMeshConversion;
+namespace distributed = vtkDevelopabilityDistributedInput;
 namespace names = vtkDevelopabilityArrayNames;
 
 /// Removes the active normals of @p attributes, if any (whatever their name).
@@ -241,21 +243,24 @@ void vtkDevelopabilityFlattenFilter::PrintSelf(ostream& os, vtkIndent indent)
 int vtkDevelopabilityFlattenFilter::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* pieceInput = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* layoutOutput = vtkPolyData::GetData(outputVector, 1);
-  if (!input || !output || !layoutOutput)
+  if (!pieceInput || !output || !layoutOutput)
   {
     vtkErrorMacro("Missing input or output vtkPolyData.");
     return 0;
   }
-  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
-  {
-    return 1; // empty input gives empty outputs
-  }
-
   try
   {
+    // Under MPI the first rank flattens the whole surface and holds the result; the outputs of the
+    // other ranks stay empty (vtkDevelopabilityDistributedInput.h).
+    const distributed::WholeInput whole = distributed::gatherOnFirstRank(pieceInput);
+    vtkPolyData* input = whole.surface;
+    if (!whole.computesHere || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+    {
+      return 1; // empty input gives empty outputs
+    }
     this->UpdateProgress(0.0);
     // Never merge: the duplicated seam points of a cut mesh are the cut (SPEC §3).
     const conversion::TriangleMeshInput source = conversion::extractTriangleMesh(input, false);

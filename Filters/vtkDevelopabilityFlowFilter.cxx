@@ -1,6 +1,7 @@
 #include "vtkDevelopabilityFlowFilter.h"
 
 #include "vtkDevelopabilityArrayNames.h"
+#include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/DevelopabilityFlow.h"
@@ -42,6 +43,7 @@ struct vtkDevelopabilityFlowFilter::FlowCache
 namespace
 {
 namespace conversion = vtkDevelopabilityMeshConversion;
+namespace distributed = vtkDevelopabilityDistributedInput;
 
 /// The planned time steps for a snapshot interval @p interval: 0, N, 2N, ... up to the iteration
 /// budget MaximumIterations × (levels + 1), and the budget itself (the latest possible result).
@@ -232,17 +234,22 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
   {
     output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), requestedTime);
   }
-  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
-  {
-    this->Cache.reset();
-    return 1; // empty input gives empty output
-  }
-
   // Run the flow unless the cache holds this input and these parameters (e.g. only the requested
-  // time changed).
-  const bool cached = this->Cache && this->Cache->reusable && this->Cache->input == input &&
+  // time changed). Under MPI, on every rank as soon as one rank's input or parameters changed:
+  // the run gathers the pieces (vtkDevelopabilityDistributedInput.h).
+  const bool cachedHere = this->Cache && this->Cache->reusable && this->Cache->input == input &&
     this->Cache->inputTime == input->GetMTime() && this->GetMTime() < this->Cache->built.GetMTime();
-  if (!cached && !this->RunFlow(input))
+  bool run = !cachedHere;
+  try
+  {
+    run = distributed::onAnyProcess(run);
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorMacro("Developability Flow failed: " << error.what());
+    return 0;
+  }
+  if (run && !this->RunFlow(input))
   {
     this->Cache.reset();
     output->Initialize();
@@ -250,7 +257,7 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
   }
   if (!this->Cache)
   {
-    return 1; // no surface cells: empty output
+    return 1; // empty input or no surface cells: empty output
   }
 
   vtkPolyData* served = this->Cache->result;
@@ -279,11 +286,29 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
 }
 
 //------------------------------------------------------------------------------
-int vtkDevelopabilityFlowFilter::RunFlow(vtkPolyData* input)
+int vtkDevelopabilityFlowFilter::RunFlow(vtkPolyData* piece)
 {
   this->Cache.reset();
   try
   {
+    // Under MPI the first rank runs the flow on the whole surface and holds the result; the other
+    // ranks keep an empty result, keyed like the first rank's by their own piece.
+    const distributed::WholeInput whole = distributed::gatherOnFirstRank(piece);
+    if (!whole.computesHere)
+    {
+      auto cache = std::make_unique<FlowCache>();
+      cache->result = vtkSmartPointer<vtkPolyData>::New();
+      cache->input = piece;
+      cache->inputTime = piece->GetMTime();
+      cache->built.Modified();
+      this->Cache = std::move(cache);
+      return 1;
+    }
+    vtkPolyData* input = whole.surface;
+    if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+    {
+      return 1; // empty input gives empty output, nothing cached
+    }
     const conversion::TriangleMeshInput source =
       conversion::extractTriangleMesh(input, this->MergeCoincidentPoints);
     if (source.ignoredVertexCells > 0 || source.ignoredLineCells > 0)
@@ -391,8 +416,8 @@ int vtkDevelopabilityFlowFilter::RunFlow(vtkPolyData* input)
       vtkWarningMacro("Developability Flow aborted after "
         << result.iterations << " iterations; returning the best mesh so far.");
     }
-    cache->input = input;
-    cache->inputTime = input->GetMTime();
+    cache->input = piece;
+    cache->inputTime = piece->GetMTime();
     cache->built.Modified();
     cache->reusable = !result.aborted;
     this->Cache = std::move(cache);

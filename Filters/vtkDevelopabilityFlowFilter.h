@@ -254,8 +254,9 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// Runs the flow on @p input and fills the cache (result and snapshots). Returns 1 on success.
-  int RunFlow(vtkPolyData* input);
+  /// Runs the flow on the surface of which @p piece is this rank's part (the whole input when
+  /// serial) and fills the cache (result and snapshots). Returns 1 on success. Collective under MPI.
+  int RunFlow(vtkPolyData* piece);
 
   int EnergyType = COVARIANCE;
   int Optimizer = LBFGS;

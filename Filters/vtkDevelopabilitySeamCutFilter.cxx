@@ -1,6 +1,7 @@
 #include "vtkDevelopabilitySeamCutFilter.h"
 
 #include "vtkDevelopabilityArrayNames.h"
+#include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/DevelopabilityFlow.h"
@@ -37,6 +38,7 @@ namespace
 {
 
 namespace conversion = vtkDevelopabilityMeshConversion;
+namespace distributed = vtkDevelopabilityDistributedInput;
 using developability::Index;
 
 /// The numeric point array @p name of the triangulated input, or nullptr when there is none.
@@ -260,21 +262,24 @@ void vtkDevelopabilitySeamCutFilter::PrintSelf(ostream& os, vtkIndent indent)
 int vtkDevelopabilitySeamCutFilter::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* pieceInput = vtkPolyData::GetData(inputVector[0], 0);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* seamOutput = vtkPolyData::GetData(outputVector, 1);
-  if (!input || !output || !seamOutput)
+  if (!pieceInput || !output || !seamOutput)
   {
     vtkErrorMacro("Missing input or output vtkPolyData.");
     return 0;
   }
-  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
-  {
-    return 1; // empty input gives empty outputs
-  }
-
   try
   {
+    // Under MPI the first rank cuts the whole surface and holds the result; the outputs of the
+    // other ranks stay empty (vtkDevelopabilityDistributedInput.h).
+    const distributed::WholeInput whole = distributed::gatherOnFirstRank(pieceInput);
+    vtkPolyData* input = whole.surface;
+    if (!whole.computesHere || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+    {
+      return 1; // empty input gives empty outputs
+    }
     this->UpdateProgress(0.0);
     const conversion::TriangleMeshInput source =
       conversion::extractTriangleMesh(input, this->MergeCoincidentPoints);

@@ -65,7 +65,7 @@ endif()
 include(CMakePackageConfigHelpers)
 set(DEVELOPABILITY_VTK_DIR "${VTK_DIR}")
 set(DEVELOPABILITY_EXPORTED_VTK_COMPONENTS
-  "CommonCore CommonDataModel CommonExecutionModel FiltersCore")
+  "CommonCore CommonDataModel CommonExecutionModel FiltersCore ParallelCore")
 set(developability_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/Developability")
 configure_package_config_file(
   "${PROJECT_SOURCE_DIR}/cmake/DevelopabilityConfig.cmake.in"

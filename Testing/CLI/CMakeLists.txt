@@ -6,3 +6,7 @@ add_test(NAME CLI.MetricsPipeline
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestMetricsPipeline.sh" $<TARGET_FILE:developability>
     "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work-metrics")
 set_tests_properties(CLI.MetricsPipeline PROPERTIES TIMEOUT 300)
+add_test(NAME CLI.Determinism
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestDeterminism.sh" $<TARGET_FILE:developability>
+    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work-determinism")
+set_tests_properties(CLI.Determinism PROPERTIES TIMEOUT 300)

@@ -9,9 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 #include <vector>
 
 using namespace developability;
@@ -106,6 +108,72 @@ TEST(DevelopabilityFlow, AbortReturnsAValidBestMesh)
   EXPECT_LT(r.totalEnergy, r.energyHistory.front());
   EXPECT_EQ(r.vertexEnergy.size(), mesh.numberOfVertices());
   EXPECT_TRUE(r.vertexEnergy.allFinite());
+}
+
+// Issue 9: an abort at any poll (every iteration of both levels, around remeshing and the
+// subdivision) returns a valid mesh whose arrays are those of the returned mesh.
+TEST(DevelopabilityFlow, AbortAtEveryPollReturnsAValidMeshWithItsArrays)
+{
+  TriangleMesh mesh = perturbVertices(makeIcosphere(1), 0.01, 8);
+  const Index neighbour = mesh.faces(0, 1) == 0 ? mesh.faces(0, 2) : mesh.faces(0, 1);
+  mesh.vertices.row(0) =
+    mesh.vertices.row(neighbour) + 1e-3 * (mesh.vertices.row(0) - mesh.vertices.row(neighbour));
+  for (const double maximumDisplacement : { 0.02, 0.0 }) // penalized and pure flow
+  {
+    DevelopabilityFlowOptions options;
+    options.maximumIterations = 12;
+    options.subdivisionLevels = 1;
+    options.gradientTolerance = 0.0;
+    options.maximumDisplacement = maximumDisplacement;
+    int polls = 0;
+    Progress counting;
+    counting.shouldAbort = [&polls]() { return ++polls < 0; };
+    const DevelopabilityFlowResult full = runDevelopabilityFlow(mesh, options, counting);
+    const int totalPolls = polls;
+    ASSERT_FALSE(full.aborted);
+    ASSERT_GE(full.collapses + full.flips, 1) << "the sweep should cross a remeshing";
+    ASSERT_EQ(full.levels, 1);
+    ASSERT_GE(totalPolls, full.iterations); // at least one poll per iteration
+
+    for (int k = 0; k <= totalPolls; ++k)
+    {
+      SCOPED_TRACE("abort at poll " + std::to_string(k + 1) + " of " + std::to_string(totalPolls) +
+        ", maximumDisplacement " + std::to_string(maximumDisplacement));
+      polls = 0;
+      Progress progress;
+      progress.shouldAbort = [&polls, k]() { return ++polls > k; };
+      const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options, progress);
+      EXPECT_EQ(r.aborted, k < totalPolls);
+      ASSERT_TRUE(validateTriangleMesh(r.mesh).isValid());
+      const HalfedgeMesh hm(r.mesh.faces, r.mesh.numberOfVertices());
+      EXPECT_NO_THROW(hm.validate());
+      EXPECT_EQ(hm.eulerCharacteristic(), 2);
+      const Index nV = r.mesh.numberOfVertices();
+      ASSERT_EQ(r.vertexEnergy.size(), nV);
+      ASSERT_EQ(r.gaussianCurvature.size(), nV);
+      ASSERT_EQ(r.rulingDirection.rows(), nV);
+      EXPECT_TRUE(r.mesh.vertices.allFinite());
+      EXPECT_TRUE(r.vertexEnergy.allFinite() && r.gaussianCurvature.allFinite() &&
+        r.rulingDirection.allFinite());
+      EXPECT_EQ(static_cast<int>(r.energyHistory.size()), r.iterations + 1);
+      if (r.connectivityChanged)
+      {
+        ASSERT_EQ(static_cast<Index>(r.vertexOrigin.size()), nV);
+        ASSERT_EQ(static_cast<Index>(r.faceOrigin.size()), r.mesh.numberOfFaces());
+        for (Index v : r.vertexOrigin)
+        {
+          EXPECT_TRUE(v >= 0 && v < mesh.numberOfVertices());
+        }
+      }
+      // The arrays are the returned mesh's own: evaluating it afresh gives them again.
+      DevelopabilityFlowOptions evaluate = options;
+      evaluate.maximumIterations = 0;
+      const DevelopabilityFlowResult e = runDevelopabilityFlow(r.mesh, evaluate);
+      EXPECT_LT((e.vertexEnergy - r.vertexEnergy).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_LT((e.gaussianCurvature - r.gaussianCurvature).cwiseAbs().maxCoeff(), 1e-12);
+      EXPECT_NEAR(e.totalEnergy, r.totalEnergy, 1e-12 * std::max(1.0, r.totalEnergy));
+    }
+  }
 }
 
 TEST(DevelopabilityFlow, ReportsProgressUpToOne)

@@ -26,6 +26,17 @@ if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
       "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityFlowSnapshots.py" "${plugin_file}")
   set_tests_properties(Python.DevelopabilityFlowSnapshots PROPERTIES TIMEOUT 180)
 
+  # ParaView's distributed engine: pvserver over 127.0.0.1 with one process and, where mpiexec
+  # exists, with two MPI ranks; the chain must reproduce the builtin session's result.
+  find_program(DEVELOPABILITY_PVSERVER pvserver REQUIRED)
+  find_program(DEVELOPABILITY_MPIEXEC NAMES mpiexec mpirun)
+  add_test(NAME Python.DevelopabilityServer
+    COMMAND "${DEVELOPABILITY_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityServer.py" "${plugin_file}"
+      "${CMAKE_CURRENT_BINARY_DIR}/server-test" "${PROJECT_SOURCE_DIR}/Data/bumpy_icosphere.obj"
+      "${DEVELOPABILITY_PVSERVER}" "${DEVELOPABILITY_MPIEXEC}")
+  set_tests_properties(Python.DevelopabilityServer PROPERTIES TIMEOUT 400)
+
   # The ParaView GUI under Xvfb (paraview --dr --script=... --exit, fresh HOME, the plugin
   # auto-loaded from PV_PLUGIN_PATH). RunGuiTest.sh kills ParaView after 240 s.
   find_program(DEVELOPABILITY_PARAVIEW paraview)
