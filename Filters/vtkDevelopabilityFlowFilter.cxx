@@ -422,6 +422,11 @@ int vtkDevelopabilityFlowFilter::RunFlow(vtkPolyData* piece)
     cache->reusable = !result.aborted;
     this->Cache = std::move(cache);
   }
+  catch (const developability::InvalidInputError& error)
+  {
+    vtkErrorMacro("Cannot run Developability Flow on this mesh: " << error.what() << ".");
+    return 0;
+  }
   catch (const std::exception& error)
   {
     vtkErrorMacro("Developability Flow failed: " << error.what());

@@ -2,6 +2,8 @@
 
 #include "vtkDevelopabilityMeshConversion.h"
 
+#include "developability/Errors.h"
+
 #include "developability/Subdivision.h"
 
 #include "vtkCellArray.h"
@@ -137,6 +139,12 @@ int vtkDevelopabilitySubdivideFilter::RequestData(vtkInformation* vtkNotUsed(req
       }
     }
     output->ShallowCopy(current);
+  }
+  catch (const developability::InvalidInputError& error)
+  {
+    vtkErrorMacro("Cannot subdivide this mesh: " << error.what() << ".");
+    output->Initialize();
+    return 0;
   }
   catch (const std::exception& error)
   {

@@ -296,7 +296,7 @@ VertexMergeResult mergeCoincidentVertices(const TriangleMesh& mesh)
     // The count and wording of validateTriangleMesh(), so callers can pass the message on.
     MeshValidationReport report;
     report.outOfRangeIndices = outOfRange;
-    throw InvalidInputError("mergeCoincidentVertices: " + report.describe());
+    throw InvalidInputError("invalid triangle mesh: " + report.describe());
   }
 
   // Sort vertex indices by coordinates (ties by index), so equal points are adjacent and the

@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
-"""The bad-input corpus (generate_bad_inputs.py) through the CLI's flow, cut and flatten.
+"""The bad-input corpus (generate_bad_inputs.py) through the CLI's flow, cut, flatten, subdivide
+and pipeline.
 
 usage: TestBadInput.py DEVELOPABILITY_EXECUTABLE SOURCE_DIR WORK_DIR
 
 For every case and command: no crash (no signal, exit status below 128, no sanitizer, abort or
 terminate output on stderr), no hang (a time limit per run); a refused input exits with status 1
 and a message containing the case's keyword; an accepted input writes its output files. Where cut
-accepts an input, flatten runs on the cut too and must accept it. The bumpy icosphere scaled by 1e6
+accepts an input, flatten runs on the cut too and must accept it; subdivide refuses what cut does
+(but takes zero-area triangles); pipeline refuses what flow refuses and otherwise writes all its files. The bumpy icosphere scaled by 1e6
 and 1e-6 gives the unscaled flow result after rescaling (energies and positions). EXPECTED below
 is the table of README.md's "Bad input" section.
 """
@@ -54,6 +56,11 @@ EXPECTED = {
     "quads": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
     "mixed_polygons": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
 }
+# subdivide validates like cut, except that, being linear, it takes zero-area triangles (not a
+# triangle with a repeated vertex).
+for _outcomes in EXPECTED.values():
+    _outcomes.setdefault("subdivide", _outcomes["cut"])
+EXPECTED["degenerate_faces"]["subdivide"] = (REFUSED, ["1 degenerate triangle with a repeated vertex"])
 # The flow on the bumpy icosphere and its scaled copies: one level, 100 iterations (seconds).
 BUMPY_FLOW_OPTIONS = ["--subdivision-levels", "0", "--maximum-iterations", "100"]
 SCALES = {"unscaled": 1.0, "scaled_1e6": 2.0 ** 20, "scaled_1e-6": 2.0 ** -20}  # about 1e±6
@@ -61,7 +68,13 @@ CRASH_MARKERS = ("AddressSanitizer", "LeakSanitizer", "UndefinedBehaviorSanitize
                  "runtime error:", "terminate called", "Segmentation fault", "Aborted",
                  "core dumped")
 TIME_LIMIT = 600  # seconds per run: far above any case, so only a hang reaches it
-OUTPUTS = {"flow": [".vtp"], "cut": [".vtp", ".seams.vtp"], "flatten": [".vtp", ".layout.vtp"]}
+OUTPUTS = {"flow": [".vtp"], "cut": [".vtp", ".seams.vtp"], "flatten": [".vtp", ".layout.vtp"],
+           "subdivide": [".vtp"]}
+# `pipeline` (flow -> cut -> flatten into a directory) refuses what flow refuses and otherwise
+# writes every file; `subdivide` validates like cut.
+PIPELINE_FILES = ("flow.vtp", "cut.vtp", "seams.vtp", "flat.vtp", "layout.vtp", "pattern.svg",
+                  "metrics.json")
+PIPELINE_OPTIONS = ["--maximum-iterations", "20"]
 
 failures = []
 
@@ -129,6 +142,44 @@ def check(cli, case, command, input_path, output_base, extra=()):
     return False
 
 
+def check_pipeline(cli, case, input_path, work):
+    """`developability pipeline` on one case: refused like flow, or every file written."""
+    outcome, keywords = EXPECTED[case]["flow"]
+    directory = os.path.join(work, "pipeline-" + case)
+    shutil.rmtree(directory, ignore_errors=True)
+    args = [cli, "pipeline", input_path, "--output-dir", directory, "-q", *PIPELINE_OPTIONS]
+    shown = " ".join(args)
+    try:
+        result = subprocess.run(args, capture_output=True, text=True, errors="replace",
+                                timeout=TIME_LIMIT)
+    except subprocess.TimeoutExpired:
+        fail("%s: no result after %d s (hang?)" % (shown, TIME_LIMIT))
+        return
+    markers = [m for m in CRASH_MARKERS if m in result.stderr]
+    if result.returncode < 0 or result.returncode >= 128 or markers:
+        fail("%s: crashed (status %d): %s" % (shown, result.returncode, result.stderr[-500:]))
+        return
+    label = "pipeline " + case
+    if result.returncode == 0:
+        if outcome == REFUSED:
+            fail("%s: accepted, expected refused (%s)" % (label, " / ".join(keywords)))
+        missing = [f for f in PIPELINE_FILES
+                   if not os.path.isfile(os.path.join(directory, f))
+                   or not os.path.getsize(os.path.join(directory, f))]
+        if missing:
+            fail("%s: accepted but did not write %s" % (label, ", ".join(missing)))
+        print("%-30s accepted: %d files" % (label, len(PIPELINE_FILES) - len(missing)))
+        return
+    message = error_line(result.stderr)
+    if outcome == OK:
+        fail("%s: refused (status %d), expected accepted: %s" % (label, result.returncode, message))
+    elif result.returncode != 1:
+        fail("%s: status %d, expected 1 for a refused input: %s" % (label, result.returncode, message))
+    elif outcome == REFUSED and not any(k in result.stderr for k in keywords):
+        fail("%s: message names none of %s: %s" % (label, keywords, message))
+    print("%-30s refused:  %s" % (label, message))
+
+
 def read_obj_vertices(path):
     with open(path) as f:
         return [tuple(float(c) for c in line.split()[1:4]) for line in f if line.startswith("v ")]
@@ -187,7 +238,7 @@ def main():
         fail("the corpus and EXPECTED list different cases: %s"
              % sorted(set(paths) ^ set(EXPECTED)))
     for case, path in paths.items():
-        for command in ("flow", "cut", "flatten"):
+        for command in ("flow", "cut", "flatten", "subdivide"):
             if command == "flow" and case in SCALES:
                 continue  # check_scale_invariance() runs and checks these
             base = os.path.join(work, "%s-%s" % (command, case))
@@ -200,6 +251,7 @@ def main():
                     fail("flatten of cut %s: refused: %s" % (case, error_line(result[2])))
                 elif result is not None:
                     print("%-30s accepted" % ("flatten (cut) " + case))
+        check_pipeline(cli, case, path, work)
     check_scale_invariance(cli, paths, work)
     if failures:
         print("%d failure(s)" % len(failures))

@@ -51,7 +51,8 @@ TEST(Regressions, MergeCoincidentVerticesWithNaNCoordinates)
 }
 
 // Bad-input corpus: an out-of-range face index reached the user as "mergeCoincidentVertices: face
-// index out of range" (the filters merge before they validate), without the count.
+// index out of range" (the filters merge before they validate), without the count; now "invalid
+// triangle mesh: N face indices out of range", as validation says it.
 TEST(Regressions, MergeCoincidentVerticesCountsOutOfRangeIndices)
 {
   TriangleMesh mesh;
@@ -66,7 +67,7 @@ TEST(Regressions, MergeCoincidentVerticesCountsOutOfRangeIndices)
   }
   catch (const InvalidInputError& error)
   {
-    EXPECT_STREQ(error.what(), "mergeCoincidentVertices: 1 face index out of range");
+    EXPECT_STREQ(error.what(), "invalid triangle mesh: 1 face index out of range");
   }
   mesh.faces(0, 0) = -1;
   EXPECT_THROW(
@@ -77,7 +78,7 @@ TEST(Regressions, MergeCoincidentVerticesCountsOutOfRangeIndices)
       }
       catch (const InvalidInputError& error)
       {
-        EXPECT_STREQ(error.what(), "mergeCoincidentVertices: 2 face indices out of range");
+        EXPECT_STREQ(error.what(), "invalid triangle mesh: 2 face indices out of range");
         throw;
       }
     },
