@@ -4,6 +4,7 @@
 
 #include "developability/DevelopabilityFlow.h"
 #include "developability/Errors.h"
+#include "developability/Flatten.h"
 #include "developability/ProceduralMeshes.h"
 #include "developability/TriangleMesh.h"
 
@@ -189,4 +190,56 @@ TEST(Regressions, TriangleSpanningTwoHundredOrdersOfMagnitude)
     EXPECT_NE(std::string(error.what()).find("rescale the mesh"), std::string::npos)
       << error.what();
   }
+}
+
+// Issue 9: near-degenerate triangles push the cotan Laplacian toward singularity; Flatten then
+// either reports a SolverError or returns a finite layout — never NaN. Thinner triangles than
+// validation's zero-area tolerance are refused before any solve.
+TEST(Regressions, FlattenOfNearlyDegenerateDisksIsFiniteOrReported)
+{
+  int solved = 0;
+  int refused = 0;
+  for (const double height : { 1e-4, 1e-6, 1e-8, 1e-10, 1e-12, 1e-14, 1e-30, 1e-100, 1e-300 })
+  {
+    SCOPED_TRACE("height " + std::to_string(height));
+    TriangleMesh mesh = makeFoldedSheet(6, 0.0); // a flat square sheet, a disk
+    // Squash every interior vertex of the middle row onto the line of its neighbours' row.
+    mesh.vertices.col(2).setZero();
+    for (Index v = 0; v < mesh.numberOfVertices(); ++v)
+    {
+      const double y = mesh.vertices(v, 1);
+      const double x = mesh.vertices(v, 0);
+      if (x > 1e-9 && x < 1.0 - 1e-9 && y > 1e-9 && y < 1.0 - 1e-9)
+      {
+        mesh.vertices(v, 2) = height * ((v % 3) - 1.0);
+        mesh.vertices(v, 1) = std::round(y * 5.0) / 5.0 + height;
+      }
+    }
+    const MeshValidationReport report = validateTriangleMesh(mesh);
+    if (!report.isValid())
+    {
+      EXPECT_GT(report.zeroAreaFaces, 0) << report.describe();
+      ++refused;
+      continue;
+    }
+    try
+    {
+      const FlattenResult r = flattenPieces(mesh);
+      EXPECT_TRUE(r.layout.allFinite());
+      EXPECT_TRUE(r.logConformalFactor.allFinite());
+      ++solved;
+    }
+    catch (const SolverError& error)
+    {
+      EXPECT_NE(std::string(error.what()).find("Flatten"), std::string::npos) << error.what();
+    }
+    catch (const InvalidInputError&)
+    {
+    }
+    catch (const TopologyError&)
+    {
+    }
+  }
+  EXPECT_GE(solved, 2);  // the thin but valid ones reach the solves
+  EXPECT_GE(refused, 3); // 1e-30 and thinner: zero area to validation
 }
