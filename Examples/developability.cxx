@@ -723,7 +723,9 @@ std::string flowSummary(
   }
   summary.unsetf(std::ios::fixed);
   summary.precision(3);
-  summary << ", " << iterations << " iterations, " << seconds << " s";
+  summary << ", " << iterations << " iterations, " << seconds << " s, "
+          << static_cast<int>(fieldValue(result, vtkDevelopabilityArrayNames::Evaluations, 0))
+          << " evaluations";
   if (!written.empty())
   {
     summary << ", wrote " << written;

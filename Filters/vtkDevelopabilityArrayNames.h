@@ -16,6 +16,8 @@ constexpr const char* RulingDirection = "RulingDirection";
 constexpr const char* TotalEnergy = "TotalEnergy";
 constexpr const char* EnergyHistory = "EnergyHistory";
 constexpr const char* Iterations = "Iterations";
+/// Energy evaluations over all levels (the result only, not the snapshots).
+constexpr const char* Evaluations = "Evaluations";
 // Seam Cut output: point data (both ports), cell data (port 0; Length on port 1), field data.
 constexpr const char* vtkOriginalPointIds = "vtkOriginalPointIds";
 constexpr const char* PatchId = "PatchId";

@@ -392,6 +392,8 @@ int vtkDevelopabilityFlowFilter::RunFlow(vtkPolyData* piece)
       result.connectivityChanged ? &result.faceOrigin : nullptr);
     addFlowArrays(cache->result, result.vertexEnergy, result.gaussianCurvature,
       result.rulingDirection, result.totalEnergy, result.energyHistory, result.iterations);
+    conversion::setFieldArray(
+      cache->result, vtkDevelopabilityArrayNames::Evaluations, result.evaluations);
     for (size_t k = 0; k < cache->snapshots.size(); ++k)
     {
       if (!cache->snapshots[k])

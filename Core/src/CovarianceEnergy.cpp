@@ -67,6 +67,7 @@ NormalCovariance computeNormalCovariance(
 
 CovarianceEnergy::CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars)
   : VertexStarEnergy("CovarianceEnergy", faces, stars)
+  , eigenvectors_(static_cast<size_t>(stars.numberOfVertices()), Eigen::Vector3d::Zero())
 {
 }
 
@@ -82,29 +83,37 @@ double CovarianceEnergy::evaluate(
     if (!hasTerm_[v])
     {
       terms_[v] = 0.0;
-      continue; // its gradient slots stay zero (set by reset())
-    }
-    // λ_i = λ_min(A_i), A_i = Σ θ N Nᵀ (eq. 3–4), and its unit eigenvector x.
-    double lambda = 0.0;
-    Eigen::Vector3d x;
-    smallestEigenpair(
-      normalCovarianceMatrix(stars_, v, geometry_.normals, geometry_.angles), lambda, x);
-    terms_[v] = lambda;
-    if (!gradient)
-    {
       continue;
     }
-    // eq. 10 through ∂λ/∂A = x xᵀ: ∂λ/∂N_f = 2θ (xᵀN) x, ∂λ/∂θ = (xᵀN)².
-    for (Index s = stars_.offsets[v]; s < stars_.offsets[v + 1]; ++s)
+    // λ_i = λ_min(A_i), A_i = Σ θ N Nᵀ (eq. 3–4), and its unit eigenvector x.
+    smallestEigenpair(normalCovarianceMatrix(stars_, v, geometry_.normals, geometry_.angles),
+      terms_[v], eigenvectors_[static_cast<size_t>(v)]);
+  }
+  if (gradient)
+  {
+    // eq. 10 through ∂λ/∂A = x xᵀ: ∂λ/∂N_f = 2θ (xᵀN) x, ∂λ/∂θ = (xᵀN)², face by face (the
+    // three corners' owners share the face's geometry); a corner without a term gets zeros.
+    const Index nF = static_cast<Index>(faces_.rows());
+#pragma omp parallel for schedule(static)
+    for (Index f = 0; f < nF; ++f)
     {
-      const Index f = stars_.faces[s];
-      const int c = stars_.corner[s];
       const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
-      const double xN = x.dot(N);
-      FaceSensitivity sensitivity;
-      sensitivity.normal = (2.0 * geometry_.angles(f, c) * xN) * x;
-      sensitivity.cornerAngle = xN * xN;
-      gradientBlocks_.setFaceContribution(f, c, sensitivity, vertices, faces_, geometry_);
+      FaceSensitivity sensitivities[3];
+      const FaceSensitivity* owners[3] = { nullptr, nullptr, nullptr };
+      for (int c = 0; c < 3; ++c)
+      {
+        const Index v = faces_(f, c);
+        if (!hasTerm_[v])
+        {
+          continue;
+        }
+        const Eigen::Vector3d& x = eigenvectors_[static_cast<size_t>(v)];
+        const double xN = x.dot(N);
+        sensitivities[c].normal = (2.0 * geometry_.angles(f, c) * xN) * x;
+        sensitivities[c].cornerAngle = xN * xN;
+        owners[c] = &sensitivities[c];
+      }
+      gradientBlocks_.setFaceContributions(f, owners, vertices, faces_, geometry_);
     }
   }
   return finishEvaluation(gradient, vertexTerms); // E^λ = Σ λ_i

@@ -15,6 +15,57 @@ void VertexTermGradient::reset(Index numberOfFaces)
   blocks_.assign(static_cast<size_t>(27) * numberOfFaces, 0.0);
 }
 
+namespace
+{
+
+/// ∂E_owner/∂f_t of one owner corner @p c of a face with unit normal @p N, area @p area > 0 and
+/// corners @p p, into the 9 doubles of @p block (see VertexTermGradient::setFaceContribution()).
+inline void writeContribution(double* block, int c, const FaceSensitivity& s,
+  const Eigen::Vector3d& N, double area, const Eigen::Vector3d p[3])
+{
+  const int c1 = c == 2 ? 0 : c + 1;
+  const int c2 = c == 0 ? 2 : c - 1;
+  const Eigen::Vector3d u = p[c1] - p[c]; // f_{c+1} − f_c
+  const Eigen::Vector3d w = p[c2] - p[c]; // f_{c+2} − f_c
+  // Edges opposite the corners: e_c = f_{c+2} − f_{c+1} = w − u, e_{c+1} = f_c − f_{c+2} = −w,
+  // e_{c+2} = f_{c+1} − f_c = u.
+  Eigen::Vector3d g[3];
+  // Normal term (eq. 8): N ((e_t × N)·s) / (2A) = N (e_t·(N × s)) / (2A).
+  const Eigen::Vector3d normalSide = N.cross(s.normal) / (2.0 * area);
+  const double normalU = u.dot(normalSide);
+  const double normalW = w.dot(normalSide);
+  g[c] = (normalW - normalU) * N;
+  g[c1] = -normalW * N;
+  g[c2] = normalU * N;
+  if (s.areaVector[0] != 0.0 || s.areaVector[1] != 0.0 || s.areaVector[2] != 0.0)
+  {
+    // Area-vector term (eq. 7): ½ s × e_t.
+    const Eigen::Vector3d su = 0.5 * s.areaVector.cross(u);
+    const Eigen::Vector3d sw = 0.5 * s.areaVector.cross(w);
+    g[c] += sw - su;
+    g[c1] -= sw;
+    g[c2] += su;
+  }
+  if (s.cornerAngle != 0.0)
+  {
+    // Tip angle term (eq. 9): ∇_{c+1} θ_c = −N × u / |u|², ∇_{c+2} θ_c = N × w / |w|²,
+    // ∇_c θ_c = −(both).
+    const Eigen::Vector3d gradientJ = (-s.cornerAngle / u.squaredNorm()) * N.cross(u);
+    const Eigen::Vector3d gradientK = (s.cornerAngle / w.squaredNorm()) * N.cross(w);
+    g[c] -= gradientJ + gradientK;
+    g[c1] += gradientJ;
+    g[c2] += gradientK;
+  }
+  for (int t = 0; t < 3; ++t)
+  {
+    block[3 * t + 0] = g[t][0];
+    block[3 * t + 1] = g[t][1];
+    block[3 * t + 2] = g[t][2];
+  }
+}
+
+} // namespace
+
 void VertexTermGradient::setFaceContribution(Index f, int ownerCorner, const FaceSensitivity& s,
   const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry)
 {
@@ -28,22 +79,32 @@ void VertexTermGradient::setFaceContribution(Index f, int ownerCorner, const Fac
   const Eigen::Vector3d N = geometry.normals.row(f).transpose();
   const Eigen::Vector3d p[3] = { vertices.row(faces(f, 0)).transpose(),
     vertices.row(faces(f, 1)).transpose(), vertices.row(faces(f, 2)).transpose() };
-  Eigen::Vector3d gradTheta[3] = { Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
-    Eigen::Vector3d::Zero() };
-  if (s.cornerAngle != 0.0)
+  writeContribution(block, ownerCorner, s, N, area, p);
+}
+
+void VertexTermGradient::setFaceContributions(Index f, const FaceSensitivity* const sensitivities[3],
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry)
+{
+  double* block = &blocks_[static_cast<size_t>(27) * f];
+  const double area = geometry.areas[f];
+  if (!(area > 0.0))
   {
-    const int c = ownerCorner;
-    tipAngleGradients(p[c], p[(c + 1) % 3], p[(c + 2) % 3], N, gradTheta[c], gradTheta[(c + 1) % 3],
-      gradTheta[(c + 2) % 3]);
+    std::fill(block, block + 27, 0.0);
+    return;
   }
-  for (int t = 0; t < 3; ++t)
+  const Eigen::Vector3d N = geometry.normals.row(f).transpose();
+  const Eigen::Vector3d p[3] = { vertices.row(faces(f, 0)).transpose(),
+    vertices.row(faces(f, 1)).transpose(), vertices.row(faces(f, 2)).transpose() };
+  for (int c = 0; c < 3; ++c)
   {
-    const Eigen::Vector3d e = p[(t + 2) % 3] - p[(t + 1) % 3]; // edge opposite corner t
-    const Eigen::Vector3d g = (e.cross(N).dot(s.normal) / (2.0 * area)) * N +
-      0.5 * s.areaVector.cross(e) + s.cornerAngle * gradTheta[t];
-    block[3 * t + 0] = g[0];
-    block[3 * t + 1] = g[1];
-    block[3 * t + 2] = g[2];
+    if (sensitivities[c])
+    {
+      writeContribution(block + 9 * c, c, *sensitivities[c], N, area, p);
+    }
+    else
+    {
+      std::fill(block + 9 * c, block + 9 * c + 9, 0.0);
+    }
   }
 }
 

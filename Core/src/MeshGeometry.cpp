@@ -22,10 +22,29 @@ TriangleGeometry computeTriangleGeometry(
     g.normal = cross / doubleArea;
   }
   // θ at a corner between outgoing edges a and b: atan2(|a × b|, a·b); |a × b| = 2A for every
-  // corner.
-  g.angles[0] = std::atan2(doubleArea, eij.dot(-eki));
-  g.angles[1] = std::atan2(doubleArea, ejk.dot(-eij));
-  g.angles[2] = std::atan2(doubleArea, eki.dot(-ejk));
+  // corner. The largest angle, opposite the longest edge, is π minus the other two: as accurate
+  // in absolute terms (a few 1e-16) and a third fewer atan2 calls, the bulk of this function.
+  const double opposite0 = ejk.squaredNorm();
+  const double opposite1 = eki.squaredNorm();
+  const double opposite2 = eij.squaredNorm();
+  if (opposite0 >= opposite1 && opposite0 >= opposite2)
+  {
+    g.angles[1] = std::atan2(doubleArea, ejk.dot(-eij));
+    g.angles[2] = std::atan2(doubleArea, eki.dot(-ejk));
+    g.angles[0] = M_PI - g.angles[1] - g.angles[2];
+  }
+  else if (opposite1 >= opposite2)
+  {
+    g.angles[0] = std::atan2(doubleArea, eij.dot(-eki));
+    g.angles[2] = std::atan2(doubleArea, eki.dot(-ejk));
+    g.angles[1] = M_PI - g.angles[0] - g.angles[2];
+  }
+  else
+  {
+    g.angles[0] = std::atan2(doubleArea, eij.dot(-eki));
+    g.angles[1] = std::atan2(doubleArea, ejk.dot(-eij));
+    g.angles[2] = M_PI - g.angles[0] - g.angles[1];
+  }
   return g;
 }
 

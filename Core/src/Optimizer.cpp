@@ -283,10 +283,13 @@ private:
       slope = -gradient.squaredNorm();
     }
 
-    // First trial: min(2 t_prev, 1) along −H g; along −g the largest unknown moves by
-    // initialStepLength (t_prev of a steepest or failed step says nothing about the next one).
-    double t = quasiNewton ? std::min(2.0 * lastStep, 1.0)
-                           : options.initialStepLength / direction.lpNorm<Eigen::Infinity>();
+    // First trial along −H g: min(2 t_prev, 1) after a quasi-Newton step, 1 (the scaled
+    // Newton step) after a steepest one — whose t_prev, in the units of −g, would start the
+    // search orders of magnitude short and cost a dozen doublings after every restart. Along −g
+    // the largest unknown moves by initialStepLength.
+    double t = !quasiNewton ? options.initialStepLength / direction.lpNorm<Eigen::Infinity>()
+      : lastStepQuasiNewton ? std::min(2.0 * lastStep, 1.0)
+                            : 1.0;
     double lower = 0.0;
     double upper = std::numeric_limits<double>::infinity();
     bool haveArmijoTrial = false;
@@ -323,6 +326,7 @@ private:
         memory.add(trialPoint, result.x, trialGradient, gradient);
         moveTo(trialPoint, trialGradient, value);
         lastStep = t;
+        lastStepQuasiNewton = quasiNewton;
         return StepOutcome::Accepted;
       }
       t = std::isinf(upper) ? 2.0 * lower : 0.5 * (lower + upper);
@@ -336,6 +340,7 @@ private:
     {
       moveTo(bestTrialPoint, bestTrialGradient, bestTrialValue);
       lastStep = bestTrialStep;
+      lastStepQuasiNewton = false; // the memory was reset
       return StepOutcome::Accepted;
     }
     return quasiNewton ? StepOutcome::Retry : StepOutcome::Failed;
@@ -401,6 +406,7 @@ private:
   Eigen::VectorXd bestTrialGradient; ///< its gradient
   LimitedMemory memory;
   double lastStep = 0.0; ///< t of the last accepted step (0 before the first)
+  bool lastStepQuasiNewton = false; ///< LBFGS: the last accepted step went along −H g
 };
 
 OptimizerResult runMinimization(const Objective& objective, const Eigen::VectorXd& x0,

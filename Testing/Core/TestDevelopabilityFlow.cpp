@@ -82,7 +82,9 @@ TEST(DevelopabilityFlow, ResultIsScaleEquivariant)
   const DevelopabilityFlowResult a = runDevelopabilityFlow(mesh, options);
   const DevelopabilityFlowResult b = runDevelopabilityFlow(scaled, options);
   EXPECT_EQ(a.iterations, b.iterations);
-  EXPECT_LT((a.mesh.vertices * 1000.0 - b.mesh.vertices).cwiseAbs().maxCoeff(), 1e-8);
+  // Rounding differs between the two (the normalization's scale is not a power of two): within
+  // 1e-9 of the scaled diagonal after 20 iterations.
+  EXPECT_LT((a.mesh.vertices * 1000.0 - b.mesh.vertices).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_NEAR(a.totalEnergy, b.totalEnergy, 1e-10);
   // With the displacement limit (a stiff penalty, which amplifies rounding a little).
   options.maximumDisplacement = 0.02;
@@ -350,6 +352,7 @@ TEST(DevelopabilityFlow, FidelityWeightKeepsTheShapeCloser)
   options.maximumIterations = 60;
   options.subdivisionLevels = 0;
   options.maximumDisplacement = 0.0; // the pure flow
+  options.remesh = false;            // compare the same vertices
   const DevelopabilityFlowResult free = runDevelopabilityFlow(mesh, options);
   options.fidelityWeight = 100.0;
   const DevelopabilityFlowResult held = runDevelopabilityFlow(mesh, options);

@@ -450,9 +450,15 @@ cut_points, cut_faces = mesh_arrays(cut_out)
 points, faces = mesh_arrays(mesh_out)
 layout_points, layout_faces = mesh_arrays(layout_out)
 split_points = mesh_out.GetFieldData().GetArray("OverlapSplits")
-if split_points is not None and split_points.GetValue(0) == 0:
+glued_array = mesh_out.GetFieldData().GetArray("GluedCrackEdges")
+glued = int(glued_array.GetValue(0)) if glued_array is not None else -1
+if split_points is not None and split_points.GetValue(0) == 0 and glued == 0:
     check(np.array_equal(points, cut_points) and np.array_equal(faces, cut_faces),
           "Flatten port 0 is not the cut mesh's points and triangles")
+elif split_points is not None and split_points.GetValue(0) == 0:
+    # Each glued crack edge makes one pair of seam copies one point (a crack tip zips a path).
+    check(len(points) == len(cut_points) - glued,
+          "Flatten port 0: %d points, expected the cut's %d minus %d glued" % (len(points), len(cut_points), glued))
 check(len(faces) == len(cut_faces) and np.array_equal(points[faces], cut_points[cut_faces]),
       "Flatten port 0 triangle c is not the cut mesh's triangle c")
 check(np.array_equal(layout_faces, faces), "Flatten port 1 has other triangles than port 0")

@@ -41,6 +41,9 @@ public:
   EnergyType type() const override { return EnergyType::Covariance; }
   double evaluate(const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient,
     Eigen::VectorXd* vertexTerms) override;
+
+private:
+  std::vector<Eigen::Vector3d> eigenvectors_; ///< scratch: x of λ_min(A_i) per vertex
 };
 
 } // namespace developability

@@ -45,6 +45,12 @@ public:
   void setFaceContribution(Index f, int ownerCorner, const FaceSensitivity& s,
     const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry);
 
+  /// setFaceContribution() for the three corners of face @p f at once (the face's geometry read
+  /// once), corner c from *sensitivities[c]; a null entry zeroes that corner's slot (its vertex
+  /// has no term). Same results, bit for bit, as three setFaceContribution() calls.
+  void setFaceContributions(Index f, const FaceSensitivity* const sensitivities[3],
+    const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry);
+
   /// Zeroes the slot of (f, ownerCorner), e.g. for vertices without a term.
   void clearFaceContribution(Index f, int ownerCorner);
 
