@@ -3,22 +3,172 @@
 #include "developability/Errors.h"
 #include "developability/MeshGeometry.h"
 
-#include <Eigen/Eigenvalues>
-
 #include <Eigen/Geometry>
+
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <string>
 
 namespace developability
 {
 
+namespace
+{
+
+/// A unit vector spanning the null space of A − l I when l is a simple eigenvalue: the longest
+/// cross product of two rows. False when all three vanish.
+bool approximateEigenvector(const Eigen::Matrix3d& A, double l, Eigen::Vector3d& vector)
+{
+  const Eigen::Vector3d r0(A(0, 0) - l, A(0, 1), A(0, 2));
+  const Eigen::Vector3d r1(A(1, 0), A(1, 1) - l, A(1, 2));
+  const Eigen::Vector3d r2(A(2, 0), A(2, 1), A(2, 2) - l);
+  const Eigen::Vector3d c0 = r0.cross(r1);
+  const Eigen::Vector3d c1 = r0.cross(r2);
+  const Eigen::Vector3d c2 = r1.cross(r2);
+  const double n0 = c0.squaredNorm();
+  const double n1 = c1.squaredNorm();
+  const double n2 = c2.squaredNorm();
+  if (n0 >= n1 && n0 >= n2)
+  {
+    if (!(n0 > 0.0))
+    {
+      return false;
+    }
+    vector = c0 / std::sqrt(n0);
+  }
+  else if (n1 >= n2)
+  {
+    vector = c1 / std::sqrt(n1);
+  }
+  else
+  {
+    vector = c2 / std::sqrt(n2);
+  }
+  return true;
+}
+
+} // namespace
+
 void smallestEigenpair(
   const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector)
 {
-  // Iterative tridiagonal QR: eigenvalues ascending, orthonormal eigenvector columns.
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(matrix, Eigen::ComputeEigenvectors);
-  eigenvalue = solver.eigenvalues()[0];
-  eigenvector = solver.eigenvectors().col(0);
+  // Scaled by a power of two (exact) to a largest entry in [0.5, 1): the squares below neither
+  // underflow nor overflow at any scale.
+  const double largestEntry = matrix.cwiseAbs().maxCoeff();
+  if (!(largestEntry > 0.0) || !std::isfinite(largestEntry))
+  {
+    const bool zero = largestEntry == 0.0;
+    eigenvalue = zero ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    eigenvector = zero ? Eigen::Vector3d(Eigen::Vector3d::UnitX())
+                       : Eigen::Vector3d(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    return;
+  }
+  int exponent = 0;
+  std::frexp(largestEntry, &exponent);
+  const Eigen::Matrix3d A = matrix.unaryExpr([exponent](double a) { return std::ldexp(a, -exponent); });
+  const double offDiagonal2 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
+  const double scale2 =
+    A(0, 0) * A(0, 0) + A(1, 1) * A(1, 1) + A(2, 2) * A(2, 2) + 2.0 * offDiagonal2; // |A|_F²
+
+  // 1. A nearly diagonalizing orthonormal basis V from the closed form: eigenvalues by the
+  //    trigonometric formula, eigenvectors of the extreme ones by cross products. Its accuracy
+  //    degrades near repeated eigenvalues (acos is ill-conditioned there) — step 2 repairs that.
+  Eigen::Matrix3d V = Eigen::Matrix3d::Identity();
+  const double mean = A.trace() / 3.0;
+  const double d0 = A(0, 0) - mean;
+  const double d1 = A(1, 1) - mean;
+  const double d2 = A(2, 2) - mean;
+  const double spread2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * offDiagonal2;
+  if (spread2 > 1e-30 * scale2)
+  {
+    const double p = std::sqrt(spread2 / 6.0);
+    const Eigen::Matrix3d B = (A - mean * Eigen::Matrix3d::Identity()) / p;
+    const double r = std::clamp(0.5 * B.determinant(), -1.0, 1.0);
+    const double phi = std::acos(r) / 3.0;
+    const double largest = mean + 2.0 * p * std::cos(phi);
+    const double smallest = mean + 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);
+    Eigen::Vector3d e0;
+    Eigen::Vector3d e2;
+    if (approximateEigenvector(A, smallest, e0) && approximateEigenvector(A, largest, e2))
+    {
+      e2 -= e2.dot(e0) * e0;
+      const double length = e2.norm();
+      if (length > 0.5)
+      {
+        V.col(0) = e0;
+        V.col(2) = e2 / length;
+        V.col(1) = V.col(2).cross(e0);
+      }
+    }
+  }
+
+  // 2. Cyclic Jacobi on VᵀAV down to off-diagonal entries below 1e-18 |A|: backward stable like
+  //    the QR solver (eigenvalues to a few ε|A|, orthonormal eigenvectors), whatever the start.
+  //    From the closed-form basis one sweep usually suffices; its rotations are tiny, so
+  //    t = a_pq / (a_qq − a_pp) (the first-order term; the next is ~t³, below rounding).
+  const Eigen::Matrix3d D = V.transpose() * (A * V);
+  double diagonal[3] = { D(0, 0), D(1, 1), D(2, 2) };
+  double a01 = 0.5 * (D(0, 1) + D(1, 0));
+  double a02 = 0.5 * (D(0, 2) + D(2, 0));
+  double a12 = 0.5 * (D(1, 2) + D(2, 1));
+  for (int sweep = 0; sweep < 32; ++sweep)
+  {
+    if (!(a01 * a01 + a02 * a02 + a12 * a12 > 1e-36 * scale2))
+    {
+      break; // converged (or not finite: NaN stops here)
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      // Rotation in the (p, q) plane; rp, rq: the entries (r, p), (r, q) of the third index.
+      const int p = k == 2 ? 1 : 0;
+      const int q = k == 0 ? 1 : 2;
+      double& apq = k == 0 ? a01 : (k == 1 ? a02 : a12);
+      double& rp = k == 0 ? a02 : a01;
+      double& rq = k == 2 ? a02 : a12;
+      if (apq == 0.0)
+      {
+        continue;
+      }
+      const double difference = diagonal[q] - diagonal[p];
+      double t;
+      double c;
+      if (std::abs(apq) < 1e-9 * std::abs(difference))
+      {
+        t = apq / difference;
+        c = 1.0 - 0.5 * t * t;
+      }
+      else
+      {
+        const double theta = difference / (2.0 * apq);
+        t = (theta >= 0.0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        c = 1.0 / std::sqrt(t * t + 1.0);
+      }
+      const double s = t * c;
+      const double tau = s / (1.0 + c);
+      diagonal[p] -= t * apq;
+      diagonal[q] += t * apq;
+      apq = 0.0;
+      const double g = rp;
+      const double h = rq;
+      rp = g - s * (h + g * tau);
+      rq = h + s * (g - h * tau);
+      for (int i = 0; i < 3; ++i)
+      {
+        const double vp = V(i, p);
+        const double vq = V(i, q);
+        V(i, p) = vp - s * (vq + vp * tau);
+        V(i, q) = vq + s * (vp - vq * tau);
+      }
+    }
+  }
+  int m = diagonal[1] < diagonal[0] ? 1 : 0;
+  if (diagonal[2] < diagonal[m])
+  {
+    m = 2;
+  }
+  eigenvalue = std::ldexp(diagonal[m], exponent);
+  eigenvector = V.col(m);
 }
 
 namespace

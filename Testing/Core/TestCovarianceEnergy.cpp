@@ -7,6 +7,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <vector>
+#include <limits>
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -87,6 +89,83 @@ TEST(SmallestEigenpair, AccurateForNearlyRepeatedEigenvalues)
     EXPECT_NEAR(std::abs(x.dot(Q.col(1))), 1.0, 1e-12); // the eigenvector, not just the value
     EXPECT_LT((A * x - lambda * x).norm(), 1e-14);
   }
+}
+
+// The closed-form + Jacobi solver against Eigen's iterative QR solver on matrices that stress
+// it: random covariances of vertex stars (flat, hinge, cone-like), exact and nearly repeated
+// eigenvalues in random frames, rank 0/1/2, diagonal and permuted diagonal, scales 1e-150 … 1e150.
+TEST(SmallestEigenpair, MatchesTheIterativeSolverOnHardMatrices)
+{
+  std::mt19937 generator(11);
+  std::normal_distribution<double> normal;
+  std::vector<Eigen::Matrix3d> matrices;
+  auto randomFrame = [&]()
+  {
+    Eigen::Matrix3d R;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c)
+        R(r, c) = normal(generator);
+    return Eigen::Matrix3d(Eigen::HouseholderQR<Eigen::Matrix3d>(R).householderQ());
+  };
+  const std::vector<Eigen::Vector3d> spectra = { { 0, 0, 0 }, { 1, 1, 1 }, { 0, 0, 1 },
+    { 0, 1, 1 }, { 0, 1, 2 }, { 1e-12, 1, 1 - 1e-9 }, { 1e-16, 1e-16, 1 }, { 1e-8, 2e-8, 1 },
+    { 1, 1 + 1e-12, 2 }, { 3, 3 + 1e-7, 3 + 2e-7 }, { 0, 1e-300, 1 } };
+  for (const Eigen::Vector3d& spectrum : spectra)
+  {
+    matrices.push_back(spectrum.asDiagonal());
+    for (int k = 0; k < 20; ++k)
+    {
+      const Eigen::Matrix3d Q = randomFrame();
+      matrices.push_back(Q * spectrum.asDiagonal() * Q.transpose());
+    }
+  }
+  matrices.push_back((Eigen::Matrix3d() << 0, 0, 0, 0, 2, 0, 0, 0, 1).finished());
+  for (int k = 0; k < 3000; ++k) // stars of six normals with spreads 1 … 1e-6, half of them hinges
+  {
+    const double spread = std::pow(10.0, -(k % 7));
+    const Eigen::Vector3d axis = Eigen::Vector3d(normal(generator), normal(generator),
+      normal(generator)).normalized();
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    for (int j = 0; j < 6; ++j)
+    {
+      Eigen::Vector3d N = axis +
+        spread * Eigen::Vector3d(normal(generator), normal(generator), normal(generator));
+      if (k % 2 == 1 && j % 2 == 1)
+      {
+        N += Eigen::Vector3d(0.3, 0.5, 0.1);
+      }
+      A += (1.0 + 0.1 * normal(generator)) * N.normalized() * N.normalized().transpose();
+    }
+    matrices.push_back(A);
+  }
+  const size_t unscaled = matrices.size();
+  for (size_t k = 0; k < unscaled; k += 7)
+  {
+    matrices.push_back(1e150 * matrices[k]);
+    matrices.push_back(1e-150 * matrices[k]);
+  }
+  for (const Eigen::Matrix3d& A : matrices)
+  {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> reference(A);
+    double lambda = 0.0;
+    Eigen::Vector3d x;
+    smallestEigenpair(A, lambda, x);
+    const double size = std::max(A.norm(), std::numeric_limits<double>::min());
+    ASSERT_NEAR(lambda, reference.eigenvalues()[0], 1e-14 * size) << A;
+    ASSERT_NEAR(x.norm(), 1.0, 1e-14) << A;
+    ASSERT_LT((A * x - lambda * x).norm(), 1e-14 * size) << A;
+    // Where λ_min is simple (gap above 1e-6 |A|), the eigenvector itself, up to sign.
+    const double gap = reference.eigenvalues()[1] - reference.eigenvalues()[0];
+    if (gap > 1e-6 * size)
+    {
+      ASSERT_NEAR(std::abs(x.dot(reference.eigenvectors().col(0))), 1.0, 1e-12 * size / gap) << A;
+    }
+  }
+  // Non-finite input gives a non-finite eigenvalue (detected by the flow), never a hang.
+  double lambda = 0.0;
+  Eigen::Vector3d x;
+  smallestEigenpair(Eigen::Matrix3d::Constant(std::numeric_limits<double>::quiet_NaN()), lambda, x);
+  EXPECT_FALSE(std::isfinite(lambda));
 }
 
 TEST(CovarianceEnergy, MatchesTheDefinitionPerVertex)
