@@ -1,0 +1,191 @@
+#!/usr/bin/env python3
+"""The performance tables of README.md, generated from build/bench.json (scripts/bench).
+
+usage: bench_report.py BENCH_JSON [--readme README.md]
+
+Prints the tables (Markdown); with --readme replaces the text between the markers
+<!-- BEGIN bench_report --> and <!-- END bench_report --> of that file. Each target of issue 7 is
+checked against the records and marked met / not met, so the README cannot claim what the
+benchmark did not show.
+"""
+import json
+import sys
+
+BEGIN, END = "<!-- BEGIN bench_report -->", "<!-- END bench_report -->"
+ENERGIES = ["Covariance", "CovarianceMax", "Combinatorial", "CombinatorialMax",
+            "IntrinsicCovariance", "IntrinsicMaxWidth"]
+
+
+def verdict(ok):
+    return "**met**" if ok else "**not met**"
+
+
+def by(records, **keys):
+    return [r for r in records if all(r.get(k) == v for k, v in keys.items())]
+
+
+def report(records):
+    lines = []
+    energy = by(records, benchmark="energy_gradient")
+    sizes = sorted({r["vertices"] for r in energy})
+    largest = sizes[-1] if sizes else 0
+    reference_size = min(sizes, key=lambda n: abs(n - 10_000)) if sizes else 0
+
+    def ns(name, vertices, threads):
+        hits = by(energy, energy=name, vertices=vertices, threads=threads)
+        return 1e9 * hits[0]["seconds_per_eval"] / vertices if hits else None
+
+    shown = [n for n in sizes if n in (2562, 10242, 163842, 655362, 2621442)] or sizes
+    lines.append("Energy and gradient, one evaluation, nanoseconds per vertex (median of repeated "
+                 "runs, perturbed icospheres):")
+    lines.append("")
+    lines.append("| `EnergyType` | " + " | ".join("1 thread, %s v." % format(n, ",") for n in shown)
+                 + " | 2 threads, %s v. | speed-up 1 → 2 threads | %s v. / %s v. (1 thread) |"
+                 % (format(largest, ","), format(largest, ","), format(reference_size, ",")))
+    lines.append("|---" * (len(shown) + 4) + "|")
+    for name in ENERGIES:
+        one = [ns(name, n, 1) for n in shown]
+        if all(v is None for v in one):
+            continue
+        two_large, one_large, one_ref = ns(name, largest, 2), ns(name, largest, 1), ns(name, reference_size, 1)
+        cells = ["%.0f" % v if v is not None else "–" for v in one]
+        cells.append("%.0f" % two_large if two_large else "–")
+        cells.append("%.2f×" % (one_large / two_large) if one_large and two_large else "–")
+        cells.append("%.2f" % (one_large / one_ref) if one_large and one_ref else "–")
+        lines.append("| `%s` | %s |" % (name, " | ".join(cells)))
+    lines.append("")
+
+    targets = []
+    cov_large, cov_ref, cov_two = ns("Covariance", largest, 1), ns("Covariance", reference_size, 1), ns("Covariance", largest, 2)
+    if cov_large:
+        targets.append(("Covariance ≤ 1 µs per vertex on one thread at %s vertices" % format(largest, ","),
+                        "%.0f ns" % cov_large, largest >= 1_000_000 and cov_large <= 1000))
+        targets.append(("time per vertex at 10⁶ within 1.5× of 10⁴ (linear scaling)",
+                        "%.2f×" % (cov_large / cov_ref), cov_large / cov_ref <= 1.5))
+    if cov_large and cov_two:
+        targets.append(("≥ 1.6× faster on 2 threads than on 1 (Covariance, %s v.)" % format(largest, ","),
+                        "%.2f×" % (cov_large / cov_two), cov_large / cov_two >= 1.6))
+    ratios = [ns(n, largest, 1) / cov_large for n in ENERGIES[1:] if cov_large and ns(n, largest, 1)]
+    if ratios:
+        targets.append(("every other energy within 10× of Covariance", "at most %.1f×" % max(ratios),
+                        max(ratios) <= 10))
+
+    flows = [r for r in by(records, benchmark="flow") if "initial_covariance_energy" in r]
+    bunny = {r["threads"]: r for r in flows
+             if r.get("mesh") == "bunny" and r.get("subdivision_levels") == 0}
+    if flows:
+        lines.append("Flow, default options (L-BFGS, remeshing, `MaximumDisplacement` 0.02, 200 "
+                     "iterations per level; CLI; `SubdivisionLevels` 0: median of 5 runs, 1 and 2: "
+                     "one run), with `Examples/flow_metrics.py` (flat: interior vertices with "
+                     "|Ω| < 1e-3 rad; distance to the input surface, % of its diagonal):")
+        lines.append("")
+        lines.append("| mesh | `SubdivisionLevels` | vertices | threads | seconds | evaluations / iteration "
+                     "| Σλ before → after | flat share | max / mean distance | smallest angle |")
+        lines.append("|---|---|---|---|---|---|---|---|---|---|")
+        for r in flows:
+            drop = r["initial_covariance_energy"] / r["covariance_energy"] if r["covariance_energy"] > 0 else float("inf")
+            lines.append("| %s | %d | %s | %d | %.3g | %s | %.4g → %.4g (%.1f×) | %s | %s | %s |" % (
+                r["mesh"], r["subdivision_levels"], format(r["vertices"], ","), r["threads"], r["seconds"],
+                "%.2f" % r["evaluations_per_iteration"] if "evaluations_per_iteration" in r else "–",
+                r["initial_covariance_energy"], r["covariance_energy"], drop,
+                "%.1f %%" % (100 * r["flat_fraction"]) if "flat_fraction" in r else "–",
+                "%.2f / %.2f %%" % (r["max_distance_pct"], r["mean_distance_pct"]) if "max_distance_pct" in r else "–",
+                "%.2f°" % r["min_angle_deg"] if "min_angle_deg" in r else "–"))
+        lines.append("")
+    cuts = {r["mesh"]: r for r in by(records, benchmark="cut")}
+    flats = {r["mesh"]: r for r in by(records, benchmark="flatten") if "seconds_per_100k_triangles" not in r}
+    if cuts or flats:
+        lines.append("Seam Cut and Flatten after the default flow (`SubdivisionLevels` 1), default "
+                     "options, 2 threads, medians of 3 runs:")
+        lines.append("")
+        lines.append("| mesh | cut: punctures / pieces / seam length / seconds | flatten: pieces / glued "
+                     "crack edges / flipped / mean, max \\|log σ\\| / max QC / overlapping / seconds |")
+        lines.append("|---|---|---|")
+        for mesh in cuts:
+            c, f = cuts[mesh], flats.get(mesh)
+            lines.append("| %s | %d / %d / %.3g / %.3g | %s |" % (
+                mesh, c["punctures"], c["pieces"], c["seam_length"], c["seconds"],
+                "%d / %d / %d / %.4f, %.3f / %.3g / %d / %.3g" % (
+                    f["pieces"], f["glued_crack_edges"], f["flipped_triangles"],
+                    f["mean_abs_log_conformal_factor"], f["max_abs_log_conformal_factor"],
+                    f["max_quasi_conformal_distortion"], f["overlapping_pieces"], f["seconds"]) if f else "–"))
+        lines.append("")
+    if 1 in bunny:
+        targets.append(("bunny flow, 200 iterations, one thread ≤ 0.7 s (aim 0.35 s)",
+                        "%.3f s" % bunny[1]["seconds"], bunny[1]["seconds"] <= 0.7))
+        if "evaluations_per_iteration" in bunny[1]:
+            targets.append(("≤ 1.5 evaluations per iteration (bunny)",
+                            "%.2f" % bunny[1]["evaluations_per_iteration"],
+                            bunny[1]["evaluations_per_iteration"] <= 1.5))
+
+    memory = [r for r in by(records, benchmark="flow") if "peak_rss_bytes_per_vertex" in r]
+    pipelines = by(records, benchmark="pipeline")
+    if pipelines or memory:
+        lines.append("Whole pipeline and memory (2 threads; peak resident set of the CLI process):")
+        lines.append("")
+        lines.append("| run | vertices | seconds | peak memory | per vertex |")
+        lines.append("|---|---|---|---|---|")
+        for r in pipelines:
+            stages = ", ".join("%s %.1f s" % (k, v) for k, v in r.get("stage_seconds", {}).items()
+                               if v is not None)
+            lines.append("| `developability pipeline` %s, `SubdivisionLevels` %d (%s) | %s | %.1f | %.0f MB | %.0f B |" % (
+                r["mesh"], r["subdivision_levels"], stages, format(r["vertices"], ","), r["seconds"],
+                r["peak_rss_bytes"] / 2**20, r["peak_rss_bytes_per_vertex"]))
+        for r in memory:
+            lines.append("| flow, %s, %d iterations | %s | %.1f | %.0f MB | %.0f B |" % (
+                r["mesh"], r["iterations"], format(r["vertices"], ","), r["seconds"],
+                r["peak_rss_bytes"] / 2**20, r["peak_rss_bytes_per_vertex"]))
+        lines.append("")
+    for r in memory:
+        if r["vertices"] >= 1_000_000:
+            targets.append(("flow peak memory ≤ 1 KB per vertex at 10⁶ vertices",
+                            "%.0f B at %s v." % (r["peak_rss_bytes_per_vertex"], format(r["vertices"], ",")),
+                            r["peak_rss_bytes_per_vertex"] <= 1024))
+
+    large = [r for r in by(records, benchmark="flatten") if "seconds_per_100k_triangles" in r]
+    if large:
+        lines.append("Flatten of one large piece (2 threads):")
+        lines.append("")
+        lines.append("| triangles | seconds | seconds per 100k triangles |")
+        lines.append("|---|---|---|")
+        for r in large:
+            lines.append("| %s | %.2f | %.2f |" % (format(r["triangles"], ","), r["seconds"],
+                                                  r["seconds_per_100k_triangles"]))
+        lines.append("")
+        biggest = max(large, key=lambda r: r["triangles"])
+        targets.append(("Flatten ≤ 1 s per 100k faces (largest piece, %s triangles)" % format(biggest["triangles"], ","),
+                        "%.2f s" % biggest["seconds_per_100k_triangles"],
+                        biggest["seconds_per_100k_triangles"] <= 1.0))
+
+    if targets:
+        lines.append("Targets of issue 7, checked on these records:")
+        lines.append("")
+        lines.append("| target | measured | |")
+        lines.append("|---|---|---|")
+        for text, value, ok in targets:
+            lines.append("| %s | %s | %s |" % (text, value, verdict(ok)))
+        lines.append("")
+    return "\n".join(lines)
+
+
+def main():
+    if len(sys.argv) not in (2, 4) or (len(sys.argv) == 4 and sys.argv[2] != "--readme"):
+        sys.exit(__doc__)
+    records = json.load(open(sys.argv[1]))
+    text = report(records)
+    print(text)
+    if len(sys.argv) == 4:
+        path = sys.argv[3]
+        readme = open(path).read()
+        if BEGIN not in readme or END not in readme:
+            sys.exit("%s has no %s … %s markers" % (path, BEGIN, END))
+        head, rest = readme.split(BEGIN, 1)
+        _, tail = rest.split(END, 1)
+        generated = "%s\n<!-- generated by scripts/bench_report.py from build/bench.json -->\n%s\n%s" % (
+            BEGIN, text, END)
+        open(path, "w").write(head + generated + tail)
+        print("updated %s" % path)
+
+
+if __name__ == "__main__":
+    main()
