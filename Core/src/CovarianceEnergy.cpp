@@ -216,8 +216,9 @@ NormalCovariance computeNormalCovariance(
 }
 
 CovarianceEnergy::CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : VertexStarEnergy("CovarianceEnergy", faces, stars)
+  : VertexStarEnergy("CovarianceEnergy", faces, stars, false)
   , eigenvectors_(static_cast<size_t>(stars.numberOfVertices()), Eigen::Vector3d::Zero())
+  , coloring_(colorFacesBySharedVertices(faces, stars))
 {
 }
 
@@ -242,28 +243,58 @@ double CovarianceEnergy::evaluate(
   if (gradient)
   {
     // eq. 10 through ∂λ/∂A = x xᵀ: ∂λ/∂N_f = 2θ (xᵀN) x, ∂λ/∂θ = (xᵀN)², face by face (the
-    // three corners' owners share the face's geometry); a corner without a term gets zeros.
-    const Index nF = static_cast<Index>(faces_.rows());
-#pragma omp parallel for schedule(static)
-    for (Index f = 0; f < nF; ++f)
+    // three corners' owners share the face's geometry), added to the face's vertices group by
+    // group of faces without a shared vertex (no race; the same sums for any thread count).
+    if (gradient->rows() != nV)
     {
-      const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
-      FaceSensitivity sensitivities[3];
-      const FaceSensitivity* owners[3] = { nullptr, nullptr, nullptr };
-      for (int c = 0; c < 3; ++c)
+      gradient->resize(nV, 3);
+    }
+    gradient->setZero();
+    Eigen::MatrixX3d& g = *gradient;
+    for (Index group = 0; group < coloring_.numberOfGroups(); ++group)
+    {
+      const Index begin = coloring_.offsets[static_cast<size_t>(group)];
+      const Index end = coloring_.offsets[static_cast<size_t>(group) + 1];
+#pragma omp parallel for schedule(static)
+      for (Index i = begin; i < end; ++i)
       {
-        const Index v = faces_(f, c);
-        if (!hasTerm_[v])
+        const Index f = coloring_.faces[static_cast<size_t>(i)];
+        const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
+        FaceSensitivity sensitivities[3];
+        const FaceSensitivity* owners[3] = { nullptr, nullptr, nullptr };
+        for (int c = 0; c < 3; ++c)
+        {
+          const Index v = faces_(f, c);
+          if (!hasTerm_[v])
+          {
+            continue;
+          }
+          const Eigen::Vector3d& x = eigenvectors_[static_cast<size_t>(v)];
+          const double xN = x.dot(N);
+          sensitivities[c].normal = (2.0 * geometry_.angles(f, c) * xN) * x;
+          sensitivities[c].cornerAngle = xN * xN;
+          owners[c] = &sensitivities[c];
+        }
+        if (!owners[0] && !owners[1] && !owners[2])
         {
           continue;
         }
-        const Eigen::Vector3d& x = eigenvectors_[static_cast<size_t>(v)];
-        const double xN = x.dot(N);
-        sensitivities[c].normal = (2.0 * geometry_.angles(f, c) * xN) * x;
-        sensitivities[c].cornerAngle = xN * xN;
-        owners[c] = &sensitivities[c];
+        double block[27];
+        VertexTermGradient::faceContributions(f, owners, vertices, faces_, geometry_, block);
+        for (int t = 0; t < 3; ++t)
+        {
+          const Index v = faces_(f, t);
+          for (int c = 0; c < 3; ++c)
+          {
+            if (owners[c])
+            {
+              g(v, 0) += block[9 * c + 3 * t + 0];
+              g(v, 1) += block[9 * c + 3 * t + 1];
+              g(v, 2) += block[9 * c + 3 * t + 2];
+            }
+          }
+        }
       }
-      gradientBlocks_.setFaceContributions(f, owners, vertices, faces_, geometry_);
     }
   }
   return finishEvaluation(gradient, vertexTerms); // E^λ = Σ λ_i

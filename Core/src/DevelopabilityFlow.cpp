@@ -399,8 +399,7 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         Eigen::MatrixX3d gradientMatrix(nV, 3);
         const double weight = options.fidelityWeight;
         const bool penalized = weight > 0.0 || options.maximumDisplacement > 0.0;
-        Eigen::VectorXd lastEvaluated;
-        double lastEnergy = 0.0;
+        double lastEnergy = 0.0; // E alone at the last evaluated point, for the history
         // Objective: E(f) + displacement limit + w Σ a_i |f_i − f_i⁰|², fixed rows of the
         // gradient zeroed.
         const Objective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* gradient)
@@ -408,7 +407,6 @@ DevelopabilityFlowResult runDevelopabilityFlow(
           positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
           double value =
             topology.energy->evaluate(positions, gradient ? &gradientMatrix : nullptr, nullptr);
-          lastEvaluated = x; // the energy alone, for the history
           lastEnergy = value;
           value += displacementLimitPenalty(positions, state.anchor, options.maximumDisplacement,
             gradient ? &gradientMatrix : nullptr);
@@ -452,9 +450,8 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         optimizer.afterIteration = [&](const Eigen::VectorXd& x, double value, int iteration)
         {
           positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
-          energyAfterSteps.push_back(!penalized ? value
-              : x == lastEvaluated               ? lastEnergy
-                                                 : topology.energy->evaluate(positions, nullptr, nullptr));
+          // The optimizer evaluated the objective at x last (OptimizerOptions::afterIteration).
+          energyAfterSteps.push_back(penalized ? lastEnergy : value);
           const int globalIteration = iterationsBefore + iteration;
           if (recording && globalIteration % options.snapshotInterval == 0)
           {

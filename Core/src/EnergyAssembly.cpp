@@ -82,14 +82,14 @@ void VertexTermGradient::setFaceContribution(Index f, int ownerCorner, const Fac
   writeContribution(block, ownerCorner, s, N, area, p);
 }
 
-void VertexTermGradient::setFaceContributions(Index f, const FaceSensitivity* const sensitivities[3],
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry)
+void VertexTermGradient::faceContributions(Index f, const FaceSensitivity* const sensitivities[3],
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry,
+  double out[27])
 {
-  double* block = &blocks_[static_cast<size_t>(27) * f];
   const double area = geometry.areas[f];
   if (!(area > 0.0))
   {
-    std::fill(block, block + 27, 0.0);
+    std::fill(out, out + 27, 0.0);
     return;
   }
   const Eigen::Vector3d N = geometry.normals.row(f).transpose();
@@ -99,13 +99,20 @@ void VertexTermGradient::setFaceContributions(Index f, const FaceSensitivity* co
   {
     if (sensitivities[c])
     {
-      writeContribution(block + 9 * c, c, *sensitivities[c], N, area, p);
+      writeContribution(out + 9 * c, c, *sensitivities[c], N, area, p);
     }
     else
     {
-      std::fill(block + 9 * c, block + 9 * c + 9, 0.0);
+      std::fill(out + 9 * c, out + 9 * c + 9, 0.0);
     }
   }
+}
+
+void VertexTermGradient::setFaceContributions(Index f, const FaceSensitivity* const sensitivities[3],
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry)
+{
+  faceContributions(f, sensitivities, vertices, faces, geometry,
+    &blocks_[static_cast<size_t>(27) * f]);
 }
 
 void VertexTermGradient::clearFaceContribution(Index f, int ownerCorner)
@@ -142,8 +149,56 @@ void VertexTermGradient::gather(const VertexStars& stars, Eigen::MatrixX3d& grad
   }
 }
 
-VertexStarEnergy::VertexStarEnergy(
-  const char* energyName, const Eigen::MatrixX3i& faces, const VertexStars& stars)
+FaceColoring colorFacesBySharedVertices(const Eigen::MatrixX3i& faces, const VertexStars& stars)
+{
+  const Index nF = static_cast<Index>(faces.rows());
+  std::vector<Index> group(static_cast<size_t>(nF), -1);
+  std::vector<Index> groupSizes;
+  std::vector<char> taken;
+  for (Index f = 0; f < nF; ++f)
+  {
+    taken.assign(groupSizes.size() + 1, 0);
+    for (int c = 0; c < 3; ++c)
+    {
+      const Index v = faces(f, c);
+      for (Index s = stars.offsets[v]; s < stars.offsets[v + 1]; ++s)
+      {
+        const Index g = group[static_cast<size_t>(stars.faces[s])];
+        if (g >= 0)
+        {
+          taken[static_cast<size_t>(g)] = 1;
+        }
+      }
+    }
+    Index g = 0;
+    while (taken[static_cast<size_t>(g)])
+    {
+      ++g;
+    }
+    if (g == static_cast<Index>(groupSizes.size()))
+    {
+      groupSizes.push_back(0);
+    }
+    group[static_cast<size_t>(f)] = g;
+    ++groupSizes[static_cast<size_t>(g)];
+  }
+  FaceColoring coloring;
+  coloring.offsets.assign(groupSizes.size() + 1, 0);
+  for (size_t g = 0; g < groupSizes.size(); ++g)
+  {
+    coloring.offsets[g + 1] = coloring.offsets[g] + groupSizes[g];
+  }
+  coloring.faces.resize(static_cast<size_t>(nF));
+  std::vector<Index> next(coloring.offsets.begin(), coloring.offsets.end() - 1);
+  for (Index f = 0; f < nF; ++f)
+  {
+    coloring.faces[static_cast<size_t>(next[static_cast<size_t>(group[static_cast<size_t>(f)])]++)] = f;
+  }
+  return coloring;
+}
+
+VertexStarEnergy::VertexStarEnergy(const char* energyName, const Eigen::MatrixX3i& faces,
+  const VertexStars& stars, bool gradientBlocks)
   : energyName_(energyName)
   , faces_(faces)
   , stars_(stars)
@@ -155,7 +210,10 @@ VertexStarEnergy::VertexStarEnergy(
     hasTerm_[v] = hasEnergyTerm(stars, v) ? 1 : 0;
   }
   terms_ = Eigen::VectorXd::Zero(nV);
-  gradientBlocks_.reset(static_cast<Index>(faces.rows()));
+  if (gradientBlocks)
+  {
+    gradientBlocks_.reset(static_cast<Index>(faces.rows()));
+  }
 }
 
 void VertexStarEnergy::beginEvaluation(const Eigen::MatrixX3d& vertices)
@@ -181,7 +239,7 @@ double VertexStarEnergy::finishEvaluation(
   {
     *vertexTerms = terms_;
   }
-  if (gradient)
+  if (gradient && gradientBlocks_.allocated())
   {
     gradientBlocks_.gather(stars_, *gradient);
   }

@@ -147,8 +147,6 @@ public:
     , direction(x0.size())
     , trialPoint(x0.size())
     , trialGradient(x0.size())
-    , bestTrialPoint(options.type == OptimizerType::LBFGS ? x0.size() : 0)
-    , bestTrialGradient(options.type == OptimizerType::LBFGS ? x0.size() : 0)
     , memory(x0.size(), options.type == OptimizerType::LBFGS ? options.memory : 0)
   {
     result.x = x0;
@@ -309,12 +307,11 @@ private:
       }
       else if (trialGradient.dot(direction) < options.curvatureConstant * slope)
       {
-        // Weak Wolfe curvature fails: the step is too short; remember the best such trial.
+        // Weak Wolfe curvature fails: the step is too short; remember the best such trial (its
+        // step only: x + t d is recomputed bit for bit if it is needed, which saves two vectors).
         lower = t;
         if (!haveArmijoTrial || value < bestTrialValue)
         {
-          bestTrialPoint.swap(trialPoint);
-          bestTrialGradient.swap(trialGradient);
           bestTrialValue = value;
           bestTrialStep = t;
           haveArmijoTrial = true;
@@ -338,7 +335,11 @@ private:
     memory.reset();
     if (haveArmijoTrial)
     {
-      moveTo(bestTrialPoint, bestTrialGradient, bestTrialValue);
+      // The same point and, the objective being deterministic, the same value and gradient.
+      trialPoint.noalias() = result.x + bestTrialStep * direction;
+      const double value = objective(trialPoint, &trialGradient);
+      ++result.evaluations;
+      moveTo(trialPoint, trialGradient, value);
       lastStep = bestTrialStep;
       lastStepQuasiNewton = false; // the memory was reset
       return StepOutcome::Accepted;
@@ -402,8 +403,6 @@ private:
   Eigen::VectorXd direction;
   Eigen::VectorXd trialPoint;
   Eigen::VectorXd trialGradient;
-  Eigen::VectorXd bestTrialPoint;    ///< LBFGS: lowest Armijo trial of a failing search
-  Eigen::VectorXd bestTrialGradient; ///< its gradient
   LimitedMemory memory;
   double lastStep = 0.0; ///< t of the last accepted step (0 before the first)
   bool lastStepQuasiNewton = false; ///< LBFGS: the last accepted step went along −H g

@@ -580,7 +580,8 @@ TEST(LBFGS, FailedSearchResetsTheMemoryRetriesSteepestDescentThenStopsAtTheLastI
 TEST(LBFGS, FailedSearchAcceptsTheBestArmijoTrial)
 {
   // f(x) = cᵀx is unbounded below: every trial satisfies Armijo and none the curvature test, so
-  // every search fails after its trials; each time the lowest (longest) trial is taken.
+  // every search fails after its trials; each time the lowest (longest) trial is taken — its
+  // point recomputed and evaluated once more (the searches keep only its step).
   const Eigen::VectorXd c = Eigen::Vector3d(1.0, -2.0, 0.5);
   int calls = 0;
   std::vector<double> trialValues;
@@ -601,16 +602,19 @@ TEST(LBFGS, FailedSearchAcceptsTheBestArmijoTrial)
   EXPECT_EQ(r.stopReason, StopReason::MaximumIterations);
   EXPECT_EQ(r.iterations, 3);
   EXPECT_EQ(r.lineSearchFailures, 3);
-  EXPECT_EQ(r.evaluations, 1 + 3 * options.maximumTrials);
+  const int perSearch = options.maximumTrials + 1; // the trials, then the best one again
+  EXPECT_EQ(r.evaluations, 1 + 3 * perSearch);
   EXPECT_EQ(r.evaluations, calls);
-  // Each accepted value is the lowest trial of its search.
+  // Each accepted value is the lowest trial of its search, bit for bit.
   for (int k = 1; k <= 3; ++k)
   {
-    double lowest = trialValues[1 + (k - 1) * options.maximumTrials];
+    const int first = 1 + (k - 1) * perSearch;
+    double lowest = trialValues[first];
     for (int trial = 0; trial < options.maximumTrials; ++trial)
     {
-      lowest = std::min(lowest, trialValues[1 + (k - 1) * options.maximumTrials + trial]);
+      lowest = std::min(lowest, trialValues[first + trial]);
     }
+    EXPECT_EQ(trialValues[first + options.maximumTrials], lowest);
     EXPECT_EQ(r.valueHistory[k], lowest);
     EXPECT_LT(r.valueHistory[k], r.valueHistory[k - 1]);
   }
@@ -619,6 +623,52 @@ TEST(LBFGS, FailedSearchAcceptsTheBestArmijoTrial)
   // not collapse or explode from one failure to the next): every search covers the same range.
   const double longestMove = options.initialStepLength * std::pow(2.0, options.maximumTrials - 1);
   EXPECT_NEAR(r.x.lpNorm<Eigen::Infinity>(), 3.0 * longestMove, 1e-9 * longestMove);
+}
+
+// OptimizerOptions::afterIteration: the last objective evaluation before each call is at the
+// accepted iterate itself, with the gradient — for every optimizer, also after failed searches
+// (the flow reuses the energy it computed there for its history).
+TEST(Optimizer, AfterIterationFollowsAnEvaluationAtTheIterate)
+{
+  for (const OptimizerType type :
+    { OptimizerType::LBFGS, OptimizerType::GradientDescent, OptimizerType::FixedStep })
+  {
+    SCOPED_TRACE(static_cast<int>(type));
+    Eigen::VectorXd lastPoint;
+    bool lastWithGradient = false;
+    const Objective rosenbrock = [&](const Eigen::VectorXd& x, Eigen::VectorXd* g)
+    {
+      lastPoint = x;
+      lastWithGradient = g != nullptr;
+      const double a = 1.0 - x[0];
+      const double b = x[1] - x[0] * x[0];
+      if (g)
+      {
+        *g = Eigen::Vector2d(-2.0 * a - 400.0 * x[0] * b, 200.0 * b);
+      }
+      return a * a + 100.0 * b * b;
+    };
+    OptimizerOptions options;
+    options.type = type;
+    options.maximumIterations = 60;
+    options.maximumTrials = 2; // small: some L-BFGS searches fail and take their best trial
+    options.gradientTolerance = 0.0;
+    int calls = 0;
+    options.afterIteration = [&](const Eigen::VectorXd& x, double, int)
+    {
+      ++calls;
+      EXPECT_TRUE(lastWithGradient);
+      EXPECT_EQ(x, lastPoint);
+      return false;
+    };
+    const OptimizerResult r = minimize(rosenbrock, Eigen::Vector2d(-1.2, 1.0), options);
+    EXPECT_EQ(calls, r.iterations);
+    EXPECT_GT(r.iterations, 0);
+    if (type == OptimizerType::LBFGS)
+    {
+      EXPECT_GT(r.lineSearchFailures, 0); // the failure path was exercised
+    }
+  }
 }
 
 TEST(LBFGS, InitialScalingMakesTheMethodScaleFree)

@@ -46,6 +46,7 @@ public:
 
 private:
   std::vector<Eigen::Vector3d> eigenvectors_; ///< scratch: x of λ_min(A_i) per vertex
+  FaceColoring coloring_;                     ///< gradient assembly without per-face blocks
 };
 
 } // namespace developability

@@ -51,6 +51,14 @@ public:
   void setFaceContributions(Index f, const FaceSensitivity* const sensitivities[3],
     const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry);
 
+  /// The 27 values setFaceContributions() stores for face @p f (out[9 c + 3 t + k]), into @p out.
+  static void faceContributions(Index f, const FaceSensitivity* const sensitivities[3],
+    const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry,
+    double out[27]);
+
+  /// Whether reset() allocated the blocks.
+  bool allocated() const { return !blocks_.empty(); }
+
   /// Zeroes the slot of (f, ownerCorner), e.g. for vertices without a term.
   void clearFaceContribution(Index f, int ownerCorner);
 
@@ -62,6 +70,21 @@ private:
   std::vector<double> blocks_;
 };
 
+/// Faces in groups of which no two share a vertex (greedy colouring in face order, each face the
+/// first group none of its vertices' faces is in yet). The faces of one group may add their
+/// contributions to their vertices' gradient rows in parallel without races, and each vertex
+/// receives its faces' contributions in group order: the same sum for any thread count, without
+/// the 27 doubles per face of VertexTermGradient.
+struct FaceColoring
+{
+  std::vector<Index> offsets; ///< group k: faces[offsets[k] .. offsets[k + 1])
+  std::vector<Index> faces;
+  Index numberOfGroups() const { return offsets.empty() ? 0 : static_cast<Index>(offsets.size()) - 1; }
+};
+
+/// Colours the faces of (@p faces, @p stars) as FaceColoring describes.
+FaceColoring colorFacesBySharedVertices(const Eigen::MatrixX3i& faces, const VertexStars& stars);
+
 /// Base of the energies whose terms live on vertex stars: it holds the connectivity, which
 /// vertices have a term (hasEnergyTerm()), the face-geometry buffers, the per-vertex terms and the
 /// gradient blocks, and does the parts of evaluate() that every such energy shares. A derived
@@ -70,14 +93,17 @@ private:
 class VertexStarEnergy : public DevelopabilityEnergy
 {
 protected:
-  /// @p energyName names the energy in error messages.
-  VertexStarEnergy(const char* energyName, const Eigen::MatrixX3i& faces, const VertexStars& stars);
+  /// @p energyName names the energy in error messages. Without @p gradientBlocks the derived
+  /// energy writes the gradient itself (finishEvaluation() then does not gather).
+  VertexStarEnergy(const char* energyName, const Eigen::MatrixX3i& faces, const VertexStars& stars,
+    bool gradientBlocks = true);
 
   /// Throws InvalidInputError unless @p vertices has one row per vertex; fills geometry_.
   void beginEvaluation(const Eigen::MatrixX3d& vertices);
 
   /// Σ_i terms_[i], summed in vertex order (identical for any thread count); copies the terms into
-  /// @p vertexTerms and gathers the gradient into @p gradient when they are non-null.
+  /// @p vertexTerms and, with gradient blocks, gathers the gradient into @p gradient when they are
+  /// non-null.
   double finishEvaluation(Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms) const;
 
   const char* energyName_;

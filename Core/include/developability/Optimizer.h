@@ -75,7 +75,9 @@ struct OptimizerOptions
   double stepSize = 1e-3;
   /// Called after every accepted step with the new iterate, f there and the number of accepted
   /// steps so far (1 after the first step). Returning true stops with StopReason::Interrupted at
-  /// that point (the caller remeshes and restarts). Optional.
+  /// that point (the caller remeshes and restarts). Optional. Every optimizer's last objective
+  /// evaluation before this call is at x itself (with the gradient), so a caller may reuse what
+  /// it computed there.
   std::function<bool(const Eigen::VectorXd& x, double value, int iteration)> afterIteration;
 };
 
