@@ -222,6 +222,47 @@ CovarianceEnergy::CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexSt
 {
 }
 
+void CovarianceEnergy::addFaceContributions(
+  Index f, const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d& gradient) const
+{
+  // ∂λ/∂N_f = 2θ (xᵀN) x, ∂λ/∂θ = (xᵀN)² for each corner's owner (eq. 10 through ∂λ/∂A = x xᵀ).
+  const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
+  FaceSensitivity sensitivities[3];
+  const FaceSensitivity* owners[3] = { nullptr, nullptr, nullptr };
+  for (int c = 0; c < 3; ++c)
+  {
+    const Index v = faces_(f, c);
+    if (!hasTerm_[v])
+    {
+      continue;
+    }
+    const Eigen::Vector3d& x = eigenvectors_[static_cast<size_t>(v)];
+    const double xN = x.dot(N);
+    sensitivities[c].normal = (2.0 * geometry_.angles(f, c) * xN) * x;
+    sensitivities[c].cornerAngle = xN * xN;
+    owners[c] = &sensitivities[c];
+  }
+  if (!owners[0] && !owners[1] && !owners[2])
+  {
+    return;
+  }
+  double block[27];
+  VertexTermGradient::faceContributions(f, owners, vertices, faces_, geometry_, block);
+  for (int t = 0; t < 3; ++t)
+  {
+    const Index v = faces_(f, t);
+    for (int c = 0; c < 3; ++c)
+    {
+      if (owners[c])
+      {
+        gradient(v, 0) += block[9 * c + 3 * t + 0];
+        gradient(v, 1) += block[9 * c + 3 * t + 1];
+        gradient(v, 2) += block[9 * c + 3 * t + 2];
+      }
+    }
+  }
+}
+
 double CovarianceEnergy::evaluate(
   const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
 {
@@ -242,9 +283,9 @@ double CovarianceEnergy::evaluate(
   }
   if (gradient)
   {
-    // eq. 10 through ∂λ/∂A = x xᵀ: ∂λ/∂N_f = 2θ (xᵀN) x, ∂λ/∂θ = (xᵀN)², face by face (the
-    // three corners' owners share the face's geometry), added to the face's vertices group by
-    // group of faces without a shared vertex (no race; the same sums for any thread count).
+    // Face by face (the three corners' owners share the face's geometry), added to the face's
+    // vertices chunk by chunk, the chunks of a group in parallel (no two share a vertex: no race,
+    // the same sums for any thread count; FaceColoring).
     if (gradient->rows() != nV)
     {
       gradient->resize(nV, 3);
@@ -253,46 +294,17 @@ double CovarianceEnergy::evaluate(
     Eigen::MatrixX3d& g = *gradient;
     for (Index group = 0; group < coloring_.numberOfGroups(); ++group)
     {
-      const Index begin = coloring_.offsets[static_cast<size_t>(group)];
-      const Index end = coloring_.offsets[static_cast<size_t>(group) + 1];
-#pragma omp parallel for schedule(static)
+      const Index begin = coloring_.groupOffsets[static_cast<size_t>(group)];
+      const Index end = coloring_.groupOffsets[static_cast<size_t>(group) + 1];
+#pragma omp parallel for schedule(dynamic, 1)
       for (Index i = begin; i < end; ++i)
       {
-        const Index f = coloring_.faces[static_cast<size_t>(i)];
-        const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
-        FaceSensitivity sensitivities[3];
-        const FaceSensitivity* owners[3] = { nullptr, nullptr, nullptr };
-        for (int c = 0; c < 3; ++c)
+        const Index chunk = coloring_.chunks[static_cast<size_t>(i)];
+        const Index lastFace =
+          std::min(coloring_.numberOfFaces, (chunk + 1) * coloring_.chunkSize);
+        for (Index f = chunk * coloring_.chunkSize; f < lastFace; ++f)
         {
-          const Index v = faces_(f, c);
-          if (!hasTerm_[v])
-          {
-            continue;
-          }
-          const Eigen::Vector3d& x = eigenvectors_[static_cast<size_t>(v)];
-          const double xN = x.dot(N);
-          sensitivities[c].normal = (2.0 * geometry_.angles(f, c) * xN) * x;
-          sensitivities[c].cornerAngle = xN * xN;
-          owners[c] = &sensitivities[c];
-        }
-        if (!owners[0] && !owners[1] && !owners[2])
-        {
-          continue;
-        }
-        double block[27];
-        VertexTermGradient::faceContributions(f, owners, vertices, faces_, geometry_, block);
-        for (int t = 0; t < 3; ++t)
-        {
-          const Index v = faces_(f, t);
-          for (int c = 0; c < 3; ++c)
-          {
-            if (owners[c])
-            {
-              g(v, 0) += block[9 * c + 3 * t + 0];
-              g(v, 1) += block[9 * c + 3 * t + 1];
-              g(v, 2) += block[9 * c + 3 * t + 2];
-            }
-          }
+          addFaceContributions(f, vertices, g);
         }
       }
     }

@@ -149,24 +149,34 @@ void VertexTermGradient::gather(const VertexStars& stars, Eigen::MatrixX3d& grad
   }
 }
 
-FaceColoring colorFacesBySharedVertices(const Eigen::MatrixX3i& faces, const VertexStars& stars)
+FaceColoring colorFacesBySharedVertices(
+  const Eigen::MatrixX3i& faces, const VertexStars& stars, Index chunkSize)
 {
-  const Index nF = static_cast<Index>(faces.rows());
-  std::vector<Index> group(static_cast<size_t>(nF), -1);
+  FaceColoring coloring;
+  coloring.chunkSize = std::max<Index>(chunkSize, 1);
+  coloring.numberOfFaces = static_cast<Index>(faces.rows());
+  const Index nF = coloring.numberOfFaces;
+  const Index nChunks = (nF + coloring.chunkSize - 1) / coloring.chunkSize;
+  std::vector<Index> group(static_cast<size_t>(nChunks), -1);
   std::vector<Index> groupSizes;
   std::vector<char> taken;
-  for (Index f = 0; f < nF; ++f)
+  for (Index chunk = 0; chunk < nChunks; ++chunk)
   {
     taken.assign(groupSizes.size() + 1, 0);
-    for (int c = 0; c < 3; ++c)
+    const Index end = std::min(nF, (chunk + 1) * coloring.chunkSize);
+    for (Index f = chunk * coloring.chunkSize; f < end; ++f)
     {
-      const Index v = faces(f, c);
-      for (Index s = stars.offsets[v]; s < stars.offsets[v + 1]; ++s)
+      for (int c = 0; c < 3; ++c)
       {
-        const Index g = group[static_cast<size_t>(stars.faces[s])];
-        if (g >= 0)
+        const Index v = faces(f, c);
+        for (Index s = stars.offsets[v]; s < stars.offsets[v + 1]; ++s)
         {
-          taken[static_cast<size_t>(g)] = 1;
+          const Index other = stars.faces[s] / coloring.chunkSize;
+          const Index g = group[static_cast<size_t>(other)];
+          if (other != chunk && g >= 0)
+          {
+            taken[static_cast<size_t>(g)] = 1;
+          }
         }
       }
     }
@@ -179,20 +189,20 @@ FaceColoring colorFacesBySharedVertices(const Eigen::MatrixX3i& faces, const Ver
     {
       groupSizes.push_back(0);
     }
-    group[static_cast<size_t>(f)] = g;
+    group[static_cast<size_t>(chunk)] = g;
     ++groupSizes[static_cast<size_t>(g)];
   }
-  FaceColoring coloring;
-  coloring.offsets.assign(groupSizes.size() + 1, 0);
+  coloring.groupOffsets.assign(groupSizes.size() + 1, 0);
   for (size_t g = 0; g < groupSizes.size(); ++g)
   {
-    coloring.offsets[g + 1] = coloring.offsets[g] + groupSizes[g];
+    coloring.groupOffsets[g + 1] = coloring.groupOffsets[g] + groupSizes[g];
   }
-  coloring.faces.resize(static_cast<size_t>(nF));
-  std::vector<Index> next(coloring.offsets.begin(), coloring.offsets.end() - 1);
-  for (Index f = 0; f < nF; ++f)
+  coloring.chunks.resize(static_cast<size_t>(nChunks));
+  std::vector<Index> next(coloring.groupOffsets.begin(), coloring.groupOffsets.end() - 1);
+  for (Index chunk = 0; chunk < nChunks; ++chunk)
   {
-    coloring.faces[static_cast<size_t>(next[static_cast<size_t>(group[static_cast<size_t>(f)])]++)] = f;
+    coloring.chunks[static_cast<size_t>(next[static_cast<size_t>(group[static_cast<size_t>(chunk)])]++)] =
+      chunk;
   }
   return coloring;
 }

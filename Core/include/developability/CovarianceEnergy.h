@@ -45,6 +45,9 @@ public:
     Eigen::VectorXd* vertexTerms) override;
 
 private:
+  /// Adds face @p f's part of ∂E/∂f (its owners' terms) to the rows of its three vertices.
+  void addFaceContributions(Index f, const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d& gradient) const;
+
   std::vector<Eigen::Vector3d> eigenvectors_; ///< scratch: x of λ_min(A_i) per vertex
   FaceColoring coloring_;                     ///< gradient assembly without per-face blocks
 };

@@ -70,20 +70,27 @@ private:
   std::vector<double> blocks_;
 };
 
-/// Faces in groups of which no two share a vertex (greedy colouring in face order, each face the
-/// first group none of its vertices' faces is in yet). The faces of one group may add their
-/// contributions to their vertices' gradient rows in parallel without races, and each vertex
-/// receives its faces' contributions in group order: the same sum for any thread count, without
-/// the 27 doubles per face of VertexTermGradient.
+/// The faces cut into chunks of consecutive faces (chunkSize each, the last one shorter), the
+/// chunks in groups of which no two share a vertex (greedy colouring in chunk order). The chunks of
+/// one group may add their faces' contributions to their vertices' gradient rows in parallel
+/// without races, each chunk in face order, and every vertex receives its contributions in the
+/// same order for any thread count — without the 27 doubles per face of VertexTermGradient, and
+/// with the locality of consecutive faces.
 struct FaceColoring
 {
-  std::vector<Index> offsets; ///< group k: faces[offsets[k] .. offsets[k + 1])
-  std::vector<Index> faces;
-  Index numberOfGroups() const { return offsets.empty() ? 0 : static_cast<Index>(offsets.size()) - 1; }
+  Index chunkSize = 1;
+  Index numberOfFaces = 0;
+  std::vector<Index> groupOffsets; ///< group k: chunks[groupOffsets[k] .. groupOffsets[k + 1])
+  std::vector<Index> chunks;       ///< chunk c: faces [c chunkSize, min((c + 1) chunkSize, #F))
+  Index numberOfGroups() const
+  {
+    return groupOffsets.empty() ? 0 : static_cast<Index>(groupOffsets.size()) - 1;
+  }
 };
 
-/// Colours the faces of (@p faces, @p stars) as FaceColoring describes.
-FaceColoring colorFacesBySharedVertices(const Eigen::MatrixX3i& faces, const VertexStars& stars);
+/// Colours the chunks of (@p faces, @p stars) as FaceColoring describes.
+FaceColoring colorFacesBySharedVertices(
+  const Eigen::MatrixX3i& faces, const VertexStars& stars, Index chunkSize = 512);
 
 /// Base of the energies whose terms live on vertex stars: it holds the connectivity, which
 /// vertices have a term (hasEnergyTerm()), the face-geometry buffers, the per-vertex terms and the
