@@ -90,7 +90,11 @@ def run(cli, command, input_path, output_base, extension=".vtp", extra=()):
         path = output_base + suffix.replace(".vtp", extension, 1)
         if os.path.exists(path):
             os.remove(path)
-    args = [cli, command, input_path, "-o", output_base + extension, *extra]
+    return run_arguments([cli, command, input_path, "-o", output_base + extension, *extra])
+
+
+def run_arguments(args):
+    """Runs one CLI invocation; returns (status, stdout, stderr) or None after a crash or hang."""
     shown = " ".join(args)
     try:
         result = subprocess.run(args, capture_output=True, text=True, errors="replace",
@@ -147,20 +151,13 @@ def check_pipeline(cli, case, input_path, work):
     outcome, keywords = EXPECTED[case]["flow"]
     directory = os.path.join(work, "pipeline-" + case)
     shutil.rmtree(directory, ignore_errors=True)
-    args = [cli, "pipeline", input_path, "--output-dir", directory, "-q", *PIPELINE_OPTIONS]
-    shown = " ".join(args)
-    try:
-        result = subprocess.run(args, capture_output=True, text=True, errors="replace",
-                                timeout=TIME_LIMIT)
-    except subprocess.TimeoutExpired:
-        fail("%s: no result after %d s (hang?)" % (shown, TIME_LIMIT))
+    result = run_arguments(
+        [cli, "pipeline", input_path, "--output-dir", directory, "-q", *PIPELINE_OPTIONS])
+    if result is None:
         return
-    markers = [m for m in CRASH_MARKERS if m in result.stderr]
-    if result.returncode < 0 or result.returncode >= 128 or markers:
-        fail("%s: crashed (status %d): %s" % (shown, result.returncode, result.stderr[-500:]))
-        return
+    status, _, stderr = result
     label = "pipeline " + case
-    if result.returncode == 0:
+    if status == 0:
         if outcome == REFUSED:
             fail("%s: accepted, expected refused (%s)" % (label, " / ".join(keywords)))
         missing = [f for f in PIPELINE_FILES
@@ -170,12 +167,12 @@ def check_pipeline(cli, case, input_path, work):
             fail("%s: accepted but did not write %s" % (label, ", ".join(missing)))
         print("%-30s accepted: %d files" % (label, len(PIPELINE_FILES) - len(missing)))
         return
-    message = error_line(result.stderr)
+    message = error_line(stderr)
     if outcome == OK:
-        fail("%s: refused (status %d), expected accepted: %s" % (label, result.returncode, message))
-    elif result.returncode != 1:
-        fail("%s: status %d, expected 1 for a refused input: %s" % (label, result.returncode, message))
-    elif outcome == REFUSED and not any(k in result.stderr for k in keywords):
+        fail("%s: refused (status %d), expected accepted: %s" % (label, status, message))
+    elif status != 1:
+        fail("%s: status %d, expected 1 for a refused input: %s" % (label, status, message))
+    elif outcome == REFUSED and not any(k in stderr for k in keywords):
         fail("%s: message names none of %s: %s" % (label, keywords, message))
     print("%-30s refused:  %s" % (label, message))
 
