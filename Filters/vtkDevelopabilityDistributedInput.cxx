@@ -27,12 +27,6 @@ bool hasPoints(vtkPolyData* mesh)
 }
 } // namespace
 
-int numberOfProcesses()
-{
-  vtkMultiProcessController* controller = distributedController();
-  return controller ? controller->GetNumberOfProcesses() : 1;
-}
-
 WholeInput gatherOnFirstRank(vtkPolyData* piece)
 {
   WholeInput whole;
@@ -40,7 +34,6 @@ WholeInput gatherOnFirstRank(vtkPolyData* piece)
   if (!controller)
   {
     whole.surface = piece;
-    whole.nonEmptyPieces = hasPoints(piece) ? 1 : 0;
     return whole;
   }
   constexpr int firstRank = 0;
@@ -70,7 +63,6 @@ WholeInput gatherOnFirstRank(vtkPolyData* piece)
       pieces.push_back(mesh);
     }
   }
-  whole.nonEmptyPieces = static_cast<int>(pieces.size());
   if (pieces.empty())
   {
     whole.surface = vtkSmartPointer<vtkPolyData>::New();

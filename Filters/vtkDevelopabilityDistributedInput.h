@@ -32,12 +32,7 @@ struct WholeInput
   vtkSmartPointer<vtkPolyData> surface;
   /// Whether this rank computes (and holds the result): the first rank, or the only one.
   bool computesHere = true;
-  /// Number of ranks whose piece had points (1 when serial).
-  int nonEmptyPieces = 1;
 };
-
-/// Number of processes of the global controller (1 when there is none).
-int numberOfProcesses();
 
 /// Gathers the pieces of @p piece (may be null or empty on any rank) onto the first rank.
 /// Arrays present on every non-empty piece are kept (vtkAppendPolyData). When only one rank holds

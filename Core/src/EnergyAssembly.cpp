@@ -108,13 +108,6 @@ void VertexTermGradient::faceContributions(Index f, const FaceSensitivity* const
   }
 }
 
-void VertexTermGradient::setFaceContributions(Index f, const FaceSensitivity* const sensitivities[3],
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry)
-{
-  faceContributions(f, sensitivities, vertices, faces, geometry,
-    &blocks_[static_cast<size_t>(27) * f]);
-}
-
 void VertexTermGradient::clearFaceContribution(Index f, int ownerCorner)
 {
   double* block = &blocks_[static_cast<size_t>(27) * f + 9 * ownerCorner];

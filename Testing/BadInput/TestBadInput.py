@@ -135,6 +135,12 @@ def check(cli, case, command, input_path, output_base, extra=()):
         summary = stdout.strip().splitlines()[-1] if stdout.strip() else ""
         print("%-30s accepted: %s" % (label, summary))
         return True
+    check_refused(label, outcome, keywords, status, stderr)
+    return False
+
+
+def check_refused(label, outcome, keywords, status, stderr):
+    """A run that exited with status != 0: expected, with status 1 and a keyword on stderr."""
     message = error_line(stderr)
     if outcome == OK:
         fail("%s: refused (status %d), expected accepted: %s" % (label, status, message))
@@ -143,7 +149,6 @@ def check(cli, case, command, input_path, output_base, extra=()):
     elif outcome == REFUSED and not any(k in stderr for k in keywords):
         fail("%s: message names none of %s: %s" % (label, keywords, message))
     print("%-30s refused:  %s" % (label, message))
-    return False
 
 
 def check_pipeline(cli, case, input_path, work):
@@ -167,14 +172,7 @@ def check_pipeline(cli, case, input_path, work):
             fail("%s: accepted but did not write %s" % (label, ", ".join(missing)))
         print("%-30s accepted: %d files" % (label, len(PIPELINE_FILES) - len(missing)))
         return
-    message = error_line(stderr)
-    if outcome == OK:
-        fail("%s: refused (status %d), expected accepted: %s" % (label, status, message))
-    elif status != 1:
-        fail("%s: status %d, expected 1 for a refused input: %s" % (label, status, message))
-    elif outcome == REFUSED and not any(k in stderr for k in keywords):
-        fail("%s: message names none of %s: %s" % (label, keywords, message))
-    print("%-30s refused:  %s" % (label, message))
+    check_refused(label, outcome, keywords, status, stderr)
 
 
 def read_obj_vertices(path):
