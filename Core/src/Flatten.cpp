@@ -18,9 +18,9 @@
 #include <exception>
 #include <limits>
 #include <numeric>
+#include <optional>
 #include <queue>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -48,7 +48,9 @@ double cotangent(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
 
 /// The one factorization of a piece's interior Laplacian block A_II, reused for every solve:
 /// for large pieces CHOLMOD's supernodal Cholesky when the build has it (libsuitesparse-dev;
-/// measured on a 655k-vertex piece: 15 s instead of 38.5 s for the whole flattening), else — and
+/// measured on a 655k-vertex piece: 15 s instead of 38.5 s for the whole flattening), ordered by
+/// AMD alone (on that piece with OpenBLAS: analysis 1.0–1.2 s + factorization 5.4 s, against
+/// 4.7–6.7 s + 3.3–3.8 s for CHOLMOD's default, which also tries METIS), else — and
 /// for small pieces, where CHOLMOD's set-up costs more than it saves (the bunny's 99 pieces:
 /// 1.16 s instead of 0.60 s), or when A_II is not positive definite — Eigen's SimplicialLDLT.
 class InteriorSolver
@@ -59,6 +61,8 @@ public:
 #ifdef DEVELOPABILITY_HAS_CHOLMOD
     if (matrix.rows() >= 50000)
     {
+      cholmod_.cholmod().nmethods = 1;
+      cholmod_.cholmod().method[0].ordering = CHOLMOD_AMD;
       cholmod_.compute(matrix);
       useCholmod_ = cholmod_.info() == Eigen::Success;
       if (useCholmod_)
@@ -111,9 +115,11 @@ double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, cons
   }
   const Index n = nI + nB;
 
-  // Cotan Laplacian A (positive semi-definite) and the angle sums.
+  // Cotan Laplacian A (positive semi-definite), its lower triangle only (the solvers read no
+  // more; row > column in the local numbering puts A_BI in it), and the angle sums.
   std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(piece.faces.size() * 12);
+  triplets.reserve(piece.faces.size() * 3 + static_cast<size_t>(n));
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd angleSum = Eigen::VectorXd::Zero(n);
   for (const Index f : piece.faces)
   {
@@ -126,18 +132,22 @@ double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, cons
       const Eigen::Vector3d b = (mesh.vertices.row(j) - mesh.vertices.row(k)).transpose();
       const double w = 0.5 * cotangent(a, b);
       const Index li = local[i], lj = local[j];
-      triplets.emplace_back(li, lj, -w);
-      triplets.emplace_back(lj, li, -w);
-      triplets.emplace_back(li, li, w);
-      triplets.emplace_back(lj, lj, w);
+      triplets.emplace_back(std::max(li, lj), std::min(li, lj), -w);
+      diagonal[li] += w;
+      diagonal[lj] += w;
       angleSum[local[i]] += geometry.angles(f, c);
     }
   }
-  Eigen::SparseMatrix<double> laplacian(n, n);
+  for (Index k = 0; k < n; ++k)
+  {
+    triplets.emplace_back(k, k, diagonal[k]);
+  }
+  Eigen::SparseMatrix<double> laplacian(n, n); // lower triangle
   laplacian.setFromTriplets(triplets.begin(), triplets.end());
+  triplets = {};
   const Eigen::SparseMatrix<double> interiorBlock = laplacian.topLeftCorner(nI, nI);
-  const Eigen::SparseMatrix<double> interiorBoundary = laplacian.topRightCorner(nI, nB);
   const Eigen::SparseMatrix<double> boundaryInterior = laplacian.bottomLeftCorner(nB, nI);
+  const Eigen::SparseMatrix<double> interiorBoundary = boundaryInterior.transpose();
 
   InteriorSolver solver;
   if (nI > 0)
@@ -690,26 +700,56 @@ struct Submesh
 Submesh extractSubmesh(const TriangleMesh& mesh, const std::vector<Index>& faces)
 {
   Submesh part;
-  for (const Index f : faces)
+  part.mesh.faces.resize(static_cast<Index>(faces.size()), 3);
+  const Index nV = mesh.numberOfVertices();
+  if (static_cast<Index>(faces.size()) >= nV / 16)
   {
-    for (int c = 0; c < 3; ++c)
+    // A large part: the used vertices marked in a table over all vertices (linear time).
+    std::vector<Index> localOf(static_cast<size_t>(nV), -1);
+    for (const Index f : faces)
     {
-      part.vertexOf.push_back(mesh.faces(f, c));
+      for (int c = 0; c < 3; ++c)
+      {
+        localOf[mesh.faces(f, c)] = 0;
+      }
+    }
+    for (Index v = 0; v < nV; ++v)
+    {
+      if (localOf[v] == 0)
+      {
+        localOf[v] = static_cast<Index>(part.vertexOf.size());
+        part.vertexOf.push_back(v);
+      }
+    }
+    for (size_t i = 0; i < faces.size(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        part.mesh.faces(static_cast<Index>(i), c) = localOf[mesh.faces(faces[i], c)];
+      }
     }
   }
-  std::sort(part.vertexOf.begin(), part.vertexOf.end());
-  part.vertexOf.erase(std::unique(part.vertexOf.begin(), part.vertexOf.end()), part.vertexOf.end());
-  const auto localOf = [&](Index v)
+  else
   {
-    return static_cast<Index>(
-      std::lower_bound(part.vertexOf.begin(), part.vertexOf.end(), v) - part.vertexOf.begin());
-  };
-  part.mesh.faces.resize(static_cast<Index>(faces.size()), 3);
-  for (size_t i = 0; i < faces.size(); ++i)
-  {
-    for (int c = 0; c < 3; ++c)
+    // A small one (one of many pieces: a table per piece would cost pieces × vertices).
+    for (const Index f : faces)
     {
-      part.mesh.faces(static_cast<Index>(i), c) = localOf(mesh.faces(faces[i], c));
+      for (int c = 0; c < 3; ++c)
+      {
+        part.vertexOf.push_back(mesh.faces(f, c));
+      }
+    }
+    std::sort(part.vertexOf.begin(), part.vertexOf.end());
+    part.vertexOf.erase(
+      std::unique(part.vertexOf.begin(), part.vertexOf.end()), part.vertexOf.end());
+    for (size_t i = 0; i < faces.size(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        part.mesh.faces(static_cast<Index>(i), c) = static_cast<Index>(
+          std::lower_bound(part.vertexOf.begin(), part.vertexOf.end(), mesh.faces(faces[i], c)) -
+          part.vertexOf.begin());
+      }
     }
   }
   part.mesh.vertices.resize(static_cast<Index>(part.vertexOf.size()), 3);
@@ -730,13 +770,14 @@ struct TrialLayout
   double closingCorrection = 0.0;
 };
 
-/// Flattens @p mesh as one piece. False when it is not one manifold disk or the solve fails (the
-/// mesh is then unusable, not an error: trials of gluing produce such meshes).
-bool flattenAsOnePiece(const TriangleMesh& mesh, BoundaryMode mode, TrialLayout& trial)
+/// Flattens @p mesh, whose connectivity is @p connectivity, as one piece. False when it is not one
+/// disk or the solve fails (the mesh is then unusable, not an error: trials of gluing produce
+/// such meshes).
+bool flattenAsOnePiece(
+  const TriangleMesh& mesh, const HalfedgeMesh& connectivity, BoundaryMode mode, TrialLayout& trial)
 {
   try
   {
-    const HalfedgeMesh connectivity(mesh.faces, mesh.numberOfVertices());
     const PieceSet set = findPieces(mesh, connectivity);
     if (set.pieces.size() != 1)
     {
@@ -767,15 +808,34 @@ bool flattenAsOnePiece(const TriangleMesh& mesh, BoundaryMode mode, TrialLayout&
   }
   catch (const InvalidInputError&)
   {
-    return false; // repeated index or not a disk
+    return false; // not a disk
   }
   catch (const TopologyError&)
   {
-    return false; // non-manifold
+    return false;
   }
   catch (const SolverError&)
   {
     return false;
+  }
+}
+
+/// flattenAsOnePiece of a mesh whose connectivity is still to be built (false when it is not
+/// manifold).
+bool flattenAsOnePiece(const TriangleMesh& mesh, BoundaryMode mode, TrialLayout& trial)
+{
+  try
+  {
+    const HalfedgeMesh connectivity(mesh.faces, mesh.numberOfVertices());
+    return flattenAsOnePiece(mesh, connectivity, mode, trial);
+  }
+  catch (const InvalidInputError&)
+  {
+    return false; // repeated index
+  }
+  catch (const TopologyError&)
+  {
+    return false; // non-manifold
   }
 }
 
@@ -801,27 +861,19 @@ struct PieceGluing
 
 /// Whether the boundary of @p piece has a crack tip: a vertex whose two boundary neighbours are
 /// different copies of one point (no flattening is needed to know there is nothing to glue).
-bool hasCrackTip(const TriangleMesh& piece, const std::vector<Index>& identity)
+bool hasCrackTip(const HalfedgeMesh& connectivity, const std::vector<Index>& identity)
 {
-  try
+  for (Index h = 0; h < connectivity.numberOfHalfedges(); ++h)
   {
-    const HalfedgeMesh connectivity(piece.faces, piece.numberOfVertices());
-    for (Index h = 0; h < connectivity.numberOfHalfedges(); ++h)
+    if (connectivity.isBoundaryHalfedge(h))
     {
-      if (connectivity.isBoundaryHalfedge(h))
+      const Index before = connectivity.tail(h);
+      const Index after = connectivity.head(connectivity.next(h));
+      if (before != after && identity[before] == identity[after])
       {
-        const Index before = connectivity.tail(h);
-        const Index after = connectivity.head(connectivity.next(h));
-        if (before != after && identity[before] == identity[after])
-        {
-          return true;
-        }
+        return true;
       }
     }
-  }
-  catch (const std::exception&)
-  {
-    return false; // not a manifold piece: nothing to glue (findPieces has reported it already)
   }
   return false;
 }
@@ -836,7 +888,18 @@ PieceGluing glueCracksOfPiece(
   DisjointSets merged(nV); // the smaller vertex represents
   TriangleMesh current = piece;
   TrialLayout layout;
-  if (!hasCrackTip(piece, identity) || !flattenAsOnePiece(current, options.boundaryMode, layout))
+  bool flattened = false;
+  try
+  {
+    const HalfedgeMesh connectivity(piece.faces, nV);
+    flattened = hasCrackTip(connectivity, identity) &&
+      flattenAsOnePiece(current, connectivity, options.boundaryMode, layout);
+  }
+  catch (const std::exception&)
+  {
+    // not a manifold piece: nothing to glue (findPieces has reported it already)
+  }
+  if (!flattened)
   {
     gluing.mergedInto.resize(static_cast<size_t>(nV));
     std::iota(gluing.mergedInto.begin(), gluing.mergedInto.end(), 0);
@@ -1090,13 +1153,21 @@ PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& opt
   // The splits are kept as edges of the input, and the current mesh is always the input cut
   // along all of them (cutting along paths one after the other or all at once is the same).
   const HalfedgeMesh inputConnectivity(mesh.faces, mesh.numberOfVertices());
-  std::unordered_map<long long, Index> inputEdgeOf;
-  const auto pairKey = [](Index a, Index b)
-  { return static_cast<long long>(std::min(a, b)) << 32 | static_cast<long long>(std::max(a, b)); };
-  for (Index e = 0; e < inputConnectivity.numberOfEdges(); ++e)
+  std::optional<HalfedgeMesh> cutConnectivity; // of result.mesh once it has been cut
+  const auto currentConnectivity = [&]() -> const HalfedgeMesh&
+  { return cutConnectivity ? *cutConnectivity : inputConnectivity; };
+  // The input edge that halfedge h of the cut mesh copies (the faces are numbered alike).
+  const auto inputEdgeOf = [&](const HalfedgeMesh& cut, Index h)
   {
-    inputEdgeOf[pairKey(inputConnectivity.tail(2 * e), inputConnectivity.head(2 * e))] = e;
-  }
+    const Index inside = cut.isBoundaryHalfedge(h) ? cut.twin(h) : h;
+    const Index tail = result.originalVertex[cut.tail(inside)];
+    Index g = inputConnectivity.faceHalfedge(cut.face(inside));
+    while (inputConnectivity.tail(g) != tail)
+    {
+      g = inputConnectivity.next(g);
+    }
+    return inputConnectivity.edge(g);
+  };
   std::vector<char> splitEdges(static_cast<size_t>(inputConnectivity.numberOfEdges()), 0);
   std::vector<std::vector<Index>> paths; // the input edges of each split
   const auto recut = [&]()
@@ -1104,6 +1175,7 @@ PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& opt
     EdgeCutResult cut = cutAlongEdges(mesh, inputConnectivity, splitEdges);
     result.mesh = std::move(cut.mesh);
     result.originalVertex = std::move(cut.originalVertex);
+    cutConnectivity.emplace(result.mesh.faces, result.mesh.numberOfVertices());
   };
 
   // Flattens every part of result.mesh into result.layout. A part none of whose faces changed
@@ -1123,9 +1195,8 @@ PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& opt
   {
     const TriangleMesh& current = result.mesh;
     const Index nV = current.numberOfVertices();
-    const HalfedgeMesh connectivity(current.faces, nV);
-    const FaceGeometry geometry = computeFaceGeometry(current.vertices, current.faces);
-    set = findPieces(current, connectivity);
+    set = findPieces(current, currentConnectivity());
+    std::optional<FaceGeometry> geometry; // computed for the first piece that changed
     const Index numberOfPieces = static_cast<Index>(set.pieces.size());
     result.layout = Eigen::MatrixX2d::Zero(nV, 2);
     result.closingCorrection.assign(static_cast<size_t>(numberOfPieces), 0.0);
@@ -1138,8 +1209,12 @@ PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& opt
         std::any_of(faces.begin(), faces.end(), [&](Index f) { return changedFace[f] != 0; });
       if (changed)
       {
+        if (!geometry)
+        {
+          geometry = computeFaceGeometry(current.vertices, current.faces);
+        }
         result.closingCorrection[p] = flattenPiece(
-          current, geometry, set.pieces[p], options.boundaryMode, local, result.layout);
+          current, *geometry, set.pieces[p], options.boundaryMode, local, result.layout);
       }
       else
       {
@@ -1170,7 +1245,7 @@ PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& opt
   while (options.resolveOverlaps && result.overlapSplits < options.maximumOverlapSplits)
   {
     const TriangleMesh& current = result.mesh;
-    const HalfedgeMesh connectivity(current.faces, current.numberOfVertices());
+    const HalfedgeMesh& connectivity = currentConnectivity();
     std::vector<Index> loopPosition(static_cast<size_t>(current.numberOfVertices()), -1);
     Index splits = 0;
     for (Index p = 0; p < static_cast<Index>(set.pieces.size()) &&
@@ -1192,8 +1267,7 @@ PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& opt
       std::vector<Index> edges;
       for (const Index h : path)
       {
-        const Index e = inputEdgeOf.at(pairKey(result.originalVertex[connectivity.tail(h)],
-          result.originalVertex[connectivity.head(h)]));
+        const Index e = inputEdgeOf(connectivity, h);
         splitEdges[e] = 1;
         edges.push_back(e);
       }
