@@ -225,41 +225,70 @@ CovarianceEnergy::CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexSt
 void CovarianceEnergy::addFaceContributions(
   Index f, const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d& gradient) const
 {
-  // ∂λ/∂N_f = 2θ (xᵀN) x, ∂λ/∂θ = (xᵀN)² for each corner's owner (eq. 10 through ∂λ/∂A = x xᵀ).
-  const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
-  FaceSensitivity sensitivities[3];
-  const FaceSensitivity* owners[3] = { nullptr, nullptr, nullptr };
-  for (int c = 0; c < 3; ++c)
-  {
-    const Index v = faces_(f, c);
-    if (!hasTerm_[v])
-    {
-      continue;
-    }
-    const Eigen::Vector3d& x = eigenvectors_[static_cast<size_t>(v)];
-    const double xN = x.dot(N);
-    sensitivities[c].normal = (2.0 * geometry_.angles(f, c) * xN) * x;
-    sensitivities[c].cornerAngle = xN * xN;
-    owners[c] = &sensitivities[c];
-  }
-  if (!owners[0] && !owners[1] && !owners[2])
+  // For each owner corner c (a vertex with a term), with x its eigenvector and θ_c its angle,
+  // ∂λ/∂A = x xᵀ gives ∂λ/∂N = σ_c = 2θ_c (xᵀN) x and ∂λ/∂θ_c = α_c = (xᵀN)² (eq. 10). Written
+  // with the face's edges E_k = f_{k+1} − f_k and M_k = N × E_k, shared by the three corners:
+  // - normal term (eq. 8): ∂N/∂f_t ᵀσ = N ((E_opposite(t) × N)·σ) / 2A, i.e. a multiple of N at
+  //   each vertex: with u = E_c, w = −E_{c−1}, n_u = u·(N × σ)/2A = −σ·M_c/2A and
+  //   n_w = w·(N × σ)/2A = σ·M_{c−1}/2A, corner c adds n_w − n_u at c, −n_w at c+1, n_u at c−1;
+  // - tip angle term (eq. 9): ∇_{c+1} θ_c = −M_c/|E_c|², ∇_{c−1} θ_c = −M_{c−1}/|E_{c−1}|²,
+  //   ∇_c θ_c = −(both); summed over the corners, edge k carries
+  //   δ_k = (α_k − α_{k+1}) / |E_k|²: +δ_k M_k at vertex k, −δ_k M_k at vertex k+1.
+  const double area = geometry_.areas[f];
+  if (!(area > 0.0))
   {
     return;
   }
-  double block[27];
-  VertexTermGradient::faceContributions(f, owners, vertices, faces_, geometry_, block);
+  const Index corner[3] = { faces_(f, 0), faces_(f, 1), faces_(f, 2) };
+  if (!hasTerm_[corner[0]] && !hasTerm_[corner[1]] && !hasTerm_[corner[2]])
+  {
+    return;
+  }
+  const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
+  const Eigen::Vector3d p[3] = { vertices.row(corner[0]).transpose(),
+    vertices.row(corner[1]).transpose(), vertices.row(corner[2]).transpose() };
+  Eigen::Vector3d M[3];
+  double inverseLength2[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d E = p[k == 2 ? 0 : k + 1] - p[k];
+    M[k] = N.cross(E);
+    inverseLength2[k] = 1.0 / E.squaredNorm();
+  }
+  double alpha[3] = { 0.0, 0.0, 0.0 };
+  double normalCoefficient[3] = { 0.0, 0.0, 0.0 };
+  const double inverseDoubleArea = 1.0 / (2.0 * area);
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!hasTerm_[corner[c]])
+    {
+      continue;
+    }
+    const Eigen::Vector3d& x = eigenvectors_[static_cast<size_t>(corner[c])];
+    const double xN = x.dot(N);
+    alpha[c] = xN * xN;
+    const int next = c == 2 ? 0 : c + 1;
+    const int previous = c == 0 ? 2 : c - 1;
+    // σ·M_k = 2θ_c (xᵀN) (x·M_k)
+    const double sigmaScale = 2.0 * geometry_.angles(f, c) * xN * inverseDoubleArea;
+    const double nu = -sigmaScale * x.dot(M[c]);
+    const double nw = sigmaScale * x.dot(M[previous]);
+    normalCoefficient[c] += nw - nu;
+    normalCoefficient[next] -= nw;
+    normalCoefficient[previous] += nu;
+  }
+  double delta[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    delta[k] = (alpha[k] - alpha[k == 2 ? 0 : k + 1]) * inverseLength2[k];
+  }
   for (int t = 0; t < 3; ++t)
   {
-    const Index v = faces_(f, t);
-    for (int c = 0; c < 3; ++c)
-    {
-      if (owners[c])
-      {
-        gradient(v, 0) += block[9 * c + 3 * t + 0];
-        gradient(v, 1) += block[9 * c + 3 * t + 1];
-        gradient(v, 2) += block[9 * c + 3 * t + 2];
-      }
-    }
+    const int previous = t == 0 ? 2 : t - 1;
+    const Eigen::Vector3d g = normalCoefficient[t] * N + delta[t] * M[t] - delta[previous] * M[previous];
+    gradient(corner[t], 0) += g[0];
+    gradient(corner[t], 1) += g[1];
+    gradient(corner[t], 2) += g[2];
   }
 }
 

@@ -82,32 +82,6 @@ void VertexTermGradient::setFaceContribution(Index f, int ownerCorner, const Fac
   writeContribution(block, ownerCorner, s, N, area, p);
 }
 
-void VertexTermGradient::faceContributions(Index f, const FaceSensitivity* const sensitivities[3],
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry,
-  double out[27])
-{
-  const double area = geometry.areas[f];
-  if (!(area > 0.0))
-  {
-    std::fill(out, out + 27, 0.0);
-    return;
-  }
-  const Eigen::Vector3d N = geometry.normals.row(f).transpose();
-  const Eigen::Vector3d p[3] = { vertices.row(faces(f, 0)).transpose(),
-    vertices.row(faces(f, 1)).transpose(), vertices.row(faces(f, 2)).transpose() };
-  for (int c = 0; c < 3; ++c)
-  {
-    if (sensitivities[c])
-    {
-      writeContribution(out + 9 * c, c, *sensitivities[c], N, area, p);
-    }
-    else
-    {
-      std::fill(out + 9 * c, out + 9 * c + 9, 0.0);
-    }
-  }
-}
-
 void VertexTermGradient::clearFaceContribution(Index f, int ownerCorner)
 {
   double* block = &blocks_[static_cast<size_t>(27) * f + 9 * ownerCorner];

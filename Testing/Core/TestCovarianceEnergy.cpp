@@ -1,4 +1,5 @@
 #include "developability/CovarianceEnergy.h"
+#include "developability/EnergyAssembly.h"
 #include "developability/HalfedgeMesh.h"
 #include "developability/MeshGeometry.h"
 #include "developability/ProceduralMeshes.h"
@@ -287,6 +288,47 @@ TEST(CovarianceEnergy, GradientMatchesFiniteDifferencesOnRandomOpenMeshes)
 {
   expectGradientMatches(Prepared(makeNoisyDevelopableSheet(6, 5, 1.5, 0.25, 5)), 1e-6);
   expectGradientMatches(Prepared(perturbVertices(makeOpenCylinder(8, 3), 0.05, 6)), 1e-6);
+}
+
+TEST(CovarianceEnergy, GradientEqualsThePerCornerAssemblyOfEquations7To10)
+{
+  // The energy sums its gradient per face through the edges' N × E; here every owner corner is
+  // assembled on its own by VertexTermGradient from ∂λ/∂N = 2θ (xᵀN) x and ∂λ/∂θ = (xᵀN)².
+  for (const TriangleMesh& mesh : { perturbVertices(makeIcosphere(2), 0.05, 21),
+         makeNoisyDevelopableSheet(7, 6, 1.5, 0.3, 22), perturbVertices(makeTorus(9, 6), 0.05, 23) })
+  {
+    const Prepared p(mesh);
+    CovarianceEnergy energy(p.mesh.faces, p.stars);
+    Eigen::MatrixX3d gradient;
+    energy.evaluate(p.mesh.vertices, &gradient, nullptr);
+    const FaceGeometry geometry = computeFaceGeometry(p.mesh.vertices, p.mesh.faces);
+    const NormalCovariance covariance =
+      computeNormalCovariance(p.mesh.vertices, p.mesh.faces, p.stars);
+    VertexTermGradient reference;
+    reference.reset(p.mesh.numberOfFaces());
+    for (Index f = 0; f < p.mesh.numberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const Index v = p.mesh.faces(f, c);
+        if (!hasEnergyTerm(p.stars, v))
+        {
+          continue;
+        }
+        const Eigen::Vector3d x = covariance.rulingDirection.row(v).transpose();
+        const double xN = x.dot(geometry.normals.row(f).transpose());
+        FaceSensitivity sensitivity;
+        sensitivity.normal = 2.0 * geometry.angles(f, c) * xN * x;
+        sensitivity.cornerAngle = xN * xN;
+        reference.setFaceContribution(f, c, sensitivity, p.mesh.vertices, p.mesh.faces, geometry);
+      }
+    }
+    Eigen::MatrixX3d expected;
+    reference.gather(p.stars, expected);
+    const double scale = expected.cwiseAbs().maxCoeff();
+    ASSERT_GT(scale, 0.0);
+    EXPECT_LT((gradient - expected).cwiseAbs().maxCoeff(), 1e-13 * scale);
+  }
 }
 
 TEST(CovarianceEnergy, ResultsDoNotDependOnTheThreadCount)

@@ -45,13 +45,6 @@ public:
   void setFaceContribution(Index f, int ownerCorner, const FaceSensitivity& s,
     const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry);
 
-  /// What setFaceContribution() stores for the three corners of face @p f at once (the face's
-  /// geometry read once), corner c from *sensitivities[c] into out[9 c + 3 t + k], zeros where
-  /// the entry is null (that corner's vertex has no term); bit for bit the same values.
-  static void faceContributions(Index f, const FaceSensitivity* const sensitivities[3],
-    const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const FaceGeometry& geometry,
-    double out[27]);
-
   /// Whether reset() allocated the blocks.
   bool allocated() const { return !blocks_.empty(); }
 
