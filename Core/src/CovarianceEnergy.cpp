@@ -66,7 +66,11 @@ void smallestEigenpair(
   }
   int exponent = 0;
   std::frexp(largestEntry, &exponent);
-  const Eigen::Matrix3d A = matrix.unaryExpr([exponent](double a) { return std::ldexp(a, -exponent); });
+  // × 2^−exponent: one multiplication rounds exactly like ldexp (a libm call per entry, 5 % of a
+  // flow), as long as the factor itself is a normal number.
+  const Eigen::Matrix3d A = std::abs(exponent) < 1000
+    ? Eigen::Matrix3d(matrix * std::ldexp(1.0, -exponent))
+    : Eigen::Matrix3d(matrix.unaryExpr([exponent](double a) { return std::ldexp(a, -exponent); }));
   const double offDiagonal2 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
   const double scale2 =
     A(0, 0) * A(0, 0) + A(1, 1) * A(1, 1) + A(2, 2) * A(2, 2) + 2.0 * offDiagonal2; // |A|_F²
