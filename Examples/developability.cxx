@@ -111,7 +111,7 @@ Options of `flow` (defaults equal those of the Developability Flow filter):
   --maximum-iterations N          accepted steps per level, 0 = evaluate only (default 200)
   --gradient-tolerance T          stop a level when |gradient| <= T * |gradient at its start|
                                   (default 0.001)
-  --subdivision-levels L          coarse-to-fine schedule: L 4-1 subdivisions (default 1)
+  --subdivision-levels L          coarse-to-fine schedule: L 4-1 subdivisions (default 2)
   --remesh, --no-remesh           flip/collapse small-angle triangles (default on)
   --small-angle-threshold DEG     corner angle below which remeshing acts (default 0.5)
   --fidelity-weight W             penalty on the distance to the start positions (default 0)

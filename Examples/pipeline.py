@@ -5,7 +5,7 @@ usage: pvpython pipeline.py [MESH] [--plugin Developability.so] [--iterations N]
 
 MESH (.obj .ply .stl .vtp .vtk; default Data/bumpy_icosphere.obj) is flowed toward a piecewise
 developable surface (DevelopabilityFlow, L subdivision levels of N iterations each; defaults 200
-and 1, the filter's), cut along its seams into disks (DevelopabilitySeamCut) and flattened
+and 2, the filter's), cut along its seams into disks (DevelopabilitySeamCut) and flattened
 (DevelopabilityFlatten). Prints what each stage did; with --output-dir writes flow.vtp, cut.vtp,
 seams.vtp, flat.vtp and layout.vtp. Exits non-zero when the result is not what the pipeline
 promises: the energy must drop, every piece must flatten without flipped or overlapping
@@ -30,7 +30,7 @@ parser.add_argument("mesh", nargs="?", default=os.path.join(here, "..", "Data", 
 parser.add_argument("--plugin", default=os.path.join(
     here, "..", "build", "lib", "paraview-5.11", "plugins", "Developability", "Developability.so"))
 parser.add_argument("--iterations", type=int, default=200, help="MaximumIterations (per level)")
-parser.add_argument("--levels", type=int, default=1, help="SubdivisionLevels")
+parser.add_argument("--levels", type=int, default=2, help="SubdivisionLevels")
 parser.add_argument("--output-dir", help="write the stages' outputs here")
 args = parser.parse_args()
 

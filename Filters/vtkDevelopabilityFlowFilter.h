@@ -153,8 +153,9 @@ public:
   /**
    * 0: no subdivision. L > 0: the coarse-to-fine schedule (paper §4.2, §5.2): optimize until
    * the gradient tolerance, stagnation or MaximumIterations, 4-1 subdivide, continue — L times.
-   * Default 1 (measured: one level raises the share of flat interior vertices from 19–70 % to
-   * 63–87 % on the test meshes for about 10× the time of none; see the README); range [0, 4].
+   * Default 2 (measured, see the README: two levels leave 83–94 % of the interior vertices of the
+   * test meshes flat and lower their energy 13–68×; one level 61–82 % and 6.6–43×, the torus below
+   * tenfold, in about a fifth of the time); range [0, 4].
    */
   vtkSetClampMacro(SubdivisionLevels, int, 0, 4);
   vtkGetMacro(SubdivisionLevels, int);
@@ -263,7 +264,7 @@ protected:
   int MaximumIterations = 200;
   double GradientTolerance = 1e-3;
   double StepSize = 1e-3;
-  int SubdivisionLevels = 1;
+  int SubdivisionLevels = 2;
   bool Remesh = true;
   double SmallAngleThreshold = 0.5;
   double FidelityWeight = 0.0;

@@ -100,14 +100,15 @@
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Optimizer" value="2"/>
         </Hints>
       </DoubleVectorProperty>
-      <IntVectorProperty name="SubdivisionLevels" command="SetSubdivisionLevels" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="SubdivisionLevels" command="SetSubdivisionLevels" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="4"/>
         <Documentation>
           0: no subdivision. L greater than 0: the coarse-to-fine schedule of the paper (sections
           4.2, 5.2): optimize until the gradient tolerance, stagnation or MaximumIterations, apply
           regular 4-1 subdivision, continue, L times. Each level multiplies the triangle count by 4.
-          Default 1 (one level makes many more vertices flat than none, for about ten times the
-          time, measured in the README); range [0, 4].
+          Default 2 (measured in the README: two levels leave 83-94 % of the interior vertices of
+          the test meshes flat and lower their energy 13-68 times; one level 61-82 % and 6.6-43
+          times, the torus below tenfold, in about a fifth of the time); range [0, 4].
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Remesh" command="SetRemesh" number_of_elements="1" default_values="1">

@@ -95,7 +95,7 @@ def report(records):
     cuts = {r["mesh"]: r for r in by(records, benchmark="cut")}
     flats = {r["mesh"]: r for r in by(records, benchmark="flatten") if "seconds_per_100k_triangles" not in r}
     if cuts or flats:
-        lines.append("Seam Cut and Flatten after the default flow (`SubdivisionLevels` 1), default "
+        lines.append("Seam Cut and Flatten after the default flow (`SubdivisionLevels` 2), default "
                      "options, 2 threads, medians of 3 runs:")
         lines.append("")
         lines.append("| mesh | cut: punctures / pieces / seam length / seconds | flatten: pieces / glued "
@@ -144,7 +144,7 @@ def report(records):
 
     large = [r for r in by(records, benchmark="flatten") if "seconds_per_100k_triangles" in r]
     if large:
-        lines.append("Flatten of one large piece (2 threads):")
+        lines.append("Flatten of one large piece (2 threads, median of 3 runs):")
         lines.append("")
         lines.append("| triangles | seconds | seconds per 100k triangles |")
         lines.append("|---|---|---|")

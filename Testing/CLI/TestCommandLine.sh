@@ -64,10 +64,10 @@ drop=$(energy_drop_percent)
 awk -v d="$drop" 'BEGIN { exit !(d > 50) }' || fail "30 iterations on the noisy sheet lowered the energy by only $drop %"
 grep -q "DevelopabilityEnergy" "$work/sheet.vtp" || fail "sheet.vtp lacks DevelopabilityEnergy"
 grep -q "EnergyHistory" "$work/sheet.vtp" || fail "sheet.vtp lacks EnergyHistory"
-# What we write, we read back (all three formats; the default SubdivisionLevels 1 made 625 vertices 2401).
+# What we write, we read back (all three formats; the default SubdivisionLevels 2 made 625 vertices 9409).
 for extension in vtp obj ply; do
   expect_status 0 "read back .$extension" "$cli" flow "$work/sheet.$extension" --maximum-iterations 0
-  grep -q "flow: 2401 vertices, 4608 triangles" "$work/stdout" || fail "sheet.$extension did not read back: $(cat "$work/stdout" "$work/stderr" | head -c 300)"
+  grep -q "flow: 9409 vertices, 18432 triangles" "$work/stdout" || fail "sheet.$extension did not read back: $(cat "$work/stdout" "$work/stderr" | head -c 300)"
 done
 
 # Zero iterations: the points are the input points (up to the readers' precision: VTK 9.1's OBJ

@@ -65,7 +65,7 @@ TEST(DevelopabilityFlowFilter, DefaultsAreTheDocumentedOnes)
   EXPECT_TRUE(filter->GetMergeCoincidentPoints());
   EXPECT_EQ(filter->GetOptimizer(), vtkDevelopabilityFlowFilter::LBFGS);
   EXPECT_DOUBLE_EQ(filter->GetStepSize(), 1e-3);
-  EXPECT_EQ(filter->GetSubdivisionLevels(), 1);
+  EXPECT_EQ(filter->GetSubdivisionLevels(), 2);
   EXPECT_TRUE(filter->GetRemesh());
   EXPECT_DOUBLE_EQ(filter->GetSmallAngleThreshold(), 0.5);
   EXPECT_DOUBLE_EQ(filter->GetFidelityWeight(), 0.0);

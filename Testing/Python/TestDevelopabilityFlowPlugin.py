@@ -121,7 +121,7 @@ check(proxy_xml.get("label") == "Developability Flow", "label is not 'Developabi
 sphere = Sphere(ThetaResolution=18, PhiResolution=14)
 flow = DevelopabilityFlow(Input=sphere)
 expected = {"EnergyType": "Covariance", "Optimizer": "LBFGS", "MaximumIterations": 200,
-            "GradientTolerance": 0.001, "StepSize": 0.001, "SubdivisionLevels": 1, "Remesh": 1,
+            "GradientTolerance": 0.001, "StepSize": 0.001, "SubdivisionLevels": 2, "Remesh": 1,
             "SmallAngleThreshold": 0.5, "FidelityWeight": 0.0, "MaximumDisplacement": 0.02, "FixedPointsArray": "",
             "MergeCoincidentPoints": 1}
 for name, value in expected.items():

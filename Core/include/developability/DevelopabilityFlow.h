@@ -48,7 +48,9 @@ struct DevelopabilityFlowOptions
   /// Stop a level when |∇E| ≤ gradientTolerance · |∇E| at the start of that level (SPEC §3).
   double gradientTolerance = 1e-3;
   /// L > 0: the coarse-to-fine schedule of §4.2/§5.2, optimize, 4-1 subdivide, optimize, … L times.
-  int subdivisionLevels = 1;
+  /// Default 2 by measurement (README): the only level count at which every test mesh's energy
+  /// drops tenfold (L = 1 leaves the torus at 6.6×).
+  int subdivisionLevels = 2;
   /// Flip the longest edge of triangles with two small angles, collapse the short edge of
   /// triangles with one (§4.3), whenever a corner falls below remeshMinimumAngle.
   bool remesh = true;
