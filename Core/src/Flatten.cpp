@@ -812,7 +812,7 @@ bool flattenAsOnePiece(
   }
   catch (const TopologyError&)
   {
-    return false;
+    return false; // a broken piece
   }
   catch (const SolverError&)
   {
