@@ -289,7 +289,8 @@ void CovarianceEnergy::addFaceContributions(
   for (int t = 0; t < 3; ++t)
   {
     const int previous = t == 0 ? 2 : t - 1;
-    const Eigen::Vector3d g = normalCoefficient[t] * N + delta[t] * M[t] - delta[previous] * M[previous];
+    const Eigen::Vector3d g =
+      normalCoefficient[t] * N + delta[t] * M[t] - delta[previous] * M[previous];
     gradient(corner[t], 0) += g[0];
     gradient(corner[t], 1) += g[1];
     gradient(corner[t], 2) += g[2];
