@@ -113,7 +113,7 @@ Options of `flow` (defaults equal those of the Developability Flow filter):
                                   (default 0.001)
   --subdivision-levels L          coarse-to-fine schedule: L 4-1 subdivisions (default 2)
   --remesh, --no-remesh           flip/collapse small-angle triangles (default on)
-  --small-angle-threshold DEG     corner angle below which remeshing acts (default 0.5)
+  --small-angle-threshold DEG     corner angle below which remeshing acts (default 2)
   --fidelity-weight W             penalty on the distance to the start positions (default 0)
   --maximum-displacement D        largest distance a point may move, as a fraction of the
                                   bounding-box diagonal, in [0, 1] (default 0.02; 0 = no limit)

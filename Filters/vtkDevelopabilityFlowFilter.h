@@ -174,7 +174,8 @@ public:
 
   ///@{
   /**
-   * The corner angle, in degrees, below which Remesh acts. Default 0.5; range [0.01, 20].
+   * The corner angle, in degrees, below which Remesh acts. Default 2 (measured against 0.5: no
+   * caps left to fold Flatten's layout, lower energies); range [0.01, 20].
    */
   vtkSetClampMacro(SmallAngleThreshold, double, 0.01, 20.0);
   vtkGetMacro(SmallAngleThreshold, double);
@@ -266,7 +267,7 @@ protected:
   double StepSize = 1e-3;
   int SubdivisionLevels = 2;
   bool Remesh = true;
-  double SmallAngleThreshold = 0.5;
+  double SmallAngleThreshold = 2.0;
   double FidelityWeight = 0.0;
   double MaximumDisplacement = 0.02;
   std::string FixedPointsArray;

@@ -119,10 +119,10 @@
           Boundaries stay boundaries and fixed points stay. Default on.
         </Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="SmallAngleThreshold" command="SetSmallAngleThreshold" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
+      <DoubleVectorProperty name="SmallAngleThreshold" command="SetSmallAngleThreshold" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="20"/>
         <Documentation>
-          The corner angle, in degrees, below which Remesh flips or collapses. Default 0.5;
+          The corner angle, in degrees, below which Remesh flips or collapses. Default 2;
           range [0.01, 20].
         </Documentation>
         <Hints>

@@ -11,7 +11,6 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <memory>
 #include <numeric>
 #include <string>
@@ -200,7 +199,10 @@ RemeshingResult remeshState(FlowState& state, double minimumAngle)
     vertexOrigin[v] = state.vertexOrigin[source];
     anchor.row(v) = state.anchor.row(source);
   }
-  std::map<std::array<Index, 3>, Index> oldFaceOrigin;
+  // The old faces by sorted vertex triple (a sorted array: a std::map of every face was a
+  // measurable part of each remeshing); stable, so a repeated triple keeps its first face.
+  using FaceKey = std::pair<std::array<Index, 3>, Index>;
+  std::vector<FaceKey> oldFaceOrigin(static_cast<size_t>(state.mesh.numberOfFaces()));
   std::vector<Index> originAtVertex(static_cast<size_t>(state.mesh.numberOfVertices()), 0);
   for (Index f = 0; f < state.mesh.numberOfFaces(); ++f)
   {
@@ -211,8 +213,10 @@ RemeshingResult remeshState(FlowState& state, double minimumAngle)
       originAtVertex[corner] = state.faceOrigin[f];
     }
     std::sort(key.begin(), key.end());
-    oldFaceOrigin.emplace(key, state.faceOrigin[f]);
+    oldFaceOrigin[f] = { key, state.faceOrigin[f] };
   }
+  const auto byKey = [](const FaceKey& a, const FaceKey& b) { return a.first < b.first; };
+  std::stable_sort(oldFaceOrigin.begin(), oldFaceOrigin.end(), byKey);
   std::vector<Index> faceOrigin(static_cast<size_t>(result.mesh.numberOfFaces()));
   for (Index f = 0; f < result.mesh.numberOfFaces(); ++f)
   {
@@ -223,8 +227,10 @@ RemeshingResult remeshState(FlowState& state, double minimumAngle)
     }
     const Index first = key[0];
     std::sort(key.begin(), key.end());
-    const auto it = oldFaceOrigin.find(key);
-    faceOrigin[f] = it != oldFaceOrigin.end() ? it->second : originAtVertex[first];
+    const auto it = std::lower_bound(
+      oldFaceOrigin.begin(), oldFaceOrigin.end(), FaceKey{ key, 0 }, byKey);
+    faceOrigin[f] =
+      it != oldFaceOrigin.end() && it->first == key ? it->second : originAtVertex[first];
   }
   state.mesh = result.mesh;
   state.fixed.swap(fixed);
@@ -391,6 +397,10 @@ DevelopabilityFlowResult runDevelopabilityFlow(
       int remaining = options.maximumIterations;
       double levelGradientThreshold = -1.0;
       Index unfixableSmallAngles = 0;
+      // A restart after remeshing begins its first (steepest-descent) line search with the step
+      // the previous run of the level took there, not with the default length: late in a level
+      // that saves the 3–5 halvings that would bring the default down to it (measured).
+      double restartStepLength = OptimizerOptions().initialStepLength;
       while (remaining > 0)
       {
         TopologyState topology(state, options.energyType);
@@ -443,6 +453,7 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         optimizer.gradientThreshold = levelGradientThreshold;
         optimizer.memory = options.lbfgsMemory;
         optimizer.stepSize = options.stepSize;
+        optimizer.initialStepLength = restartStepLength;
         // After each step: record the energy alone, and stop for remeshing when new small angles
         // appeared (more than the last remeshing could not fix).
         std::vector<double> energyAfterSteps;
@@ -499,6 +510,10 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         }
         result.iterations += run.iterations;
         result.evaluations += run.evaluations;
+        if (run.steepestStepLength > 0.0)
+        {
+          restartStepLength = run.steepestStepLength;
+        }
         remaining -= run.iterations;
         state.mesh.vertices = Eigen::Map<const RowMajorPositions>(run.x.data(), nV, 3);
         result.stopReason = run.stopReason;

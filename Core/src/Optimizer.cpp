@@ -321,6 +321,10 @@ private:
       {
         // Both conditions hold: store the pair, accept the trial.
         memory.add(trialPoint, result.x, trialGradient, gradient);
+        if (!quasiNewton)
+        {
+          result.steepestStepLength = t * direction.lpNorm<Eigen::Infinity>();
+        }
         moveTo(trialPoint, trialGradient, value);
         lastStep = t;
         lastStepQuasiNewton = quasiNewton;
@@ -339,6 +343,10 @@ private:
       trialPoint.noalias() = result.x + bestTrialStep * direction;
       const double value = objective(trialPoint, &trialGradient);
       ++result.evaluations;
+      if (!quasiNewton)
+      {
+        result.steepestStepLength = bestTrialStep * direction.lpNorm<Eigen::Infinity>();
+      }
       moveTo(trialPoint, trialGradient, value);
       lastStep = bestTrialStep;
       lastStepQuasiNewton = false; // the memory was reset
@@ -368,6 +376,7 @@ private:
         if (std::isfinite(acceptedValue) && trialGradient.allFinite() &&
           acceptedValue <= armijoBound)
         {
+          result.steepestStepLength = t * gradient.lpNorm<Eigen::Infinity>();
           moveTo(trialPoint, trialGradient, acceptedValue);
           lastStep = t;
           return StepOutcome::Accepted;

@@ -142,23 +142,52 @@ MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
     report.unreferencedVertices += referenced[v] ? 0 : 1;
   }
 
-  // Edge manifoldness and orientation: sort the directed edges by their undirected key.
-  std::vector<DirectedEdge> edges;
-  edges.reserve(static_cast<size_t>(3 * nF));
+  // Edge manifoldness and orientation: group the directed edges by their undirected key (low,
+  // high) with a counting sort by low and an insertion sort by high within each low vertex's few
+  // edges (linear; std::sort made validation a measurable part of every remeshing).
+  std::vector<Index> bucketStart(static_cast<size_t>(nV) + 1, 0);
   for (Index f = 0; f < nF; ++f)
   {
-    if (!usable[f])
+    if (usable[f])
     {
-      continue;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      const Index tail = mesh.faces(f, c);
-      const Index head = mesh.faces(f, (c + 1) % 3);
-      edges.push_back({ std::min(tail, head), std::max(tail, head), tail < head, f });
+      for (int c = 0; c < 3; ++c)
+      {
+        ++bucketStart[std::min(mesh.faces(f, c), mesh.faces(f, (c + 1) % 3)) + 1];
+      }
     }
   }
-  std::sort(edges.begin(), edges.end());
+  std::partial_sum(bucketStart.begin(), bucketStart.end(), bucketStart.begin());
+  std::vector<DirectedEdge> edges(static_cast<size_t>(bucketStart.back()));
+  {
+    std::vector<Index> fill(bucketStart.begin(), bucketStart.end() - 1);
+    for (Index f = 0; f < nF; ++f)
+    {
+      if (!usable[f])
+      {
+        continue;
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        const Index tail = mesh.faces(f, c);
+        const Index head = mesh.faces(f, (c + 1) % 3);
+        const Index low = std::min(tail, head);
+        edges[fill[low]++] = { low, std::max(tail, head), tail < head, f };
+      }
+    }
+  }
+  for (Index v = 0; v < nV; ++v)
+  {
+    for (Index i = bucketStart[v] + 1; i < bucketStart[v + 1]; ++i)
+    {
+      const DirectedEdge moving = edges[i];
+      Index j = i;
+      for (; j > bucketStart[v] && edges[j - 1].high > moving.high; --j)
+      {
+        edges[j] = edges[j - 1];
+      }
+      edges[j] = moving;
+    }
+  }
   bool edgesManifold = true;
   for (size_t begin = 0; begin < edges.size();)
   {

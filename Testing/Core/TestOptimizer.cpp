@@ -777,6 +777,55 @@ TEST(Optimizer, AfterIterationInterruptsAtTheCurrentPoint)
   }
 }
 
+TEST(Optimizer, ReportsTheLastSteepestDescentMoveForARestart)
+{
+  Eigen::VectorXd minimizer;
+  const Objective f = convexQuadratic(minimizer);
+  for (OptimizerType type : kAllTypes)
+  {
+    SCOPED_TRACE(optimizerTypeName(type));
+    OptimizerOptions options = optionsFor(type);
+    options.gradientTolerance = 0.0;
+    std::vector<Eigen::VectorXd> iterates = { Eigen::VectorXd::Zero(10) };
+    options.afterIteration = [&](const Eigen::VectorXd& x, double, int)
+    {
+      iterates.push_back(x);
+      return false;
+    };
+    // One step: LBFGS and GradientDescent start along −g, FixedStep has no line search.
+    options.maximumIterations = 1;
+    const OptimizerResult first = minimize(f, iterates[0], options);
+    ASSERT_EQ(first.iterations, 1);
+    const double move = (iterates[1] - iterates[0]).lpNorm<Eigen::Infinity>();
+    if (type == OptimizerType::FixedStep)
+    {
+      EXPECT_EQ(first.steepestStepLength, 0.0);
+      continue;
+    }
+    EXPECT_NEAR(first.steepestStepLength, move, 1e-15 * move);
+    // Several steps: GradientDescent reports its last move; LBFGS still its only steepest one.
+    iterates.resize(1);
+    options.maximumIterations = 4;
+    const OptimizerResult four = minimize(f, iterates[0], options);
+    ASSERT_EQ(four.iterations, 4);
+    const double expected = type == OptimizerType::GradientDescent
+      ? (iterates[4] - iterates[3]).lpNorm<Eigen::Infinity>()
+      : move;
+    EXPECT_NEAR(four.steepestStepLength, expected, 1e-15 * expected);
+    // Restarted with it as initialStepLength, the first line search needs one trial: the initial
+    // evaluation plus one.
+    if (type == OptimizerType::LBFGS)
+    {
+      options.maximumIterations = 1;
+      options.initialStepLength = first.steepestStepLength;
+      options.afterIteration = nullptr;
+      const OptimizerResult restarted = minimize(f, iterates[0], options);
+      EXPECT_EQ(restarted.evaluations, 2);
+      EXPECT_TRUE(restarted.x.isApprox(first.x, 1e-14));
+    }
+  }
+}
+
 TEST(Optimizer, AbsoluteGradientThresholdReplacesTheRelativeTolerance)
 {
   Eigen::VectorXd minimizer;

@@ -67,7 +67,7 @@ TEST(DevelopabilityFlowFilter, DefaultsAreTheDocumentedOnes)
   EXPECT_DOUBLE_EQ(filter->GetStepSize(), 1e-3);
   EXPECT_EQ(filter->GetSubdivisionLevels(), 2);
   EXPECT_TRUE(filter->GetRemesh());
-  EXPECT_DOUBLE_EQ(filter->GetSmallAngleThreshold(), 0.5);
+  EXPECT_DOUBLE_EQ(filter->GetSmallAngleThreshold(), 2.0);
   EXPECT_DOUBLE_EQ(filter->GetFidelityWeight(), 0.0);
   EXPECT_DOUBLE_EQ(filter->GetMaximumDisplacement(), 0.02);
   filter->SetMaximumDisplacement(2.0);

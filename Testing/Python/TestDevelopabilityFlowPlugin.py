@@ -122,7 +122,7 @@ sphere = Sphere(ThetaResolution=18, PhiResolution=14)
 flow = DevelopabilityFlow(Input=sphere)
 expected = {"EnergyType": "Covariance", "Optimizer": "LBFGS", "MaximumIterations": 200,
             "GradientTolerance": 0.001, "StepSize": 0.001, "SubdivisionLevels": 2, "Remesh": 1,
-            "SmallAngleThreshold": 0.5, "FidelityWeight": 0.0, "MaximumDisplacement": 0.02, "FixedPointsArray": "",
+            "SmallAngleThreshold": 2.0, "FidelityWeight": 0.0, "MaximumDisplacement": 0.02, "FixedPointsArray": "",
             "MergeCoincidentPoints": 1}
 for name, value in expected.items():
     check(flow.GetPropertyValue(name) == value,

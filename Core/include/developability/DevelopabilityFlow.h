@@ -54,7 +54,10 @@ struct DevelopabilityFlowOptions
   /// Flip the longest edge of triangles with two small angles, collapse the short edge of
   /// triangles with one (§4.3), whenever a corner falls below remeshMinimumAngle.
   bool remesh = true;
-  double remeshMinimumAngle = 0.01; ///< radians
+  /// Radians. Default 2° by measurement (README): against 0.5° it removes the caps (corners up to
+  /// 178.8°) whose negative cotangent weights fold Flatten's layout, lowers the energy of every
+  /// test mesh but the torus (equal) and ends the bunny's 200 coarse iterations at Σλ 9.33.
+  double remeshMinimumAngle = 2.0 * 3.14159265358979323846 / 180.0;
   /// Weight w of the fidelity penalty w Σ_i a_i |f_i − f_i⁰|² (a_i: the vertex's area relative to
   /// the mean vertex area, so the a_i average 1 and the penalty is a sum over vertices like the
   /// energies; f⁰: the start positions, subdivided with the mesh), in coordinates normalized to a

@@ -94,6 +94,11 @@ struct OptimizerResult
   /// Line searches without a Wolfe (LBFGS) or Armijo (GradientDescent) point within the trials,
   /// or a FixedStep step to a non-finite value.
   int lineSearchFailures = 0;
+  /// The largest change of one unknown in the last accepted steepest-descent step of LBFGS or
+  /// GradientDescent (0 if there was none): a caller that restarts the method (after remeshing)
+  /// can pass it as the next run's initialStepLength, so the restart's first line search begins
+  /// where the last one ended instead of at the default length.
+  double steepestStepLength = 0.0;
   std::vector<double> valueHistory; ///< f(x₀), then f after every accepted step
   StopReason stopReason = StopReason::MaximumIterations;
 };
