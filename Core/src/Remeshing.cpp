@@ -56,6 +56,32 @@ TriangleGeometry geometryOf(const std::array<Eigen::Vector3d, 3>& p)
   return computeTriangleGeometry(p[0], p[1], p[2]);
 }
 
+/// A trigonometry-free filter in front of countSmallCorners(geometryOf(p)) > 0, which costs three
+/// atan2 per face (most of a remeshing call once the rest was linear): false only when every
+/// corner is certainly not small, u·w ≤ (cos θ_min − 1e-9) |u| |w| for its edges u, w. A small
+/// corner has u·w / |u||w| = cos θ > cos θ_min, far above that bound next to rounding (~1e-16),
+/// so the filter never drops one; zero-length edges and NaN pass it to the exact test.
+bool mayHaveSmallCorner(const std::array<Eigen::Vector3d, 3>& p, double cosineBound)
+{
+  for (int corner = 0; corner < 3; ++corner)
+  {
+    const Eigen::Vector3d u = p[(corner + 1) % 3] - p[corner];
+    const Eigen::Vector3d w = p[(corner + 2) % 3] - p[corner];
+    const double lengths = std::sqrt(u.squaredNorm() * w.squaredNorm());
+    if (!(lengths > 0.0 && u.dot(w) <= cosineBound * lengths))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// The bound of mayHaveSmallCorner() for @p minimumAngle.
+double smallCornerCosineBound(double minimumAngle)
+{
+  return std::cos(minimumAngle) - 1e-9;
+}
+
 /// The repair a triangle with a small corner needs (paper §4.3), and the corner it is about: for a
 /// flip the corner opposite the longest edge, for a collapse the small corner opposite the short
 /// edge.
@@ -97,6 +123,7 @@ std::pair<Repair, int> planRepair(
 bool needsRemeshing(const TriangleMesh& mesh, double minimumAngle)
 {
   const Index nV = mesh.numberOfVertices();
+  const double cosineBound = smallCornerCosineBound(minimumAngle);
   for (Index f = 0; f < mesh.numberOfFaces(); ++f)
   {
     std::array<Eigen::Vector3d, 3> p;
@@ -109,7 +136,7 @@ bool needsRemeshing(const TriangleMesh& mesh, double minimumAngle)
       }
       p[c] = mesh.vertices.row(v).transpose();
     }
-    if (countSmallCorners(geometryOf(p), minimumAngle) > 0)
+    if (mayHaveSmallCorner(p, cosineBound) && countSmallCorners(geometryOf(p), minimumAngle) > 0)
     {
       return true;
     }
@@ -143,9 +170,15 @@ public:
     startPass();
     // Triangles with a small corner, ordered by their smallest angle (ties by index).
     std::vector<std::pair<double, Index>> candidates;
+    const double cosineBound = smallCornerCosineBound(minimumAngle_);
     for (Index f = 0; f < static_cast<Index>(faces_.size()); ++f)
     {
-      const TriangleGeometry g = geometryOf(cornerPositions(faces_[f]));
+      const std::array<Eigen::Vector3d, 3> p = cornerPositions(faces_[f]);
+      if (!mayHaveSmallCorner(p, cosineBound))
+      {
+        continue;
+      }
+      const TriangleGeometry g = geometryOf(p);
       if (countSmallCorners(g, minimumAngle_) > 0)
       {
         candidates.emplace_back(g.angles.minCoeff(), f);
@@ -545,7 +578,8 @@ void verifyPass(
   {
     throw TopologyError(where + ": " + error.what());
   }
-  const MeshValidationReport report = validateTriangleMesh(current);
+  // The combinatorial checks are the HalfedgeMesh's above; the geometric ones remain.
+  const MeshValidationReport report = validateTriangleGeometry(current);
   if (!report.isValid())
   {
     throw TopologyError(where + ": " + report.describe());

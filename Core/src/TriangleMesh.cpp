@@ -72,7 +72,12 @@ std::string MeshValidationReport::describe() const
   return out.str();
 }
 
-MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
+namespace
+{
+
+/// The index and coordinate checks of both validations; @p usable receives, per face, whether its
+/// indices are in range and distinct (the faces the combinatorial checks can use).
+MeshValidationReport checkIndicesAndGeometry(const TriangleMesh& mesh, std::vector<char>& usable)
 {
   MeshValidationReport report;
   const Index nV = mesh.numberOfVertices();
@@ -89,7 +94,7 @@ MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
   }
 
   // Faces usable for the combinatorial checks: indices in range and three distinct vertices.
-  std::vector<char> usable(static_cast<size_t>(nF), 1);
+  usable.assign(static_cast<size_t>(nF), 1);
   std::vector<char> referenced(static_cast<size_t>(nV), 0);
   for (Index f = 0; f < nF; ++f)
   {
@@ -141,6 +146,23 @@ MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
   {
     report.unreferencedVertices += referenced[v] ? 0 : 1;
   }
+  return report;
+}
+
+} // namespace
+
+MeshValidationReport validateTriangleGeometry(const TriangleMesh& mesh)
+{
+  std::vector<char> usable;
+  return checkIndicesAndGeometry(mesh, usable);
+}
+
+MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
+{
+  const Index nV = mesh.numberOfVertices();
+  const Index nF = mesh.numberOfFaces();
+  std::vector<char> usable;
+  MeshValidationReport report = checkIndicesAndGeometry(mesh, usable);
 
   // Edge manifoldness and orientation: group the directed edges by their undirected key (low,
   // high) with a counting sort by low and an insertion sort by high within each low vertex's few

@@ -117,6 +117,45 @@ TEST(TriangleMeshValidation, UnreferencedVerticesAreAllowed)
   EXPECT_TRUE(report.isValid());
 }
 
+TEST(TriangleMeshValidation, GeometryValidationCountsWhatTheFullOneCountsButTopology)
+{
+  // Every geometric and index problem at once, plus a non-manifold edge, a flipped face and an
+  // isolated vertex: the geometric validation reports the same counts except the topological ones.
+  TriangleMesh mesh = makeIcosphere(1);
+  std::swap(mesh.faces(5, 1), mesh.faces(5, 2));
+  mesh.vertices(3, 1) = std::numeric_limits<double>::quiet_NaN();
+  mesh.faces(7, 2) = mesh.faces(7, 0);
+  mesh.vertices.conservativeResize(mesh.vertices.rows() + 1, 3);
+  mesh.vertices.row(mesh.vertices.rows() - 1) << 5, 5, 5;
+  mesh.faces(9, 0) = static_cast<Index>(mesh.vertices.rows());
+  const MeshValidationReport full = validateTriangleMesh(mesh);
+  const MeshValidationReport geometry = validateTriangleGeometry(mesh);
+  EXPECT_GT(full.inconsistentEdges, 0);
+  EXPECT_EQ(geometry.inconsistentEdges, 0);
+  EXPECT_EQ(geometry.nonManifoldEdges, 0);
+  EXPECT_EQ(geometry.nonManifoldVertices, 0);
+  EXPECT_EQ(geometry.nonFiniteVertices, 1);
+  EXPECT_EQ(geometry.repeatedIndexFaces, 1);
+  EXPECT_EQ(geometry.outOfRangeIndices, 1);
+  EXPECT_EQ(geometry.unreferencedVertices, full.unreferencedVertices);
+  EXPECT_EQ(geometry.nonFiniteVertices, full.nonFiniteVertices);
+  EXPECT_EQ(geometry.repeatedIndexFaces, full.repeatedIndexFaces);
+  EXPECT_EQ(geometry.outOfRangeIndices, full.outOfRangeIndices);
+  EXPECT_EQ(geometry.zeroAreaFaces, full.zeroAreaFaces);
+
+  TriangleMesh flat = twoTriangles();
+  flat.vertices.row(2) << 0.5, 0, 0;
+  EXPECT_EQ(validateTriangleGeometry(flat).zeroAreaFaces, 1);
+  // Topology alone is not its business: the three faces on one edge pass.
+  TriangleMesh fin;
+  fin.vertices.resize(5, 3);
+  fin.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, -1, 0, 0, 0, 1;
+  fin.faces.resize(3, 3);
+  fin.faces << 0, 1, 2, 1, 0, 3, 0, 1, 4;
+  EXPECT_TRUE(validateTriangleGeometry(fin).isValid());
+  EXPECT_FALSE(validateTriangleMesh(fin).isValid());
+}
+
 TEST(MergeCoincidentVertices, IdentityOnCleanMesh)
 {
   const TriangleMesh mesh = makeIcosphere(2);

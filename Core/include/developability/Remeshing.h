@@ -63,8 +63,9 @@ struct RemeshingResult
 ///   merged star would become degenerate, turn its normal (dot with its old normal ≤ 0) or gain a
 ///   small corner.
 /// Every operation removes at least one small corner, so the passes terminate. After each pass
-/// that changed something, the connectivity is rebuilt (HalfedgeMesh) and validated together with
-/// validateTriangleMesh(), Euler characteristic and boundary-loop count.
+/// that changed something, the connectivity is rebuilt (HalfedgeMesh: manifold edges and vertices,
+/// consistent orientation) and validated together with validateTriangleGeometry(), Euler
+/// characteristic and boundary-loop count.
 ///
 /// Cost: when no corner is small the call is one O(#F) scan (indices in range, tip angles) and
 /// returns @p mesh unchanged with the identity vertexSource; only then is full validation skipped.

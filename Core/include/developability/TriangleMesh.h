@@ -49,8 +49,15 @@ struct MeshValidationReport
 /// Checks indices, coordinates, degeneracy, edge- and vertex-manifoldness and orientation.
 /// A face is zero-area when |(f_j − f_i) × (f_k − f_i)| ≤ 1e-14 · (longest edge)², out of scale
 /// when its longest edge is outside [1e-75, 1e75] (then not tested for zero area).
-/// Never throws; runs in O(#F log #F).
+/// Never throws; runs in O(#F) (edges grouped by a counting sort).
 MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh);
+
+/// The checks of validateTriangleMesh() that look at indices and coordinates alone (indices out
+/// of range, repeated indices, non-finite vertices, zero-area and out-of-scale faces, unreferenced
+/// vertices), without the edge and vertex manifoldness and orientation counts (left 0): for a
+/// caller that builds a HalfedgeMesh of the same faces, whose construction refuses those.
+/// Never throws; O(#F).
+MeshValidationReport validateTriangleGeometry(const TriangleMesh& mesh);
 
 /// Throws InvalidInputError (bad indices, coordinates, degenerate or out-of-scale faces) or
 /// TopologyError (non-manifold or inconsistently oriented) whose message is
