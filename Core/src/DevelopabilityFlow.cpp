@@ -385,6 +385,7 @@ DevelopabilityFlowResult runDevelopabilityFlow(
     }
 
     const int levels = options.subdivisionLevels;
+    const double triggerAngle = remeshTriggerFraction * options.remeshMinimumAngle;
     bool stop = false;
     bool historyStarted = false;
     for (int level = 0; level <= levels && !stop; ++level)
@@ -396,6 +397,7 @@ DevelopabilityFlowResult runDevelopabilityFlow(
       }
       int remaining = options.maximumIterations;
       double levelGradientThreshold = -1.0;
+      // Corners below triggerAngle that the last remeshing could not repair.
       Index unfixableSmallAngles = 0;
       // A restart after remeshing begins its first (steepest-descent) line search with the step
       // the previous run of the level took there, not with the default length: late in a level
@@ -479,8 +481,7 @@ DevelopabilityFlowResult runDevelopabilityFlow(
             options.onSnapshot(snapshot);
           }
           return options.remesh &&
-            countSmallAngles(positions, state.mesh.faces, options.remeshMinimumAngle) >
-            unfixableSmallAngles;
+            countSmallAngles(positions, state.mesh.faces, triggerAngle) > unfixableSmallAngles;
         };
         const int done = options.maximumIterations - remaining;
         Progress levelProgress;
@@ -530,7 +531,8 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         const RemeshingResult remeshed = remeshState(state, options.remeshMinimumAngle);
         result.flips += remeshed.flips;
         result.collapses += remeshed.collapses;
-        unfixableSmallAngles = remeshed.remainingSmallAngles;
+        unfixableSmallAngles =
+          countSmallAngles(state.mesh.vertices, state.mesh.faces, triggerAngle);
       }
       if (options.remesh && !result.aborted)
       {

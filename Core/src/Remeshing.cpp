@@ -384,9 +384,17 @@ private:
         return false;
       }
     }
-    // The pair must lose small corners (this also makes the passes terminate).
-    if (countSmallCorners(newFirst, minimumAngle_) + countSmallCorners(newSecond, minimumAngle_) >=
-      countSmallCorners(oldF, minimumAngle_) + countSmallCorners(oldG, minimumAngle_))
+    // The pair must lose small corners, or keep as many with a larger smallest corner (a cap
+    // whose flip leaves corners between half the threshold and the threshold). The pair
+    // (small corners, −smallest corner) decreases lexicographically, so flips cannot cycle and
+    // the passes terminate.
+    const int newSmall =
+      countSmallCorners(newFirst, minimumAngle_) + countSmallCorners(newSecond, minimumAngle_);
+    const int oldSmall =
+      countSmallCorners(oldF, minimumAngle_) + countSmallCorners(oldG, minimumAngle_);
+    const double newSmallest = std::min(newFirst.angles.minCoeff(), newSecond.angles.minCoeff());
+    const double oldSmallest = std::min(oldF.angles.minCoeff(), oldG.angles.minCoeff());
+    if (newSmall > oldSmall || (newSmall == oldSmall && !(newSmallest > oldSmallest)))
     {
       return false;
     }

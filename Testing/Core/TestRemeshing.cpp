@@ -148,6 +148,30 @@ TriangleMesh makeTetrahedronWithShortEdge()
 
 } // namespace
 
+TEST(Remeshing, CapFlipThatKeepsItsSmallCornerCountButRaisesTheSmallestIsDone)
+{
+  // A cap (corners 0.22°, 0.24°, 179.5°) on the edge ab of a tall triangle abd: flipping ab to cd
+  // leaves two corners below 2° as well (1.36° and 1.50° at d), but far larger ones. Refusing it,
+  // as a rule that demands fewer small corners would, kept caps that fold Flatten's layout.
+  TriangleMesh mesh;
+  mesh.vertices.resize(4, 3);
+  mesh.vertices << -1, 0, 0, 1, 0, 0, 0.05, 0.004, 0, 0, -40, 0;
+  mesh.faces.resize(2, 3);
+  mesh.faces << 0, 1, 2, 1, 0, 3;
+  RemeshingOptions options;
+  options.minimumAngle = 2.0 * M_PI / 180.0;
+  options.maximumPasses = 1;
+  const RemeshingResult result = remeshSmallAngles(mesh, options);
+  EXPECT_EQ(result.flips, 1);
+  EXPECT_EQ(result.collapses, 0);
+  EXPECT_EQ(result.remainingSmallAngles, 2);
+  ASSERT_EQ(result.mesh.numberOfFaces(), 2);
+  const FaceGeometry geometry = computeFaceGeometry(result.mesh.vertices, result.mesh.faces);
+  EXPECT_GT(geometry.angles.minCoeff(), 1.3 * M_PI / 180.0);
+  EXPECT_LT(geometry.angles.minCoeff(), 2.0 * M_PI / 180.0);
+  HalfedgeMesh(result.mesh.faces, result.mesh.numberOfVertices()).validate();
+}
+
 TEST(Remeshing, MeshWithoutSmallAnglesIsReturnedBitwise)
 {
   for (const TriangleMesh& mesh : { makeIcosphere(2), makeFoldedSheet(6, 0.7), makeTorus(12, 6) })
@@ -623,9 +647,10 @@ TEST(Remeshing, RandomStressKeepsEveryInvariant)
               connectivity.numberOfBoundaryLoops(), baseConnectivity.numberOfBoundaryLoops());
             EXPECT_EQ(result.mesh.numberOfVertices(), noisy.numberOfVertices() - result.collapses);
 
-            // Small-corner accounting: every edit removes at least one, none is created.
+            // Small-corner accounting: a collapse removes at least one, a flip at least one or
+            // none while raising its pair's smallest corner; none is created.
             EXPECT_EQ(result.remainingSmallAngles, countSmallCorners(result.mesh, threshold));
-            EXPECT_LE(result.remainingSmallAngles, initialSmall - result.flips - result.collapses);
+            EXPECT_LE(result.remainingSmallAngles, initialSmall - result.collapses);
 
             // vertexSource: strictly increasing input indices; fixed vertices kept and unmoved;
             // boundary status preserved.

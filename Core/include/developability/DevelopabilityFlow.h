@@ -38,6 +38,13 @@ struct DevelopabilityFlowSnapshot
   std::vector<Index> faceOrigin;
 };
 
+/// The optimizer is interrupted for remeshing when a corner falls below this fraction of
+/// DevelopabilityFlowOptions::remeshMinimumAngle; each remeshing repairs every corner below the
+/// full angle. The band between the two spares the flow a restart for every corner that crosses
+/// the threshold (measured on the bunny: see the README), while the line search (§4.3) only
+/// suffers from far smaller angles.
+constexpr double remeshTriggerFraction = 0.5;
+
 struct DevelopabilityFlowOptions
 {
   EnergyType energyType = EnergyType::Covariance;
@@ -52,7 +59,9 @@ struct DevelopabilityFlowOptions
   /// drops tenfold (L = 1 leaves the torus at 6.6×).
   int subdivisionLevels = 2;
   /// Flip the longest edge of triangles with two small angles, collapse the short edge of
-  /// triangles with one (§4.3), whenever a corner falls below remeshMinimumAngle.
+  /// triangles with one (§4.3), for every corner below remeshMinimumAngle: when a corner falls
+  /// below remeshTriggerFraction × remeshMinimumAngle during a level (then the optimizer stops,
+  /// the mesh is repaired and the optimizer restarts), and at the end of each level.
   bool remesh = true;
   /// Radians. Default 2° by measurement (README): against 0.5° it removes the caps (corners up to
   /// 178.8°) whose negative cotangent weights fold Flatten's layout, lowers the energy of every

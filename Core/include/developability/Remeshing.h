@@ -33,7 +33,8 @@ struct RemeshingResult
   Index flips = 0;
   Index collapses = 0;
   /// Small corners left in the output (refused operations, or deferred past maximumPasses).
-  /// Never more than (small corners of the input) − flips − collapses.
+  /// Never more than (small corners of the input) − collapses: a collapse removes at least one
+  /// small corner, a flip at least one or none while raising its pair's smallest corner.
   Index remainingSmallAngles = 0;
   /// Attempted flips / collapses refused by the rules, summed over all passes (a triangle that is
   /// retried in a later pass counts again).
@@ -53,7 +54,7 @@ struct RemeshingResult
 ///   triangles are non-degenerate, each new normal has a positive dot product with the
 ///   neighbour's normal and with the quad's normal (the sum of the two area vectors; no fold-over —
 ///   the cap's own normal is ill-conditioned and not used), and the two triangles lose small
-///   corners;
+///   corners or keep as many with a larger smallest corner;
 /// - a needle (one small corner, at c) collapses its short edge ab, opposite c, to its midpoint,
 ///   or onto the endpoint that is fixed or on the boundary. Refused when both endpoints are fixed,
 ///   when an interior edge joins two boundary vertices, when a fixed interior endpoint meets a
@@ -62,7 +63,8 @@ struct RemeshingResult
 ///   fewer than 3 faces (interior) or none (boundary), or when any surviving triangle of the
 ///   merged star would become degenerate, turn its normal (dot with its old normal ≤ 0) or gain a
 ///   small corner.
-/// Every operation removes at least one small corner, so the passes terminate. After each pass
+/// Every operation lowers (small corners, −smallest corner of the pair) lexicographically, so the
+/// passes terminate. After each pass
 /// that changed something, the connectivity is rebuilt (HalfedgeMesh: manifold edges and vertices,
 /// consistent orientation) and validated together with validateTriangleGeometry(), Euler
 /// characteristic and boundary-loop count.
