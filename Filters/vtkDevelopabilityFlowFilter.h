@@ -174,8 +174,10 @@ public:
 
   ///@{
   /**
-   * The corner angle, in degrees, below which Remesh acts. Default 2 (measured against 0.5: no
-   * caps left to fold Flatten's layout, lower energies); range [0.01, 20].
+   * The corner angle, in degrees, below which Remesh repairs a corner: the optimizer stops for a
+   * repair when a corner falls below half of it, and each repair (and the one at the end of every
+   * level) fixes every corner below it. Default 2 (measured against 0.5: no caps left to fold
+   * Flatten's layout, lower energies, fewer restarts); range [0.01, 20].
    */
   vtkSetClampMacro(SmallAngleThreshold, double, 0.01, 20.0);
   vtkGetMacro(SmallAngleThreshold, double);

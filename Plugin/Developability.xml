@@ -122,8 +122,9 @@
       <DoubleVectorProperty name="SmallAngleThreshold" command="SetSmallAngleThreshold" number_of_elements="1" default_values="2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="20"/>
         <Documentation>
-          The corner angle, in degrees, below which Remesh flips or collapses. Default 2;
-          range [0.01, 20].
+          The corner angle, in degrees, below which Remesh flips or collapses: the optimizer
+          stops for a repair when a corner falls below half of it, and each repair (and the one
+          at the end of every level) fixes every corner below it. Default 2; range [0.01, 20].
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Remesh" value="1"/>
