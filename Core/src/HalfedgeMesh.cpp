@@ -2,6 +2,8 @@
 
 #include "developability/Errors.h"
 
+#include "EdgeGrouping.h"
+
 #include <algorithm>
 #include <string>
 #include <tuple>
@@ -63,19 +65,7 @@ HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices
       }
     }
   }
-  for (Index v = 0; v < nV; ++v)
-  {
-    for (Index i = bucketStart[v] + 1; i < bucketStart[v + 1]; ++i)
-    {
-      const Corner moving = corners[i];
-      Index j = i;
-      for (; j > bucketStart[v] && corners[j - 1].high > moving.high; --j)
-      {
-        corners[j] = corners[j - 1];
-      }
-      corners[j] = moving;
-    }
-  }
+  sortBucketsByHigh(corners, bucketStart);
 
   std::vector<Index> faceCornerHalfedge(static_cast<size_t>(3 * nF), -1);
   halfedgeTail_.reserve(corners.size() + corners.size() / 2 + 2);

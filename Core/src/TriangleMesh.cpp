@@ -2,6 +2,8 @@
 
 #include "developability/Errors.h"
 
+#include "EdgeGrouping.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -34,10 +36,6 @@ struct DirectedEdge
   Index high;
   bool forward; // true when the face traverses low -> high
   Index face;
-  bool operator<(const DirectedEdge& other) const
-  {
-    return low != other.low ? low < other.low : high < other.high;
-  }
 };
 
 } // namespace
@@ -166,7 +164,7 @@ MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
 
   // Edge manifoldness and orientation: group the directed edges by their undirected key (low,
   // high) with a counting sort by low and an insertion sort by high within each low vertex's few
-  // edges (linear; std::sort made validation a measurable part of every remeshing).
+  // edges (linear, as in HalfedgeMesh; EdgeGrouping.h).
   std::vector<Index> bucketStart(static_cast<size_t>(nV) + 1, 0);
   for (Index f = 0; f < nF; ++f)
   {
@@ -197,19 +195,7 @@ MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
       }
     }
   }
-  for (Index v = 0; v < nV; ++v)
-  {
-    for (Index i = bucketStart[v] + 1; i < bucketStart[v + 1]; ++i)
-    {
-      const DirectedEdge moving = edges[i];
-      Index j = i;
-      for (; j > bucketStart[v] && edges[j - 1].high > moving.high; --j)
-      {
-        edges[j] = edges[j - 1];
-      }
-      edges[j] = moving;
-    }
-  }
+  sortBucketsByHigh(edges, bucketStart);
   bool edgesManifold = true;
   for (size_t begin = 0; begin < edges.size();)
   {
