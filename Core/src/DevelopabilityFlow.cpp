@@ -199,8 +199,8 @@ RemeshingResult remeshState(FlowState& state, double minimumAngle)
     vertexOrigin[v] = state.vertexOrigin[source];
     anchor.row(v) = state.anchor.row(source);
   }
-  // The old faces by sorted vertex triple (a sorted array: a std::map of every face was a
-  // measurable part of each remeshing); stable, so a repeated triple keeps its first face.
+  // The old faces by sorted vertex triple, in a sorted array (one allocation, where a std::map
+  // made one per face); stable, so a repeated triple keeps its first face.
   using FaceKey = std::pair<std::array<Index, 3>, Index>;
   std::vector<FaceKey> oldFaceOrigin(static_cast<size_t>(state.mesh.numberOfFaces()));
   std::vector<Index> originAtVertex(static_cast<size_t>(state.mesh.numberOfVertices()), 0);
@@ -456,8 +456,8 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         optimizer.memory = options.lbfgsMemory;
         optimizer.stepSize = options.stepSize;
         optimizer.initialStepLength = restartStepLength;
-        // After each step: record the energy alone, and stop for remeshing when new small angles
-        // appeared (more than the last remeshing could not fix).
+        // After each step: record the energy alone, and stop for remeshing when corners fell
+        // below triggerAngle (more than the last remeshing left).
         std::vector<double> energyAfterSteps;
         const int iterationsBefore = result.iterations;
         optimizer.afterIteration = [&](const Eigen::VectorXd& x, double value, int iteration)

@@ -67,7 +67,7 @@ bool mayHaveSmallCorner(const std::array<Eigen::Vector3d, 3>& p, double cosineBo
   {
     const Eigen::Vector3d u = p[(corner + 1) % 3] - p[corner];
     const Eigen::Vector3d w = p[(corner + 2) % 3] - p[corner];
-    const double lengths = std::sqrt(u.squaredNorm() * w.squaredNorm());
+    const double lengths = u.norm() * w.norm();
     if (!(lengths > 0.0 && u.dot(w) <= cosineBound * lengths))
     {
       return true;
