@@ -1,26 +1,29 @@
 # Developability Core: the whole engine, pure C++17 + Eigen (+ OpenMP). No VTK.
 add_library(DevelopabilityCore STATIC
-  src/CombinatorialEnergy.cpp
-  src/CovarianceEnergy.cpp
-  src/CovarianceMaxEnergy.cpp
-  src/DevelopabilityFlow.cpp
-  src/EnergyAssembly.cpp
-  src/Flatten.cpp
-  src/Energy.cpp
-  src/HalfedgeMesh.cpp
-  src/IntrinsicEnergy.cpp
-  src/MeshCut.cpp
-  src/MeshGeometry.cpp
-  src/Optimizer.cpp
-  src/ProceduralMeshes.cpp
-  src/Remeshing.cpp
-  src/SeamCut.cpp
-  src/Subdivision.cpp
-  src/TriangleMesh.cpp)
+  src/mesh/HalfedgeMesh.cpp
+  src/mesh/MeshGeometry.cpp
+  src/mesh/ProceduralMeshes.cpp
+  src/mesh/TriangleMesh.cpp
+  src/energy/CombinatorialEnergy.cpp
+  src/energy/CovarianceEnergy.cpp
+  src/energy/CovarianceMaxEnergy.cpp
+  src/energy/Energy.cpp
+  src/energy/EnergyAssembly.cpp
+  src/energy/IntrinsicEnergy.cpp
+  src/optim/Optimizer.cpp
+  src/flow/DevelopabilityFlow.cpp
+  src/flow/Remeshing.cpp
+  src/flow/Subdivision.cpp
+  src/cut/MeshCut.cpp
+  src/cut/SeamCut.cpp
+  src/flatten/Flatten.cpp
+  src/pattern/CuttingPattern.cpp)
 add_library(Developability::Core ALIAS DevelopabilityCore)
 
-target_include_directories(DevelopabilityCore PUBLIC
-  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
+target_include_directories(DevelopabilityCore
+  PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>"
+    "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>"
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/src")
 target_link_libraries(DevelopabilityCore PUBLIC Eigen3::Eigen)
 # CHOLMOD (libsuitesparse-dev, installed by scripts/setup) for Flatten's factorizations; Eigen's
 # SimplicialLDLT otherwise.

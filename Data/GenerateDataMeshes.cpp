@@ -2,7 +2,7 @@
 // Data/ can be reproduced bit for bit:  developability-generate-data OUTPUT_DIRECTORY
 // ctest checks that the committed files equal a fresh generation.
 
-#include "developability/ProceduralMeshes.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include <cstdio>
 #include <string>

@@ -1,6 +1,6 @@
 # The `developability` command-line program: a VTK application around the filters. The metrics of
 # SPEC §6 (DesignMetrics) use the Core directly for the angle defects and Σλ.
-add_executable(developability developability.cxx CuttingPattern.cxx CuttingPattern.h
+add_executable(developability developability.cxx
   DesignMetrics.cxx DesignMetrics.h)
 target_link_libraries(developability PRIVATE
   Developability::Filters Developability::Core

@@ -2,10 +2,10 @@
 
 #include "vtkDevelopabilityArrayNames.h"
 
-#include "developability/Energy.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/MeshGeometry.h"
-#include "developability/TriangleMesh.h"
+#include "developability/energy/Energy.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
+#include "developability/mesh/TriangleMesh.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

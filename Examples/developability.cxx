@@ -16,7 +16,7 @@
 // Reads .obj .ply .stl .vtp .vtk, writes .vtp .obj .ply. Errors go to stderr with exit code 1
 // (2 for usage errors).
 
-#include "CuttingPattern.h"
+#include "developability/pattern/CuttingPattern.h"
 #include "DesignMetrics.h"
 
 #include "vtkDevelopabilityArrayNames.h"

@@ -5,7 +5,7 @@
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/Errors.h"
-#include "developability/Flatten.h"
+#include "developability/flatten/Flatten.h"
 
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"

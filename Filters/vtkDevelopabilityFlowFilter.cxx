@@ -4,7 +4,7 @@
 #include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
-#include "developability/DevelopabilityFlow.h"
+#include "developability/flow/DevelopabilityFlow.h"
 #include "developability/Errors.h"
 
 #include "vtkDataObject.h"

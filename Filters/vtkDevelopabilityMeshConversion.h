@@ -7,7 +7,7 @@
 #ifndef vtkDevelopabilityMeshConversion_h
 #define vtkDevelopabilityMeshConversion_h
 
-#include "developability/TriangleMesh.h"
+#include "developability/mesh/TriangleMesh.h"
 
 #include "vtkSmartPointer.h"
 #include "vtkType.h"

@@ -4,9 +4,9 @@
 #include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
-#include "developability/DevelopabilityFlow.h"
+#include "developability/flow/DevelopabilityFlow.h"
 #include "developability/Errors.h"
-#include "developability/SeamCut.h"
+#include "developability/cut/SeamCut.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

@@ -4,7 +4,7 @@
 
 #include "developability/Errors.h"
 
-#include "developability/Subdivision.h"
+#include "developability/flow/Subdivision.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"

@@ -6,9 +6,9 @@
 //
 // A benchmark, not a test: it asserts nothing about time.
 
-#include "developability/Energy.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/ProceduralMeshes.h"
+#include "developability/energy/Energy.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #ifdef _OPENMP
 #include <omp.h>

@@ -10,3 +10,8 @@ add_test(NAME CLI.Determinism
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestDeterminism.sh" $<TARGET_FILE:developability>
     "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work-determinism")
 set_tests_properties(CLI.Determinism PROPERTIES TIMEOUT 300)
+add_test(NAME CLI.ReferenceOutputs
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestReferenceOutputs.sh" $<TARGET_FILE:developability>
+    "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/../shared/data"
+    "${CMAKE_CURRENT_BINARY_DIR}/work-reference")
+set_tests_properties(CLI.ReferenceOutputs PROPERTIES TIMEOUT 600)

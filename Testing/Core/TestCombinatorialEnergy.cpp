@@ -1,7 +1,7 @@
-#include "developability/CombinatorialEnergy.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/MeshGeometry.h"
-#include "developability/ProceduralMeshes.h"
+#include "developability/energy/CombinatorialEnergy.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include "TestUtilities.h"
 

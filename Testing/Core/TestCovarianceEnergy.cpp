@@ -1,8 +1,8 @@
-#include "developability/CovarianceEnergy.h"
-#include "developability/EnergyAssembly.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/MeshGeometry.h"
-#include "developability/ProceduralMeshes.h"
+#include "developability/energy/CovarianceEnergy.h"
+#include "developability/energy/EnergyAssembly.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include "TestUtilities.h"
 

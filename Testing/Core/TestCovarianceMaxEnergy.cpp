@@ -1,7 +1,7 @@
-#include "developability/CovarianceMaxEnergy.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/MeshGeometry.h"
-#include "developability/ProceduralMeshes.h"
+#include "developability/energy/CovarianceMaxEnergy.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include "TestUtilities.h"
 

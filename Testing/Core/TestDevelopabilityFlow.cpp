@@ -1,9 +1,9 @@
-#include "developability/DevelopabilityFlow.h"
+#include "developability/flow/DevelopabilityFlow.h"
 #include "developability/Errors.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/MeshGeometry.h"
-#include "developability/Optimizer.h"
-#include "developability/ProceduralMeshes.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
+#include "developability/optim/Optimizer.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include "TestUtilities.h"
 

@@ -1,6 +1,6 @@
-#include "developability/EnergyAssembly.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/ProceduralMeshes.h"
+#include "developability/energy/EnergyAssembly.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include "TestUtilities.h"
 

@@ -1,10 +1,10 @@
 #include "developability/Errors.h"
-#include "developability/Flatten.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/MeshCut.h"
-#include "developability/MeshGeometry.h"
-#include "developability/ProceduralMeshes.h"
-#include "developability/SeamCut.h"
+#include "developability/flatten/Flatten.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/cut/MeshCut.h"
+#include "developability/mesh/MeshGeometry.h"
+#include "developability/mesh/ProceduralMeshes.h"
+#include "developability/cut/SeamCut.h"
 
 #include <gtest/gtest.h>
 #include <omp.h>

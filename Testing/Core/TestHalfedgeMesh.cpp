@@ -1,6 +1,6 @@
 #include "developability/Errors.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/ProceduralMeshes.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include <gtest/gtest.h>
 

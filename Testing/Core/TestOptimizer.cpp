@@ -1,5 +1,5 @@
 #include "developability/Errors.h"
-#include "developability/Optimizer.h"
+#include "developability/optim/Optimizer.h"
 
 #include <gtest/gtest.h>
 

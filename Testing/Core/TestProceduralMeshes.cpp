@@ -1,5 +1,5 @@
-#include "developability/HalfedgeMesh.h"
-#include "developability/ProceduralMeshes.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>

@@ -2,11 +2,11 @@
 /// Regression tests of bugs found by the sanitizer build, the fuzz target (Testing/Fuzz) and the
 /// bad-input corpus (Testing/BadInput): each test names the finding and reproduces its input.
 
-#include "developability/DevelopabilityFlow.h"
+#include "developability/flow/DevelopabilityFlow.h"
 #include "developability/Errors.h"
-#include "developability/Flatten.h"
-#include "developability/ProceduralMeshes.h"
-#include "developability/TriangleMesh.h"
+#include "developability/flatten/Flatten.h"
+#include "developability/mesh/ProceduralMeshes.h"
+#include "developability/mesh/TriangleMesh.h"
 
 #include <gtest/gtest.h>
 

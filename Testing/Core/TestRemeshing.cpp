@@ -1,8 +1,8 @@
 #include "developability/Errors.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/MeshGeometry.h"
-#include "developability/ProceduralMeshes.h"
-#include "developability/Remeshing.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
+#include "developability/mesh/ProceduralMeshes.h"
+#include "developability/flow/Remeshing.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "developability/Errors.h"
-#include "developability/HalfedgeMesh.h"
-#include "developability/ProceduralMeshes.h"
-#include "developability/SeamCut.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/ProceduralMeshes.h"
+#include "developability/cut/SeamCut.h"
 
 #include <gtest/gtest.h>
 

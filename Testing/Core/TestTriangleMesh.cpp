@@ -1,6 +1,6 @@
 #include "developability/Errors.h"
-#include "developability/ProceduralMeshes.h"
-#include "developability/TriangleMesh.h"
+#include "developability/mesh/ProceduralMeshes.h"
+#include "developability/mesh/TriangleMesh.h"
 
 #include <gtest/gtest.h>
 

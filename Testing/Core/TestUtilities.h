@@ -1,8 +1,8 @@
 #pragma once
 // Helpers shared by the Core tests: central finite differences and relative errors.
 
-#include "developability/HalfedgeMesh.h"
-#include "developability/TriangleMesh.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/TriangleMesh.h"
 
 #include <Eigen/Core>
 

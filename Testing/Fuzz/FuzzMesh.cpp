@@ -13,11 +13,11 @@
 
 #include "FuzzMeshEncoding.h"
 
-#include "developability/DevelopabilityFlow.h"
+#include "developability/flow/DevelopabilityFlow.h"
 #include "developability/Errors.h"
-#include "developability/Flatten.h"
-#include "developability/SeamCut.h"
-#include "developability/TriangleMesh.h"
+#include "developability/flatten/Flatten.h"
+#include "developability/cut/SeamCut.h"
+#include "developability/mesh/TriangleMesh.h"
 
 #include <omp.h>
 

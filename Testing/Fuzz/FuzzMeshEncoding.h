@@ -13,8 +13,8 @@
 ///   is b mod (#V + 1) (so #V itself, out of range, stays reachable).
 /// Counts larger than the remaining bytes allow are cut down to whole vertices / faces.
 
-#include "developability/Energy.h"
-#include "developability/TriangleMesh.h"
+#include "developability/energy/Energy.h"
+#include "developability/mesh/TriangleMesh.h"
 
 #include <algorithm>
 #include <cmath>

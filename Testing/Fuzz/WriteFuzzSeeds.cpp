@@ -8,7 +8,7 @@
 
 #include "FuzzMeshEncoding.h"
 
-#include "developability/ProceduralMeshes.h"
+#include "developability/mesh/ProceduralMeshes.h"
 
 #include <cstdio>
 #include <fstream>

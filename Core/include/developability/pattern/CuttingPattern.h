@@ -1,0 +1,110 @@
+#pragma once
+/// @file CuttingPattern.h
+/// The SVG cutting pattern of a flattened, cut mesh (the layout of Developability Flatten): one
+/// closed outline per piece at true scale, a label "P<k>" per piece and matching labels "a<n>" on
+/// the two sides of every seam, so that the printed pieces can be cut out and glued back together.
+/// Optionally a glue tab on one side of every seam and dashed score lines along the rulings of the
+/// bent parts (where the sheet is to be rolled, not folded). No VTK: the CLI passes plain arrays.
+
+#include <array>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace developability
+{
+
+/// A flat layout as plain arrays.
+struct CuttingPatternInput
+{
+  /// Per point: its layout position (u, v), in the input's length units.
+  std::vector<std::array<double, 2>> layout;
+  /// Per triangle: its three point ids (consistently oriented).
+  std::vector<std::array<long long, 3>> triangles;
+  /// Per triangle: its piece 0 … K−1.
+  std::vector<int> patchId;
+  /// Optional, per point: the id of the 3D point it is a copy of (Seam Cut's vtkOriginalPointIds).
+  /// Two boundary edges whose ends have the same two original ids are the two sides of a seam.
+  /// Empty: each point is its own original (then no seam labels).
+  std::vector<long long> originalPointIds;
+  /// Needed for score lines only, per point: its 3D position (the surface the layout flattens).
+  std::vector<std::array<double, 3>> surfacePoints;
+  /// Needed for score lines only, per point: the unit ruling direction of the flow
+  /// (RulingDirection, sign arbitrary; (0, 0, 0) where there is none, as at boundary points).
+  std::vector<std::array<double, 3>> rulingDirection;
+};
+
+struct CuttingPatternOptions
+{
+  /// What one input length unit is on paper: "mm" (default), "cm", "m", "in" or "px". Sets the
+  /// SVG's width and height; the viewBox stays in input units.
+  std::string units = "mm";
+
+  /// Draw a glue tab on one side of every seam run: the side of the piece with the smaller number
+  /// (within one piece: the run found first).
+  bool glueTabs = false;
+  /// Width of the glue tabs in input length units; <= 0: 2 % of the largest piece's extent (the
+  /// larger side of its bounding box), less than Flatten's default gap of 5 % between pieces.
+  double tabWidth = 0.0;
+
+  /// Draw dashed score lines along the rulings of the bent parts; needs surfacePoints and
+  /// rulingDirection.
+  bool scoreLines = false;
+  /// Spacing of the score lines, as a fraction of their piece's extent.
+  double scoreLineSpacing = 0.05;
+  /// A triangle is bent when the normal of a triangle sharing one of its corners (across seams
+  /// too) differs from its own by more than this angle, in degrees.
+  double bentAngle = 2.0;
+  /// The rulings of a triangle's three corners agree when every pair has |cos| above this.
+  double rulingAgreement = 0.95;
+};
+
+/// What was drawn.
+struct CuttingPatternSummary
+{
+  int outlines = 0;        ///< one <path> per piece that has triangles
+  int boundaryLoops = 0;   ///< subpaths of the outlines (a disk has one)
+  int seamLabelPairs = 0;  ///< pairs of matching seam labels a1, a2, …
+  int glueTabs = 0;        ///< glue tabs drawn (at full or half width)
+  int glueTabsHalved = 0;  ///< of these, drawn at half width (the full one covered something)
+  int glueTabsDropped = 0; ///< seam runs left without a tab (even the half one covered something)
+  int scoreLines = 0;      ///< dashed score lines drawn
+};
+
+/// True for the units writeCuttingPatternSvg() accepts.
+bool isCuttingPatternUnit(const std::string& units);
+
+/// Writes the cutting pattern of @p input to @p out as a standalone SVG 1.1 document
+/// (xmlns="http://www.w3.org/2000/svg"), y pointing up as in the layout (not mirrored):
+/// - per piece a <path class="outline" id="P<k>"> holding its boundary loops (the boundary edges
+///   of its triangles, chained; fill-rule evenodd);
+/// - per piece a <text class="piece-label"> "P<k>" at its area centroid (or, when that falls
+///   outside the piece, at the centroid of its triangle nearest to it);
+/// - per seam run (a maximal chain of boundary edges whose partner edges, the other side of the
+///   same 3D edges by originalPointIds, form a chain too, split at seam ends and branch points)
+///   the same <text class="seam-label"> "a<n>" next to both sides, inside the piece, along the
+///   edge;
+/// - with glueTabs, per pair of seam runs one <path class="glue-tab" id="tab-a<n>"> outside the
+///   piece on one side (see glueTabs): it starts with the run's outline points (its fold line,
+///   exactly on the outline edges), then goes back along the run offset outward by the tab width,
+///   its ends slanted at about 45° (shortened on short runs, so that the outer side keeps at least
+///   half the run's length). Tested by sampling points of the tab against the triangles of all
+///   pieces (a uniform grid) and against the tabs placed before it: a tab that covers something,
+///   or whose outer side folds back on itself, is tried at half width, then dropped;
+/// - with scoreLines, <path class="score-line" id="P<k>-s<n>" stroke-dasharray="…"> segments:
+///   straight lines in the layout along the rulings, which a developable surface keeps straight.
+///   Per triangle the rulings of its corners (sign-aligned, averaged) are mapped into the layout
+///   by the triangle's affine 3D → 2D map; lines are seeded on a regular grid of
+///   scoreLineSpacing × the piece's extent, traced across triangles that are bent, whose corner
+///   rulings agree and whose mapped ruling is parallel to the line (|cos| above
+///   rulingAgreement), stopped at the piece's boundary and where those conditions end; seeds
+///   closer than 0.8 spacings to an earlier line and lines shorter than one spacing are skipped.
+///   Each line lies inside its piece.
+/// Pre-conditions: patchId has one entry per triangle, ids in range, originalPointIds empty or one
+/// per point, units accepted by isCuttingPatternUnit(), with scoreLines surfacePoints and
+/// rulingDirection one per point; otherwise throws InvalidInputError. A failing stream throws
+/// std::runtime_error.
+CuttingPatternSummary writeCuttingPatternSvg(
+  const CuttingPatternInput& input, const CuttingPatternOptions& options, std::ostream& out);
+
+} // namespace developability

@@ -1,0 +1,349 @@
+#include "developability/energy/CovarianceEnergy.h"
+
+#include "developability/Errors.h"
+#include "developability/mesh/MeshGeometry.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace developability
+{
+
+namespace
+{
+
+/// A unit vector spanning the null space of A − l I when l is a simple eigenvalue: the longest
+/// cross product of two rows. False when all three vanish.
+bool approximateEigenvector(const Eigen::Matrix3d& A, double l, Eigen::Vector3d& vector)
+{
+  const Eigen::Vector3d r0(A(0, 0) - l, A(0, 1), A(0, 2));
+  const Eigen::Vector3d r1(A(1, 0), A(1, 1) - l, A(1, 2));
+  const Eigen::Vector3d r2(A(2, 0), A(2, 1), A(2, 2) - l);
+  const Eigen::Vector3d c0 = r0.cross(r1);
+  const Eigen::Vector3d c1 = r0.cross(r2);
+  const Eigen::Vector3d c2 = r1.cross(r2);
+  const double n0 = c0.squaredNorm();
+  const double n1 = c1.squaredNorm();
+  const double n2 = c2.squaredNorm();
+  if (n0 >= n1 && n0 >= n2)
+  {
+    if (!(n0 > 0.0))
+    {
+      return false;
+    }
+    vector = c0 / std::sqrt(n0);
+  }
+  else if (n1 >= n2)
+  {
+    vector = c1 / std::sqrt(n1);
+  }
+  else
+  {
+    vector = c2 / std::sqrt(n2);
+  }
+  return true;
+}
+
+} // namespace
+
+void smallestEigenpair(
+  const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector)
+{
+  // Scaled by a power of two (exact) to a largest entry in [0.5, 1): the squares below neither
+  // underflow nor overflow at any scale.
+  const double largestEntry = matrix.cwiseAbs().maxCoeff();
+  if (!(largestEntry > 0.0) || !std::isfinite(largestEntry))
+  {
+    const bool zero = largestEntry == 0.0;
+    eigenvalue = zero ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+    eigenvector = zero ? Eigen::Vector3d(Eigen::Vector3d::UnitX())
+                       : Eigen::Vector3d(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+    return;
+  }
+  int exponent = 0;
+  std::frexp(largestEntry, &exponent);
+  // × 2^−exponent: one multiplication rounds exactly like ldexp (a libm call per entry, 5 % of a
+  // flow), as long as the factor itself is a normal number.
+  const Eigen::Matrix3d A = std::abs(exponent) < 1000
+    ? Eigen::Matrix3d(matrix * std::ldexp(1.0, -exponent))
+    : Eigen::Matrix3d(matrix.unaryExpr([exponent](double a) { return std::ldexp(a, -exponent); }));
+  const double offDiagonal2 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
+  const double scale2 =
+    A(0, 0) * A(0, 0) + A(1, 1) * A(1, 1) + A(2, 2) * A(2, 2) + 2.0 * offDiagonal2; // |A|_F²
+
+  // 1. A nearly diagonalizing orthonormal basis V from the closed form: eigenvalues by the
+  //    trigonometric formula, eigenvectors of the extreme ones by cross products. Its accuracy
+  //    degrades near repeated eigenvalues (acos is ill-conditioned there) — step 2 repairs that.
+  Eigen::Matrix3d V = Eigen::Matrix3d::Identity();
+  const double mean = A.trace() / 3.0;
+  const double d0 = A(0, 0) - mean;
+  const double d1 = A(1, 1) - mean;
+  const double d2 = A(2, 2) - mean;
+  const double spread2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * offDiagonal2;
+  if (spread2 > 1e-30 * scale2)
+  {
+    const double p = std::sqrt(spread2 / 6.0);
+    const Eigen::Matrix3d B = (A - mean * Eigen::Matrix3d::Identity()) / p;
+    const double r = std::clamp(0.5 * B.determinant(), -1.0, 1.0);
+    const double phi = std::acos(r) / 3.0;
+    const double largest = mean + 2.0 * p * std::cos(phi);
+    const double smallest = mean + 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);
+    Eigen::Vector3d e0;
+    Eigen::Vector3d e2;
+    if (approximateEigenvector(A, smallest, e0) && approximateEigenvector(A, largest, e2))
+    {
+      e2 -= e2.dot(e0) * e0;
+      const double length = e2.norm();
+      if (length > 0.5)
+      {
+        V.col(0) = e0;
+        V.col(2) = e2 / length;
+        V.col(1) = V.col(2).cross(e0);
+      }
+    }
+  }
+
+  // 2. Cyclic Jacobi on VᵀAV down to off-diagonal entries below 1e-18 |A|: backward stable like
+  //    the QR solver (eigenvalues to a few ε|A|, orthonormal eigenvectors), whatever the start.
+  //    From the closed-form basis one sweep usually suffices; its rotations are tiny, so
+  //    t = a_pq / (a_qq − a_pp) (the first-order term; the next is ~t³, below rounding).
+  const Eigen::Matrix3d D = V.transpose() * (A * V);
+  double diagonal[3] = { D(0, 0), D(1, 1), D(2, 2) };
+  double a01 = 0.5 * (D(0, 1) + D(1, 0));
+  double a02 = 0.5 * (D(0, 2) + D(2, 0));
+  double a12 = 0.5 * (D(1, 2) + D(2, 1));
+  for (int sweep = 0; sweep < 32; ++sweep)
+  {
+    if (!(a01 * a01 + a02 * a02 + a12 * a12 > 1e-36 * scale2))
+    {
+      break; // converged (or not finite: NaN stops here)
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      // Rotation in the (p, q) plane; rp, rq: the entries (r, p), (r, q) of the third index.
+      const int p = k == 2 ? 1 : 0;
+      const int q = k == 0 ? 1 : 2;
+      double& apq = k == 0 ? a01 : (k == 1 ? a02 : a12);
+      double& rp = k == 0 ? a02 : a01;
+      double& rq = k == 2 ? a02 : a12;
+      if (apq == 0.0)
+      {
+        continue;
+      }
+      const double difference = diagonal[q] - diagonal[p];
+      double t;
+      double c;
+      if (std::abs(apq) < 1e-9 * std::abs(difference))
+      {
+        t = apq / difference;
+        c = 1.0 - 0.5 * t * t;
+      }
+      else
+      {
+        const double theta = difference / (2.0 * apq);
+        t = (theta >= 0.0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+        c = 1.0 / std::sqrt(t * t + 1.0);
+      }
+      const double s = t * c;
+      const double tau = s / (1.0 + c);
+      diagonal[p] -= t * apq;
+      diagonal[q] += t * apq;
+      apq = 0.0;
+      const double g = rp;
+      const double h = rq;
+      rp = g - s * (h + g * tau);
+      rq = h + s * (g - h * tau);
+      for (int i = 0; i < 3; ++i)
+      {
+        const double vp = V(i, p);
+        const double vq = V(i, q);
+        V(i, p) = vp - s * (vq + vp * tau);
+        V(i, q) = vq + s * (vp - vq * tau);
+      }
+    }
+  }
+  int m = diagonal[1] < diagonal[0] ? 1 : 0;
+  if (diagonal[2] < diagonal[m])
+  {
+    m = 2;
+  }
+  eigenvalue = std::ldexp(diagonal[m], exponent);
+  eigenvector = V.col(m);
+}
+
+namespace
+{
+
+/// A_i = Σ θ_i^jk N_ijk N_ijkᵀ over the star of v (eq. 4).
+Eigen::Matrix3d normalCovarianceMatrix(const VertexStars& stars, Index v,
+  const Eigen::MatrixX3d& normals, const Eigen::MatrixX3d& angles)
+{
+  Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+  for (Index s = stars.offsets[v]; s < stars.offsets[v + 1]; ++s)
+  {
+    const Index f = stars.faces[s];
+    const Eigen::Vector3d N = normals.row(f).transpose();
+    A.noalias() += angles(f, stars.corner[s]) * (N * N.transpose());
+  }
+  return A;
+}
+
+} // namespace
+
+NormalCovariance computeNormalCovariance(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const VertexStars& stars)
+{
+  const FaceGeometry geometry = computeFaceGeometry(vertices, faces);
+  const Index nV = stars.numberOfVertices();
+  NormalCovariance result;
+  result.smallestEigenvalue = Eigen::VectorXd::Zero(nV);
+  result.rulingDirection = Eigen::MatrixX3d::Zero(nV, 3);
+#pragma omp parallel for schedule(static)
+  for (Index v = 0; v < nV; ++v)
+  {
+    if (!hasEnergyTerm(stars, v))
+    {
+      continue;
+    }
+    double lambda = 0.0;
+    Eigen::Vector3d x;
+    smallestEigenpair(
+      normalCovarianceMatrix(stars, v, geometry.normals, geometry.angles), lambda, x);
+    result.smallestEigenvalue[v] = lambda;
+    result.rulingDirection.row(v) = x.transpose();
+  }
+  return result;
+}
+
+CovarianceEnergy::CovarianceEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars)
+  : VertexStarEnergy("CovarianceEnergy", faces, stars, false)
+  , eigenvectors_(static_cast<size_t>(stars.numberOfVertices()), Eigen::Vector3d::Zero())
+  , coloring_(colorFacesBySharedVertices(faces, stars))
+{
+}
+
+void CovarianceEnergy::addFaceContributions(
+  Index f, const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d& gradient) const
+{
+  // For each owner corner c (a vertex with a term), with x its eigenvector and θ_c its angle,
+  // ∂λ/∂A = x xᵀ gives ∂λ/∂N = σ_c = 2θ_c (xᵀN) x and ∂λ/∂θ_c = α_c = (xᵀN)² (eq. 10). Written
+  // with the face's edges E_k = f_{k+1} − f_k and M_k = N × E_k, shared by the three corners:
+  // - normal term (eq. 8): ∂N/∂f_t ᵀσ = N ((E_opposite(t) × N)·σ) / 2A, i.e. a multiple of N at
+  //   each vertex: with u = E_c, w = −E_{c−1}, n_u = u·(N × σ)/2A = −σ·M_c/2A and
+  //   n_w = w·(N × σ)/2A = σ·M_{c−1}/2A, corner c adds n_w − n_u at c, −n_w at c+1, n_u at c−1;
+  // - tip angle term (eq. 9): ∇_{c+1} θ_c = −M_c/|E_c|², ∇_{c−1} θ_c = −M_{c−1}/|E_{c−1}|²,
+  //   ∇_c θ_c = −(both); summed over the corners, edge k carries
+  //   δ_k = (α_k − α_{k+1}) / |E_k|²: +δ_k M_k at vertex k, −δ_k M_k at vertex k+1.
+  const double area = geometry_.areas[f];
+  if (!(area > 0.0))
+  {
+    return;
+  }
+  const Index corner[3] = { faces_(f, 0), faces_(f, 1), faces_(f, 2) };
+  if (!hasTerm_[corner[0]] && !hasTerm_[corner[1]] && !hasTerm_[corner[2]])
+  {
+    return;
+  }
+  const Eigen::Vector3d N = geometry_.normals.row(f).transpose();
+  const Eigen::Vector3d p[3] = { vertices.row(corner[0]).transpose(),
+    vertices.row(corner[1]).transpose(), vertices.row(corner[2]).transpose() };
+  Eigen::Vector3d M[3];
+  double inverseLength2[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const Eigen::Vector3d E = p[k == 2 ? 0 : k + 1] - p[k];
+    M[k] = N.cross(E);
+    inverseLength2[k] = 1.0 / E.squaredNorm();
+  }
+  double alpha[3] = { 0.0, 0.0, 0.0 };
+  double normalCoefficient[3] = { 0.0, 0.0, 0.0 };
+  const double inverseDoubleArea = 1.0 / (2.0 * area);
+  for (int c = 0; c < 3; ++c)
+  {
+    if (!hasTerm_[corner[c]])
+    {
+      continue;
+    }
+    const Eigen::Vector3d& x = eigenvectors_[static_cast<size_t>(corner[c])];
+    const double xN = x.dot(N);
+    alpha[c] = xN * xN;
+    const int next = c == 2 ? 0 : c + 1;
+    const int previous = c == 0 ? 2 : c - 1;
+    // σ·M_k = 2θ_c (xᵀN) (x·M_k)
+    const double sigmaScale = 2.0 * geometry_.angles(f, c) * xN * inverseDoubleArea;
+    const double nu = -sigmaScale * x.dot(M[c]);
+    const double nw = sigmaScale * x.dot(M[previous]);
+    normalCoefficient[c] += nw - nu;
+    normalCoefficient[next] -= nw;
+    normalCoefficient[previous] += nu;
+  }
+  double delta[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    delta[k] = (alpha[k] - alpha[k == 2 ? 0 : k + 1]) * inverseLength2[k];
+  }
+  for (int t = 0; t < 3; ++t)
+  {
+    const int previous = t == 0 ? 2 : t - 1;
+    const Eigen::Vector3d g =
+      normalCoefficient[t] * N + delta[t] * M[t] - delta[previous] * M[previous];
+    gradient(corner[t], 0) += g[0];
+    gradient(corner[t], 1) += g[1];
+    gradient(corner[t], 2) += g[2];
+  }
+}
+
+double CovarianceEnergy::evaluate(
+  const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms)
+{
+  const Index nV = stars_.numberOfVertices();
+  beginEvaluation(vertices); // N_ijk, A_ijk, θ
+
+#pragma omp parallel for schedule(static)
+  for (Index v = 0; v < nV; ++v)
+  {
+    if (!hasTerm_[v])
+    {
+      terms_[v] = 0.0;
+      continue;
+    }
+    // λ_i = λ_min(A_i), A_i = Σ θ N Nᵀ (eq. 3–4), and its unit eigenvector x.
+    smallestEigenpair(normalCovarianceMatrix(stars_, v, geometry_.normals, geometry_.angles),
+      terms_[v], eigenvectors_[static_cast<size_t>(v)]);
+  }
+  if (gradient)
+  {
+    // Face by face (the three corners' owners share the face's geometry), added to the face's
+    // vertices chunk by chunk, the chunks of a group in parallel (no two share a vertex: no race,
+    // the same sums for any thread count; FaceColoring).
+    if (gradient->rows() != nV)
+    {
+      gradient->resize(nV, 3);
+    }
+    gradient->setZero();
+    Eigen::MatrixX3d& g = *gradient;
+    for (Index group = 0; group < coloring_.numberOfGroups(); ++group)
+    {
+      const Index begin = coloring_.groupOffsets[static_cast<size_t>(group)];
+      const Index end = coloring_.groupOffsets[static_cast<size_t>(group) + 1];
+#pragma omp parallel for schedule(dynamic, 1)
+      for (Index i = begin; i < end; ++i)
+      {
+        const Index chunk = coloring_.chunks[static_cast<size_t>(i)];
+        const Index lastFace =
+          std::min(coloring_.numberOfFaces, (chunk + 1) * coloring_.chunkSize);
+        for (Index f = chunk * coloring_.chunkSize; f < lastFace; ++f)
+        {
+          addFaceContributions(f, vertices, g);
+        }
+      }
+    }
+  }
+  return finishEvaluation(gradient, vertexTerms); // E^λ = Σ λ_i
+}
+
+} // namespace developability

@@ -1,0 +1,70 @@
+#include "developability/energy/Energy.h"
+
+#include "developability/energy/CombinatorialEnergy.h"
+#include "developability/energy/CovarianceEnergy.h"
+#include "developability/energy/CovarianceMaxEnergy.h"
+#include "developability/Errors.h"
+#include "developability/energy/IntrinsicEnergy.h"
+
+#include <string>
+
+#include <array>
+
+namespace developability
+{
+namespace
+{
+constexpr std::array<const char*, 6> kEnergyTypeNames = { "Covariance", "CovarianceMax",
+  "Combinatorial", "CombinatorialMax", "IntrinsicCovariance", "IntrinsicMaxWidth" };
+}
+
+const char* energyTypeName(EnergyType type)
+{
+  const int index = static_cast<int>(type);
+  return index >= 0 && index < static_cast<int>(kEnergyTypeNames.size()) ? kEnergyTypeNames[index]
+                                                                         : "Unknown";
+}
+
+bool parseEnergyType(const std::string& text, EnergyType& type)
+{
+  for (size_t k = 0; k < kEnergyTypeNames.size(); ++k)
+  {
+    if (text == kEnergyTypeNames[k])
+    {
+      type = static_cast<EnergyType>(k);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool isEnergyTypeImplemented(EnergyType type)
+{
+  const int value = static_cast<int>(type);
+  return value >= static_cast<int>(EnergyType::Covariance) &&
+    value <= static_cast<int>(EnergyType::IntrinsicMaxWidth);
+}
+
+std::unique_ptr<DevelopabilityEnergy> createEnergy(
+  EnergyType type, const Eigen::MatrixX3i& faces, const VertexStars& stars)
+{
+  switch (type)
+  {
+    case EnergyType::Covariance:
+      return std::make_unique<CovarianceEnergy>(faces, stars);
+    case EnergyType::CovarianceMax:
+      return std::make_unique<CovarianceMaxEnergy>(faces, stars);
+    case EnergyType::Combinatorial:
+      return std::make_unique<CombinatorialEnergy>(faces, stars);
+    case EnergyType::CombinatorialMax:
+      return std::make_unique<CombinatorialMaxEnergy>(faces, stars);
+    case EnergyType::IntrinsicCovariance:
+      return std::make_unique<IntrinsicCovarianceEnergy>(faces, stars);
+    case EnergyType::IntrinsicMaxWidth:
+      return std::make_unique<IntrinsicMaxWidthEnergy>(faces, stars);
+    default:
+      throw InvalidInputError("unknown energy type " + std::to_string(static_cast<int>(type)));
+  }
+}
+
+} // namespace developability

@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Reference outputs: every file `developability pipeline` writes with the default options, on
+# Data/bumpy_icosphere.obj and (when the test-mesh folder beside the checkout holds it) on the
+# Stanford bunny, is byte-identical to the recorded SHA-256 of ReferenceOutputs.sha256 — the
+# outputs of the engine before its code was reorganized. metrics.json is compared without the
+# entries that name the run rather than its result ("seconds", "input", "output_dir").
+# A change that is meant to change results must regenerate the file (--update) and say why.
+# usage: TestReferenceOutputs.sh DEVELOPABILITY_EXECUTABLE SOURCE_DIR MESH_DIR WORK_DIR [--update]
+set -u
+cli="$1"
+source_dir="$2"
+mesh_dir="$3"
+work="$4"
+update="${5:-}"
+reference="$source_dir/Testing/CLI/ReferenceOutputs.sha256"
+rm -rf "$work"
+mkdir -p "$work"
+failures=0
+fail() {
+  echo "FAIL: $*"
+  failures=$((failures + 1))
+}
+files="flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg metrics-result.json"
+
+run_case() { # run_case NAME INPUT
+  local name="$1" input="$2" dir="$work/$1"
+  echo "--- $name: developability pipeline $(basename "$input") (defaults)"
+  if ! "$cli" pipeline "$input" --output-dir "$dir" -q >"$work/$name.out" 2>&1; then
+    fail "pipeline on $name failed: $(head -c 400 "$work/$name.out")"
+    return
+  fi
+  /usr/bin/python3 - "$dir/metrics.json" "$dir/metrics-result.json" <<'PY' || fail "metrics.json of $name"
+import json, sys
+def strip(value):
+    if isinstance(value, dict):
+        return {k: strip(v) for k, v in value.items() if k not in ("seconds", "input", "output_dir")}
+    if isinstance(value, list):
+        return [strip(v) for v in value]
+    return value
+with open(sys.argv[1]) as source:
+    data = strip(json.load(source))
+with open(sys.argv[2], "w") as out:
+    json.dump(data, out, sort_keys=True, indent=1)
+PY
+  local file
+  for file in $files; do
+    [ -s "$dir/$file" ] || { fail "$name: no $file"; continue; }
+    (cd "$work" && sha256sum "$name/$file") >>"$work/actual.sha256"
+  done
+}
+
+run_case bumpy_icosphere "$source_dir/Data/bumpy_icosphere.obj"
+if [ -f "$mesh_dir/bunny.obj" ]; then
+  run_case bunny "$mesh_dir/bunny.obj"
+else
+  echo "skipped the bunny: $mesh_dir/bunny.obj not present (only the bumpy icosphere compared)"
+fi
+
+if [ "$update" = --update ]; then
+  cp "$work/actual.sha256" "$reference"
+  echo "wrote $reference"
+  exit 0
+fi
+compared=0
+while read -r sum path; do
+  expected=$(awk -v p="$path" '$2 == p { print $1 }' "$reference")
+  if [ -z "$expected" ]; then
+    fail "$path has no reference in ReferenceOutputs.sha256"
+  elif [ "$expected" != "$sum" ]; then
+    fail "$path differs from its reference (sha256 $sum, expected $expected)"
+  else
+    compared=$((compared + 1))
+  fi
+done <"$work/actual.sha256"
+echo "compared $compared files with their references"
+[ "$failures" -eq 0 ] && [ "$compared" -ge 7 ] || { echo "$failures failure(s)"; exit 1; }
+echo "pipeline outputs equal the reference outputs byte for byte"
