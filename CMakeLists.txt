@@ -133,8 +133,9 @@ else()
 endif()
 
 # ---------------------------------------------------------------------------
-# Command-line program and tests
+# Command-line program, examples and tests
 # ---------------------------------------------------------------------------
+add_subdirectory(Apps/developability)
 add_subdirectory(Examples)
 add_subdirectory(Data)
 if(DEVELOPABILITY_BUILD_TESTING)

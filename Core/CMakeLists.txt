@@ -43,3 +43,14 @@ endif()
 target_compile_options(DevelopabilityCore PRIVATE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 set_target_properties(DevelopabilityCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# Installed and exported as Developability::Core (find_package(Developability)): the static library
+# and its headers (include/developability/<section>/...). The filters link it privately.
+set_target_properties(DevelopabilityCore PROPERTIES EXPORT_NAME Core)
+install(TARGETS DevelopabilityCore EXPORT DevelopabilityCoreTargets
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}" COMPONENT development)
+install(DIRECTORY include/developability DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+  COMPONENT development FILES_MATCHING PATTERN "*.h")
+install(EXPORT DevelopabilityCoreTargets NAMESPACE Developability::
+  FILE DevelopabilityCore-targets.cmake
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/Developability" COMPONENT development)

@@ -4,9 +4,9 @@
 #include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
-#include "developability/flow/DevelopabilityFlow.h"
 #include "developability/Errors.h"
 #include "developability/cut/SeamCut.h"
+#include "developability/energy/Energy.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -294,7 +294,7 @@ int vtkDevelopabilitySeamCutFilter::RequestData(vtkInformation* vtkNotUsed(reque
       return 1; // no surface cells: empty outputs
     }
 
-    // E_i and r_i: from the input's arrays, or evaluated as the flow does with 0 iterations.
+    // E_i and r_i: from the input's arrays, or evaluated on the (already validated) mesh.
     CutInputs inputs;
     vtkDataArray* energyArray =
       pointArrayWithComponents(source, vtkDevelopabilityArrayNames::DevelopabilityEnergy, 1);
@@ -318,20 +318,9 @@ int vtkDevelopabilitySeamCutFilter::RequestData(vtkInformation* vtkNotUsed(reque
 
     if (evaluate)
     {
-      developability::DevelopabilityFlowOptions flowOptions;
-      flowOptions.energyType = static_cast<developability::EnergyType>(this->EnergyType);
-      flowOptions.maximumIterations = 0; // evaluate only: same vertices, same order
-      flowOptions.subdivisionLevels = 0;
-      flowOptions.remesh = false;
-      developability::Progress progress;
-      progress.report = [this](double fraction) { this->UpdateProgress(0.4 * fraction); };
-      const developability::DevelopabilityFlowResult evaluated =
-        developability::runDevelopabilityFlow(source.mesh, flowOptions, progress);
-      if (evaluated.connectivityChanged ||
-        evaluated.mesh.numberOfVertices() != source.mesh.numberOfVertices())
-      {
-        throw std::logic_error("evaluating the energy changed the mesh");
-      }
+      const developability::DevelopabilityEvaluation evaluated =
+        developability::evaluateDevelopability(
+          source.mesh, static_cast<developability::EnergyType>(this->EnergyType));
       if (!energyArray)
       {
         inputs.vertexEnergy = evaluated.vertexEnergy;

@@ -1,6 +1,7 @@
 # Plain-VTK mode only (included from the top-level CMakeLists.txt after vtk_module_build):
 # the Python wrapping of Developability::Filters and the CMake package config of the install
-# tree (lib/cmake/Developability/DevelopabilityConfig.cmake → Developability::Filters).
+# tree (lib/cmake/Developability/DevelopabilityConfig.cmake → Developability::Filters and
+# Developability::Core).
 
 # ---------------------------------------------------------------------------
 # Python: `from developability import vtkDevelopabilityFlowFilter` with PYTHONPATH set to
@@ -67,6 +68,11 @@ set(DEVELOPABILITY_VTK_DIR "${VTK_DIR}")
 set(DEVELOPABILITY_EXPORTED_VTK_COMPONENTS
   "CommonCore CommonDataModel CommonExecutionModel FiltersCore ParallelCore")
 set(developability_cmake_dir "${CMAKE_INSTALL_LIBDIR}/cmake/Developability")
+if(OpenMP_CXX_FOUND)
+  set(DEVELOPABILITY_CORE_USES_OPENMP TRUE)
+else()
+  set(DEVELOPABILITY_CORE_USES_OPENMP FALSE)
+endif()
 configure_package_config_file(
   "${PROJECT_SOURCE_DIR}/cmake/DevelopabilityConfig.cmake.in"
   "${CMAKE_BINARY_DIR}/cmake-install/DevelopabilityConfig.cmake"

@@ -5,6 +5,7 @@ add_executable(DevelopabilityCoreTests
   TestCovarianceMaxEnergy.cpp
   TestDevelopabilityFlow.cpp
   TestEnergyAssembly.cpp
+  TestEvaluateDevelopability.cpp
   TestFlatten.cpp
   TestHalfedgeMesh.cpp
   TestIntrinsicEnergy.cpp

@@ -33,7 +33,13 @@ set(expected
   include/developability/DevelopabilityFiltersModule.h
   lib/cmake/Developability/DevelopabilityConfig.cmake
   lib/cmake/Developability/DevelopabilityConfigVersion.cmake
-  lib/cmake/Developability/DevelopabilityFilters-targets.cmake)
+  lib/cmake/Developability/DevelopabilityFilters-targets.cmake
+  lib/cmake/Developability/DevelopabilityCore-targets.cmake
+  include/developability/Errors.h
+  include/developability/energy/Energy.h
+  include/developability/flow/DevelopabilityFlow.h
+  include/developability/pattern/CuttingPattern.h
+  lib/libDevelopabilityCore.a)
 if(PYTHON_DESTINATION)
   list(APPEND expected "${PYTHON_DESTINATION}/developability/__init__.py")
 endif()
@@ -61,7 +67,8 @@ run("${WORK_DIR}/consumer/DevelopablePattern" "${SOURCE_DIR}/Data/bumpy_icospher
 if(NOT EXISTS "${WORK_DIR}/layout.vtp")
   message(FATAL_ERROR "the consumer wrote no layout")
 endif()
-message(STATUS "find_package(Developability) consumer built and ran")
+run("${WORK_DIR}/consumer/EvaluateSphere")
+message(STATUS "find_package(Developability) consumers (Filters and Core) built and ran")
 
 # The installed Python package imports from the prefix alone.
 if(PYTHON_DESTINATION AND PYTHON_EXECUTABLE)

@@ -3,12 +3,12 @@
 #include "developability/energy/CombinatorialEnergy.h"
 #include "developability/energy/CovarianceEnergy.h"
 #include "developability/energy/CovarianceMaxEnergy.h"
-#include "developability/Errors.h"
 #include "developability/energy/IntrinsicEnergy.h"
-
-#include <string>
+#include "developability/Errors.h"
+#include "developability/mesh/MeshGeometry.h"
 
 #include <array>
+#include <string>
 
 namespace developability
 {
@@ -65,6 +65,21 @@ std::unique_ptr<DevelopabilityEnergy> createEnergy(
     default:
       throw InvalidInputError("unknown energy type " + std::to_string(static_cast<int>(type)));
   }
+}
+
+DevelopabilityEvaluation evaluateDevelopability(const TriangleMesh& mesh, EnergyType type)
+{
+  const HalfedgeMesh connectivity(mesh.faces, mesh.numberOfVertices());
+  const VertexStars stars = buildVertexStars(connectivity);
+  const std::unique_ptr<DevelopabilityEnergy> energy = createEnergy(type, mesh.faces, stars);
+  DevelopabilityEvaluation evaluation;
+  // E_i of the chosen energy, Ω_i from the tip angles, r_i from A_i = Σ θ N Nᵀ (eq. 4).
+  evaluation.totalEnergy = energy->evaluate(mesh.vertices, nullptr, &evaluation.vertexEnergy);
+  evaluation.gaussianCurvature =
+    computeAngleDefects(computeFaceGeometry(mesh.vertices, mesh.faces), stars);
+  evaluation.rulingDirection =
+    computeNormalCovariance(mesh.vertices, mesh.faces, stars).rulingDirection;
+  return evaluation;
 }
 
 } // namespace developability

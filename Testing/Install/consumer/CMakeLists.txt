@@ -19,3 +19,7 @@ target_link_libraries(DevelopablePattern PRIVATE Developability::Filters
   VTK::IOGeometry VTK::IOPLY VTK::IOXML VTK::IOLegacy)
 vtk_module_autoinit(TARGETS DevelopablePattern
   MODULES VTK::IOGeometry VTK::IOPLY VTK::IOXML VTK::IOLegacy)
+
+# The engine alone: Developability::Core brings Eigen (and OpenMP), no VTK.
+add_executable(EvaluateSphere "${CMAKE_CURRENT_LIST_DIR}/EvaluateSphere.cpp")
+target_link_libraries(EvaluateSphere PRIVATE Developability::Core)

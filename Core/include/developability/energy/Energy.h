@@ -3,11 +3,12 @@
 /// The common interface of the developability energies of paper §4.1: each is a sum over vertices
 /// of a per-vertex term E_i, none area-weighted.
 ///
-/// Conventions (SPEC §4): a vertex contributes no term of its own when it is a boundary vertex or
+/// Conventions: a vertex contributes no term of its own when it is a boundary vertex or
 /// has fewer than four incident faces (valence-3 "triple points", §4.1.4); it still moves through
 /// its neighbours' terms.
 
 #include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/TriangleMesh.h"
 
 #include <Eigen/Core>
 
@@ -17,7 +18,8 @@
 namespace developability
 {
 
-/// The energies of §4.1 / App. B, with the fixed enumeration values of SPEC §3.
+/// The energies of §4.1 / App. B, with their fixed enumeration values (the filters' and the
+/// plugin's EnergyType).
 enum class EnergyType : int
 {
   Covariance = 0,          ///< E^λ, eq. 3–4, gradient eq. 10
@@ -28,7 +30,7 @@ enum class EnergyType : int
   IntrinsicMaxWidth = 5,   ///< App. B.5.1
 };
 
-/// The enumeration text of SPEC §3 ("Covariance", ...).
+/// The enumeration text ("Covariance", ...): the plugin's entry texts and the CLI's values.
 const char* energyTypeName(EnergyType type);
 /// Parses an enumeration text; returns false when @p text names no energy.
 bool parseEnergyType(const std::string& text, EnergyType& type);
@@ -61,5 +63,21 @@ public:
 /// outlive the energy. Throws InvalidInputError for a type this build does not implement.
 std::unique_ptr<DevelopabilityEnergy> createEnergy(
   EnergyType type, const Eigen::MatrixX3i& faces, const VertexStars& stars);
+
+/// What one evaluation of a mesh gives per vertex: the outputs of the flow, computed without moving
+/// anything (Seam Cut and the metrics evaluate meshes that did not come from the flow).
+struct DevelopabilityEvaluation
+{
+  double totalEnergy = 0.0;          ///< Σ_i E_i
+  Eigen::VectorXd vertexEnergy;      ///< E_i (#V; zero where the vertex has no term)
+  Eigen::VectorXd gaussianCurvature; ///< Ω_i = 2π − Σθ at interior vertices, 0 on the boundary
+  Eigen::MatrixX3d rulingDirection;  ///< unit eigenvector of λ_min(A_i), eq. 4; (0,0,0) w/o term
+};
+
+/// Evaluates the energy @p type (§4.1) on @p mesh and the angle defects Ω_i and ruling directions
+/// r_i (eq. 4) at its vertices. Pre-condition: @p mesh is a valid manifold triangle mesh (validated
+/// by the caller, once; a non-manifold connectivity throws TopologyError). The values are scale
+/// invariant. Throws InvalidInputError for an energy type this build does not implement.
+DevelopabilityEvaluation evaluateDevelopability(const TriangleMesh& mesh, EnergyType type);
 
 } // namespace developability

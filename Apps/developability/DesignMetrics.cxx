@@ -152,9 +152,12 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
   const HalfedgeMesh connectivity(F, nV);
   const VertexStars stars = buildVertexStars(connectivity);
   const FaceGeometry geometry = computeFaceGeometry(V, F);
+  // Ω_i and the covariance energy's λ_i (paper eq. 3–4) in one evaluation.
+  const DevelopabilityEvaluation evaluation =
+    evaluateDevelopability(merged.mesh, EnergyType::Covariance);
 
   // Ω_i = 2π − Σ θ_i^jk at the interior vertices: max, mean, median of |Ω_i|, share below 1e-3.
-  const Eigen::VectorXd omega = computeAngleDefects(geometry, stars);
+  const Eigen::VectorXd& omega = evaluation.gaussianCurvature;
   std::vector<double> absOmega;
   for (Index v = 0; v < nV; ++v)
   {
@@ -184,9 +187,7 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
   }
 
   // Σλ_i over the vertices with a term (interior, at least four faces), paper eq. 3–4.
-  const std::unique_ptr<DevelopabilityEnergy> covariance =
-    createEnergy(EnergyType::Covariance, F, stars);
-  metrics.covarianceEnergy = covariance->evaluate(V, nullptr, nullptr);
+  metrics.covarianceEnergy = evaluation.totalEnergy;
   metrics.minAngleDeg = geometry.angles.minCoeff() * 180.0 / M_PI;
 
   // Distance of every point of the design to the reference surface (point to triangle).

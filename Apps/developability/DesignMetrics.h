@@ -1,6 +1,6 @@
 #pragma once
 /// @file DesignMetrics.h
-/// The quality metrics of SPEC §6 for one design — a flow result, a cut mesh or a flattened mesh —
+/// The quality metrics for one design — a flow result, a cut mesh or a flattened mesh —
 /// optionally measured against a reference surface (the mesh the design was made from): what
 /// `developability metrics` prints and `developability pipeline` writes to metrics.json.
 ///
@@ -64,7 +64,7 @@ struct DesignMetrics
 /// not a valid manifold triangle mesh (the message names the problems and their counts).
 DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference);
 
-/// One reported metric: its JSON key (SPEC §6 naming of build/bench.json), a label for the table
+/// One reported metric: its JSON key (the names of metrics.json and build/bench.json), a label for the table
 /// and its value.
 struct MetricEntry
 {

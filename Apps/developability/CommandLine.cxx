@@ -1,0 +1,428 @@
+// What the commands of `developability` share: the help text, reading and writing meshes,
+// parsing option values, running a filter with a progress bar.
+
+#include "CommandLine.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkOBJReader.h"
+#include "vtkOBJWriter.h"
+#include "vtkPLYReader.h"
+#include "vtkPLYWriter.h"
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkPolyDataReader.h"
+#include "vtkSTLReader.h"
+#include "vtkXMLPolyDataReader.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+namespace developability::cli
+{
+
+const char* const kUsage = R"(usage: developability <command> INPUT [options]
+
+Commands:
+  flow        evolve the mesh toward a piecewise developable surface (Developability Flow)
+  subdivide   regular 4-1 midpoint subdivision, no smoothing (Developability Subdivide)
+  cut         cut the mesh open along its seams into disk-like pieces (Developability Seam Cut)
+  flatten     flatten disk-like pieces into a true-scale layout (Developability Flatten)
+  pipeline    flow -> cut -> flatten in one go, every result and metrics.json into a directory
+  metrics     the quality metrics of a design, optionally against a reference surface
+
+INPUT: a surface mesh (.obj .ply .stl .vtp .vtk). Coincident points split by the reader (e.g. at
+OBJ texture seams) are merged unless --no-merge-coincident-points is given (flow, subdivide,
+cut); flatten never merges them.
+
+Options of every command:
+  -o, --output FILE               write the result (.vtp .obj .ply); without it only the summary
+                                  is printed (not pipeline, metrics)
+  --merge-coincident-points       merge points with identical coordinates (default; not flatten,
+                                  metrics)
+  --no-merge-coincident-points    keep coincident points apart (not flatten, metrics)
+  -q, --quiet                     no progress bar, no summary
+  -h, --help                      show this help
+
+Options of `flow` (defaults equal those of the Developability Flow filter):
+  --energy-type NAME              energy to minimize: Covariance (default), CovarianceMax,
+                                  Combinatorial, CombinatorialMax, IntrinsicCovariance,
+                                  IntrinsicMaxWidth
+  --optimizer NAME                LBFGS (default), GradientDescent, FixedStep
+  --maximum-iterations N          accepted steps per level, 0 = evaluate only (default 200)
+  --gradient-tolerance T          stop a level when |gradient| <= T * |gradient at its start|
+                                  (default 0.001)
+  --subdivision-levels L          coarse-to-fine schedule: L 4-1 subdivisions (default 2)
+  --remesh, --no-remesh           flip/collapse small-angle triangles (default on)
+  --small-angle-threshold DEG     corner angle below which remeshing acts (default 2)
+  --fidelity-weight W             penalty on the distance to the start positions (default 0)
+  --maximum-displacement D        largest distance a point may move, as a fraction of the
+                                  bounding-box diagonal, in [0, 1] (default 0.02; 0 = no limit)
+  --fixed-points-array NAME       point-data array whose non-zero points stay fixed
+  --step-size S                   FixedStep: largest move per step, fraction of the diagonal
+                                  (default 0.001)
+
+Options of `subdivide`:
+  --number-of-subdivisions N      levels of 4-1 subdivision (default 1)
+
+Options of `cut` (defaults equal those of the Developability Seam Cut filter):
+  --energy-threshold E            interior points with DevelopabilityEnergy > E are punctures the
+                                  cut passes through (the paper's epsilon; default 0.001)
+  --angle-defect-threshold A      interior points with |GaussianCurvature| > A radians are
+                                  punctures too (cone points; default 0.05)
+  --energy-type NAME              energy computed when INPUT has no DevelopabilityEnergy point
+                                  array (e.g. not a flow output): Covariance (default),
+                                  CovarianceMax, Combinatorial, CombinatorialMax,
+                                  IntrinsicCovariance, IntrinsicMaxWidth
+  --length-weight W               weight of the edge length in the cut's edge weight (default 1)
+  --ruling-weight W               weight of the misalignment with the rulings (default 1); the
+                                  two weights may not both be 0
+  With -o OUT.vtp (or .obj, .ply) the cut mesh goes to OUT.vtp and the seam polylines to
+  OUT.seams.vtp (always .vtp).
+
+Options of `flatten` (defaults equal those of the Developability Flatten filter):
+  INPUT is a mesh whose connected components are topological disks, typically the output of
+  `cut` (.vtp keeps its vtkOriginalPointIds). Coincident points are never merged: the duplicated
+  points along the seams are the cut (an .stl stores every triangle apart and flattens triangle
+  by triangle). A piece that is not a disk is an error naming the piece.
+  --piece-margin M                gap between the pieces of the layout, as a fraction of the
+                                  largest piece's extent, in [0, 10] (default 0.05)
+  --resolve-overlaps              split pieces whose layout overlaps itself between the crossing
+                                  boundary segments and flatten again (default)
+  --no-resolve-overlaps           keep overlapping pieces whole (a warning names their number)
+  --glue-cracks                   zip seam branches that end inside a piece closed while their
+                                  two sides lie on each other in the layout, and flatten again
+                                  (default; sides found by vtkOriginalPointIds or equal positions)
+  --no-glue-cracks                keep every seam of INPUT open
+  --crack-tolerance T             how close the two sides of a crack must lie to be glued, as a
+                                  fraction of the seam edge's length, in [0, 1] (default 0.02)
+  --boundary-mode MODE            what each piece's boundary keeps: BoundaryLengths (default: its
+                                  3D edge lengths, conformal, isometric on developable pieces) or
+                                  BoundaryAngles (its 3D corner angles; the lengths follow)
+  --svg FILE                      also write the cutting pattern as SVG: one outline per piece,
+                                  a label P<k> per piece, the same label a<n> on both sides of
+                                  every seam (sides found by vtkOriginalPointIds, or by equal 3D
+                                  positions when INPUT lacks that array)
+  --units U                       what one input length unit is in the SVG: mm (default), cm, m,
+                                  in or px (true scale; needs --svg)
+  --glue-tabs                     add a glue tab (class glue-tab) along one side of every seam:
+                                  the side of the piece with the smaller number, outside the
+                                  piece, a trapezoid with about 45 degree ends; a tab that would
+                                  cover a piece or another tab is halved, then left out (needs
+                                  --svg)
+  --tab-width W                   width of the glue tabs in input length units (default 2 % of
+                                  the largest piece's extent; needs --glue-tabs)
+  --score-lines                   add dashed score lines (class score-line) along the rulings of
+                                  the bent parts, about every 5 % of a piece's extent, to bend the
+                                  sheet along; needs --svg and the point data RulingDirection of
+                                  `flow` in INPUT (kept by `cut`)
+  With -o OUT.vtp (or .obj, .ply) the 3D mesh with its texture coordinates goes to OUT.vtp and
+  the flat layout (z = 0) to OUT.layout.vtp (always .vtp).
+
+Options of `pipeline` (developability pipeline INPUT --output-dir DIR [options]):
+  Runs flow -> cut -> flatten with the filters' defaults, printing each stage's summary as it
+  finishes and the metrics table (see `metrics`) at the end, and writes into DIR (created when
+  missing): flow.vtp, cut.vtp, seams.vtp, flat.vtp, layout.vtp, the cutting pattern pattern.svg
+  (mm, with glue tabs and score lines, as flatten --glue-tabs --score-lines) and metrics.json.
+  --output-dir DIR                the directory of the results (required; -o does not apply)
+  The options of `flow` above (--energy-type, --optimizer, --maximum-iterations,
+  --gradient-tolerance, --subdivision-levels, --remesh, --no-remesh, --small-angle-threshold,
+  --fidelity-weight, --fixed-points-array, --step-size) and --[no-]merge-coincident-points
+  apply to the flow (and the merge flags to the cut); -q prints nothing.
+  metrics.json is one JSON object: "input", "output_dir", "energy" (the flow's EnergyType), the
+  metrics of flat.vtp against INPUT (the keys of `metrics` below), "stages" with one object per
+  stage, each with its wall time "seconds" — "flow" (also "vertices", "triangles",
+  "iterations", "initial_energy", "final_energy" of the flow's energy), "cut" ("punctures",
+  "pieces", "seam_length"), "flatten" ("pieces", "overlap_splits", "glued_crack_edges"),
+  "pattern" ("outlines", "seam_label_pairs", "glue_tabs", "score_lines"), "metrics" — and
+  "seconds", the wall time of the whole pipeline (reading and writing included).
+
+Options of `metrics` (developability metrics INPUT [REFERENCE] [options]):
+  Prints the metrics of INPUT (a flow, cut or flattened mesh; with REFERENCE, e.g. the mesh the
+  design was made from, also its distance to that surface) as a table: label, value, JSON key.
+  The angle defects and Σλ are those of INPUT with its coincident points merged (a cut or
+  flattened mesh has one copy of every seam point per side: merged, it is the closed surface).
+  --metrics-json FILE             also write the metrics as one JSON object: "input",
+                                  "reference" (with REFERENCE) and the keys below
+  -q, --quiet                     no table
+  The metrics (JSON key: meaning), always:
+  vertices                        points of INPUT (polygons triangulated), as read
+  triangles                       its triangles
+  coincident_points_merged        points merged into another one at the same position
+  interior_vertices               merged vertices with faces and no boundary edge
+  max_abs_angle_defect            largest |Ω_i| over the interior vertices, Ω_i = 2π − Σθ_i the
+                                  angle defect (radians; 0 without interior vertices)
+  mean_abs_angle_defect           mean |Ω_i| over them (radians)
+  median_abs_angle_defect         median |Ω_i| over them (radians)
+  flat_fraction                   share of them with |Ω_i| < 1e-3 rad, in [0, 1] (the table shows
+                                  %; 1 without interior vertices)
+  energy_vertices                 interior vertices with at least 4 faces
+  covariance_energy               Σλ_i over those: the covariance energy (paper eq. 3–4), the
+                                  flow's TotalEnergy for EnergyType Covariance
+  min_angle_deg                   smallest corner angle of all triangles (degrees)
+  With REFERENCE:
+  max_distance_pct                largest distance of INPUT's points to the REFERENCE surface
+                                  (point to triangle), % of REFERENCE's bounding-box diagonal
+  mean_distance_pct               mean of these distances, % of that diagonal
+  reference_diagonal              REFERENCE's bounding-box diagonal (length units)
+  When INPUT is cut (cell data PatchId and field data NumberOfPieces) or has seams:
+  pieces                          NumberOfPieces (after `flatten`: its pieces, overlap splits
+                                  included)
+  seam_edges                      cut edges: edges of the merged mesh whose two sides are boundary
+                                  edges of INPUT
+  seam_length                     their total length (length units)
+  When INPUT carries Flatten's field data (each when present):
+  mean_abs_log_conformal_factor   MeanAbsLogConformalFactor: mean |log σ| of the flattening
+  max_abs_log_conformal_factor    MaxAbsLogConformalFactor: max |log σ|
+  max_quasi_conformal_distortion  MaxQuasiConformalDistortion (1 = conformal)
+  flipped_triangles               FlippedTriangles
+  overlapping_pieces              OverlappingPieces: pieces whose layout overlaps itself
+
+The flow output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and
+field data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). The cut mesh carries
+point data vtkOriginalPointIds, cell data PatchId and field data NumberOfPieces, SeamLength; the
+seams carry cell data Length. The flattened mesh and the layout carry the texture coordinates
+"Texture Coordinates" (true scale), point data LogConformalFactor, cell data
+QuasiConformalDistortion, AreaDistortion, PatchId and field data MeanAbsLogConformalFactor,
+MaxAbsLogConformalFactor, MaxQuasiConformalDistortion, FlippedTriangles, NumberOfPieces,
+OverlappingPieces, OverlapSplits.
+OMP_NUM_THREADS sets the number of threads; results do not depend on it.
+
+Exit status: 0 on success, 1 when reading, validating, computing or writing fails, 2 on usage
+errors.
+)";
+
+std::string lowerExtension(const std::string& path)
+{
+  const size_t dot = path.find_last_of('.');
+  const size_t slash = path.find_last_of('/');
+  if (dot == std::string::npos || (slash != std::string::npos && slash > dot))
+  {
+    return "";
+  }
+  std::string extension = path.substr(dot);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension;
+}
+
+template <class Reader>
+vtkSmartPointer<Reader> makeReader(const std::string& path)
+{
+  auto reader = vtkSmartPointer<Reader>::New();
+  reader->SetFileName(path.c_str());
+  return reader;
+}
+
+vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
+{
+  if (!std::ifstream(path).good())
+  {
+    throw RunError{ "cannot open input file '" + path + "'" };
+  }
+  const std::string extension = lowerExtension(path);
+  vtkSmartPointer<vtkAlgorithm> reader;
+  if (extension == ".obj")
+  {
+    reader = makeReader<vtkOBJReader>(path);
+  }
+  else if (extension == ".ply")
+  {
+    reader = makeReader<vtkPLYReader>(path);
+  }
+  else if (extension == ".stl")
+  {
+    auto stl = makeReader<vtkSTLReader>(path);
+    stl->MergingOff(); // the filter merges coincident points itself (stable order)
+    reader = stl;
+  }
+  else if (extension == ".vtp")
+  {
+    reader = makeReader<vtkXMLPolyDataReader>(path);
+  }
+  else if (extension == ".vtk")
+  {
+    reader = makeReader<vtkPolyDataReader>(path);
+  }
+  else
+  {
+    throw RunError{ "unsupported input format '" + extension + "' of '" + path +
+      "' (supported: .obj .ply .stl .vtp .vtk)" };
+  }
+  MessageCollector messages;
+  messages.observe(reader, false);
+  reader->Update();
+  if (!messages.errors().empty())
+  {
+    throw RunError{ "cannot read '" + path + "': " + messages.errors().front() };
+  }
+  vtkSmartPointer<vtkPolyData> surface = vtkPolyData::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!surface || surface->GetNumberOfPoints() == 0)
+  {
+    throw RunError{ "'" + path + "' contains no surface mesh" };
+  }
+  return surface;
+}
+
+/// Runs @p writer (a vtkWriter or vtkXMLWriter) and turns failures into RunError.
+template <class Writer>
+void runWriter(Writer* writer, vtkPolyData* surface, const std::string& path)
+{
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(surface);
+  MessageCollector messages;
+  messages.observe(writer, false);
+  const int ok = writer->Write();
+  if (!ok || !messages.errors().empty())
+  {
+    throw RunError{ "cannot write '" + path + "'" +
+      (messages.errors().empty() ? std::string() : ": " + messages.errors().front()) };
+  }
+}
+
+void writeSurface(vtkPolyData* surface, const std::string& path)
+{
+  const std::string extension = lowerExtension(path);
+  if (extension == ".vtp")
+  {
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    // Inline base64 rather than the default appended block: Debian 12's expat (2.5.0+deb12u5,
+    // with reparse deferral) makes VTK's XML readers fail on appended data of more than a few kB.
+    writer->SetDataModeToBinary();
+    runWriter(writer.Get(), surface, path);
+  }
+  else if (extension == ".obj")
+  {
+    vtkNew<vtkOBJWriter> writer;
+    runWriter(writer.Get(), surface, path);
+  }
+  else if (extension == ".ply")
+  {
+    vtkNew<vtkPLYWriter> writer;
+    writer->SetFileTypeToBinary();
+    runWriter(writer.Get(), surface, path);
+  }
+  else
+  {
+    throw RunError{ "unsupported output format '" + extension + "' of '" + path +
+      "' (supported: .vtp .obj .ply)" };
+  }
+}
+
+int parseInteger(const std::string& option, const std::string& text, long lo, long hi)
+{
+  char* end = nullptr;
+  const long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < lo || value > hi)
+  {
+    throw UsageError{ option + " expects an integer in [" + std::to_string(lo) + ", " +
+      std::to_string(hi) + "], got '" + text + "'" };
+  }
+  return static_cast<int>(value);
+}
+
+double parseNumber(const std::string& option, const std::string& text, double lo, double hi)
+{
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(value >= lo && value <= hi))
+  {
+    std::ostringstream range;
+    range << "[" << lo << ", " << hi << "]";
+    throw UsageError{ option + " expects a number in " + range.str() + ", got '" + text + "'" };
+  }
+  return value;
+}
+
+/// The EnergyType value of an --energy-type text (the XML entry texts).
+int parseEnergyType(const std::string& name)
+{
+  const int type = vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(name.c_str());
+  if (type < 0)
+  {
+    throw UsageError{ "unknown or unavailable --energy-type '" + name +
+      "' (available: Covariance, CovarianceMax, Combinatorial, CombinatorialMax, "
+      "IntrinsicCovariance, IntrinsicMaxWidth)" };
+  }
+  return type;
+}
+
+double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple)
+{
+  vtkDataArray* array = vtkDataArray::SafeDownCast(data->GetFieldData()->GetAbstractArray(name));
+  return array && tuple < array->GetNumberOfTuples() ? array->GetComponent(tuple, 0) : 0.0;
+}
+
+/// Runs @p filter on @p input with a progress bar (unless @p quiet), reports its warnings and
+/// turns its errors into RunError. Returns the wall time in seconds.
+double updateFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char* label, bool quiet)
+{
+  filter->SetInputData(input);
+  MessageCollector messages;
+  messages.observe(filter, true);
+  const auto start = std::chrono::steady_clock::now();
+  {
+    ProgressBar bar(filter, label, !quiet);
+    filter->Update();
+  }
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const std::string& warning : messages.warnings())
+  {
+    std::cerr << "developability: warning: " << warning << "\n";
+  }
+  if (!messages.errors().empty())
+  {
+    throw RunError{ messages.errors().front() };
+  }
+  return seconds;
+}
+
+/// Reads the input, runs @p filter on it (updateFilter()) and writes the output. Returns the wall
+/// time of the filter in seconds.
+double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label)
+{
+  vtkSmartPointer<vtkPolyData> surface = readSurface(common.input);
+  const double seconds = updateFilter(filter, surface, label, common.quiet);
+  if (!common.output.empty())
+  {
+    writeSurface(filter->GetOutput(), common.output);
+  }
+  return seconds;
+}
+
+/// Writes @p text to @p path; a file that cannot be written is a RunError.
+void writeTextFile(const std::string& path, const std::string& text)
+{
+  std::ofstream file(path);
+  file << text;
+  file.close();
+  if (!file)
+  {
+    throw RunError{ "cannot write '" + path + "'" };
+  }
+}
+
+/// The metrics of @p design (against @p reference, may be null), errors as RunError naming
+/// @p name.
+developability::DesignMetrics measureDesign(
+  vtkPolyData* design, vtkPolyData* reference, const std::string& name)
+{
+  try
+  {
+    return developability::computeDesignMetrics(design, reference);
+  }
+  catch (const std::exception& error)
+  {
+    throw RunError{ "cannot measure '" + name + "': " + error.what() };
+  }
+}
+
+} // namespace developability::cli

@@ -1,0 +1,370 @@
+#pragma once
+/// @file CommandLine.h
+/// What the commands of the `developability` program share: errors, reading and writing meshes,
+/// option parsing, running a filter with a progress bar, and the summary lines that more than one
+/// command prints. One source file per command (FlowCommand.cxx, …) holds its run function.
+
+#include "DesignMetrics.h"
+
+#include "developability/pattern/CuttingPattern.h"
+
+#include "vtkDevelopabilityFlattenFilter.h"
+#include "vtkDevelopabilityFlowFilter.h"
+#include "vtkDevelopabilitySeamCutFilter.h"
+
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <unistd.h>
+
+#include <cctype>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+class vtkPolyDataAlgorithm;
+
+namespace developability::cli
+{
+
+/// Thrown for command-line mistakes (exit code 2).
+struct UsageError
+{
+  std::string message;
+};
+/// Thrown for failures while running (exit code 1).
+struct RunError
+{
+  std::string message;
+};
+
+/// The text of `developability --help`.
+extern const char* const kUsage;
+
+/// The extension of @p path in lower case, with its dot ("" when there is none).
+std::string lowerExtension(const std::string& path);
+
+/// Collects the text of VTK error (and optionally warning) events instead of printing them.
+class MessageCollector
+{
+public:
+  void observe(vtkObject* object, bool warnings)
+  {
+    vtkNew<vtkCallbackCommand> callback;
+    callback->SetClientData(this);
+    callback->SetCallback(&MessageCollector::onMessage);
+    object->AddObserver(vtkCommand::ErrorEvent, callback);
+    if (warnings)
+    {
+      object->AddObserver(vtkCommand::WarningEvent, callback);
+    }
+  }
+  const std::vector<std::string>& errors() const { return errors_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+private:
+  static std::string strip(const char* text)
+  {
+    // VTK messages look like "ERROR: In file, line N\nvtkClass (0x...): message".
+    std::string message = text ? text : "";
+    const size_t marker = message.find("): ");
+    if (marker != std::string::npos)
+    {
+      message = message.substr(marker + 3);
+    }
+    while (!message.empty() && std::isspace(static_cast<unsigned char>(message.back())))
+    {
+      message.pop_back();
+    }
+    return message;
+  }
+  static void onMessage(vtkObject*, unsigned long event, void* clientData, void* callData)
+  {
+    auto* self = static_cast<MessageCollector*>(clientData);
+    const std::string text = strip(static_cast<const char*>(callData));
+    (event == vtkCommand::ErrorEvent ? self->errors_ : self->warnings_).push_back(text);
+  }
+  std::vector<std::string> errors_;
+  std::vector<std::string> warnings_;
+};
+
+/// A progress bar on stderr, drawn only when stderr is a terminal.
+class ProgressBar
+{
+public:
+  ProgressBar(vtkAlgorithm* algorithm, const std::string& label, bool enabled)
+    : label_(label)
+    , enabled_(enabled && isatty(STDERR_FILENO))
+  {
+    if (enabled_)
+    {
+      vtkNew<vtkCallbackCommand> callback;
+      callback->SetClientData(this);
+      callback->SetCallback(&ProgressBar::onProgress);
+      algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
+    }
+  }
+  ~ProgressBar()
+  {
+    if (enabled_ && drawn_)
+    {
+      std::fprintf(stderr, "\n");
+    }
+  }
+
+private:
+  static void onProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+  {
+    auto* self = static_cast<ProgressBar*>(clientData);
+    const double fraction = *static_cast<double*>(callData);
+    const int percent = static_cast<int>(100.0 * fraction);
+    if (percent == self->lastPercent_)
+    {
+      return;
+    }
+    self->lastPercent_ = percent;
+    const int width = 40;
+    const int filled = width * percent / 100;
+    std::fprintf(stderr, "\r%s [%s%s] %3d%%", self->label_.c_str(),
+      std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), percent);
+    std::fflush(stderr);
+    self->drawn_ = true;
+  }
+  std::string label_;
+  bool enabled_;
+  bool drawn_ = false;
+  int lastPercent_ = -1;
+};
+
+/// Reads the surface of @p path (.obj .ply .stl .vtp .vtk); failures are RunErrors.
+vtkSmartPointer<vtkPolyData> readSurface(const std::string& path);
+
+/// Writes @p surface to @p path by its extension (.vtp .obj .ply); failures are RunErrors.
+void writeSurface(vtkPolyData* surface, const std::string& path);
+
+/// The integer @p text of @p option, in [@p lo, @p hi]; otherwise a UsageError.
+int parseInteger(const std::string& option, const std::string& text, long lo, long hi);
+
+/// The number @p text of @p option, in [@p lo, @p hi]; otherwise a UsageError.
+double parseNumber(const std::string& option, const std::string& text, double lo, double hi);
+
+/// The EnergyType value of an --energy-type text (the XML entry texts).
+int parseEnergyType(const std::string& name);
+
+/// Component 0 of tuple @p tuple of the field-data array @p name of @p data (0 when absent).
+double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple);
+
+/// Sets MergeCoincidentPoints of @p filter (flow, subdivide, cut). Returns true.
+template <class Filter>
+bool setMergeCoincidentPoints(Filter* filter, bool merge)
+{
+  filter->SetMergeCoincidentPoints(merge);
+  return true;
+}
+
+/// Flatten has no MergeCoincidentPoints: it never merges. Returns false, so that the
+/// option goes to the command's own handler.
+inline bool setMergeCoincidentPoints(vtkDevelopabilityFlattenFilter*, bool)
+{
+  return false;
+}
+
+/// What every command shares: INPUT, -o, -q, the merge flags, --help.
+struct CommonArguments
+{
+  std::string input;
+  std::string output;
+  bool quiet = false;
+  bool help = false;
+};
+
+/// Parses @p arguments of @p command. @p specific(option, value) handles the command's own options
+/// (value() fetches the option's value) and returns false for an unknown one.
+template <class Filter, class Specific>
+CommonArguments parseArguments(const std::string& command,
+  const std::vector<std::string>& arguments, Filter* filter, Specific specific)
+{
+  CommonArguments common;
+  for (size_t k = 0; k < arguments.size(); ++k)
+  {
+    const std::string& a = arguments[k];
+    auto value = [&]() -> std::string
+    {
+      if (k + 1 >= arguments.size())
+      {
+        throw UsageError{ a + " needs a value" };
+      }
+      return arguments[++k];
+    };
+    if (a == "-h" || a == "--help")
+    {
+      common.help = true;
+      return common;
+    }
+    else if (a == "-o" || a == "--output")
+    {
+      common.output = value();
+    }
+    else if ((a == "--merge-coincident-points" || a == "--no-merge-coincident-points") &&
+      setMergeCoincidentPoints(filter, a == "--merge-coincident-points"))
+    {
+      continue;
+    }
+    else if (a == "-q" || a == "--quiet")
+    {
+      common.quiet = true;
+    }
+    else if (!a.empty() && a[0] == '-')
+    {
+      if (!specific(a, value))
+      {
+        throw UsageError{ "unknown option '" + a + "' for " + command };
+      }
+    }
+    else if (common.input.empty())
+    {
+      common.input = a;
+    }
+    else
+    {
+      throw UsageError{ "unexpected argument '" + a + "' (one INPUT only)" };
+    }
+  }
+  if (common.input.empty())
+  {
+    throw UsageError{ command + " needs an INPUT mesh" };
+  }
+  if (!common.output.empty())
+  {
+    const std::string extension = lowerExtension(common.output);
+    if (extension != ".vtp" && extension != ".obj" && extension != ".ply")
+    {
+      throw UsageError{ "unsupported output format '" + extension +
+        "' (supported: .vtp .obj .ply)" };
+    }
+  }
+  return common;
+}
+
+/// Runs @p filter on @p input with a progress bar (unless @p quiet), reports its warnings and
+/// turns its errors into RunError. Returns the wall time in seconds.
+double updateFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char* label, bool quiet);
+
+/// Reads the input, runs @p filter on it (updateFilter()) and writes the output. Returns the wall
+/// time of the filter in seconds.
+double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label);
+
+/// Writes @p text to @p path; a file that cannot be written is a RunError.
+void writeTextFile(const std::string& path, const std::string& text);
+
+/// Applies the flow option @p a (value() fetches its value) to @p flow; false for an option that
+/// is not one of the flow's.
+template <class Value>
+bool parseFlowOption(vtkDevelopabilityFlowFilter* flow, const std::string& a, const Value& value)
+{
+  if (a == "--energy-type")
+  {
+    flow->SetEnergyType(parseEnergyType(value()));
+  }
+  else if (a == "--maximum-iterations")
+  {
+    flow->SetMaximumIterations(parseInteger(a, value(), 0, 100000));
+  }
+  else if (a == "--gradient-tolerance")
+  {
+    flow->SetGradientTolerance(parseNumber(a, value(), 0.0, 1.0));
+  }
+  else if (a == "--optimizer")
+  {
+    const std::string name = value();
+    const int type = vtkDevelopabilityFlowFilter::GetOptimizerFromName(name.c_str());
+    if (type < 0)
+    {
+      throw UsageError{ "unknown --optimizer '" + name +
+        "' (available: LBFGS, GradientDescent, FixedStep)" };
+    }
+    flow->SetOptimizer(type);
+  }
+  else if (a == "--step-size")
+  {
+    flow->SetStepSize(parseNumber(a, value(), 1e-6, 0.1));
+  }
+  else if (a == "--subdivision-levels")
+  {
+    flow->SetSubdivisionLevels(parseInteger(a, value(), 0, 4));
+  }
+  else if (a == "--remesh")
+  {
+    flow->RemeshOn();
+  }
+  else if (a == "--no-remesh")
+  {
+    flow->RemeshOff();
+  }
+  else if (a == "--small-angle-threshold")
+  {
+    flow->SetSmallAngleThreshold(parseNumber(a, value(), 0.01, 20.0));
+  }
+  else if (a == "--fidelity-weight")
+  {
+    flow->SetFidelityWeight(parseNumber(a, value(), 0.0, 1e9));
+  }
+  else if (a == "--maximum-displacement")
+  {
+    flow->SetMaximumDisplacement(parseNumber(a, value(), 0.0, 1.0));
+  }
+  else if (a == "--fixed-points-array")
+  {
+    flow->SetFixedPointsArray(value().c_str());
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// The summary line of a finished flow; @p written names the file written (may be empty).
+std::string flowSummary(
+  vtkDevelopabilityFlowFilter* flow, double seconds, const std::string& written);
+
+/// The summary line of a finished cut; @p written names the files written (may be empty).
+std::string cutSummary(
+  vtkDevelopabilitySeamCutFilter* cut, double seconds, const std::string& written);
+
+/// The summary line of a finished flatten; @p written names the files written.
+std::string flattenSummary(
+  vtkDevelopabilityFlattenFilter* flatten, double seconds, const std::vector<std::string>& written);
+
+/// The summary line of a written cutting pattern.
+std::string patternSummary(const developability::CuttingPatternSummary& pattern,
+  const developability::CuttingPatternOptions& options);
+
+/// The cutting pattern's input from Flatten's outputs (see FlattenCommand.cxx).
+developability::CuttingPatternInput cuttingPatternInput(vtkPolyData* mesh, bool scoreLines);
+
+/// Writes the SVG cutting pattern of @p input to @p svgFile; a file that cannot be written is a
+/// RunError.
+developability::CuttingPatternSummary writeCuttingPattern(
+  const developability::CuttingPatternInput& input,
+  const developability::CuttingPatternOptions& options, const std::string& svgFile);
+
+/// The metrics of @p design (against @p reference, may be null), errors as RunError naming
+/// @p name.
+developability::DesignMetrics measureDesign(
+  vtkPolyData* design, vtkPolyData* reference, const std::string& name);
+
+/// The commands: each parses its @p arguments (after the command name), runs and returns the
+/// exit code; usage errors are thrown as UsageError, failures as RunError.
+int runFlow(const std::vector<std::string>& arguments);
+int runSubdivide(const std::vector<std::string>& arguments);
+int runCut(const std::vector<std::string>& arguments);
+int runFlatten(const std::vector<std::string>& arguments);
+int runMetrics(const std::vector<std::string>& arguments);
+int runPipeline(const std::vector<std::string>& arguments);
+
+} // namespace developability::cli

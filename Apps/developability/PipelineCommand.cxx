@@ -1,0 +1,182 @@
+// `developability pipeline`: flow -> cut -> flatten -> cutting pattern -> metrics, every result
+// into one directory.
+
+#include "CommandLine.h"
+
+#include "vtkDevelopabilityArrayNames.h"
+
+#include "vtkNew.h"
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+#include <utility>
+
+namespace developability::cli
+{
+
+/// A JSON member of a pipeline stage.
+static developability::MetricEntry stageValue(const char* key, double value, bool isCount = false)
+{
+  developability::MetricEntry entry;
+  entry.key = key;
+  entry.value = value;
+  entry.isCount = isCount;
+  return entry;
+}
+
+int runPipeline(const std::vector<std::string>& arguments)
+{
+  using Clock = std::chrono::steady_clock;
+  using developability::MetricEntry;
+  const auto start = Clock::now();
+  vtkNew<vtkDevelopabilityFlowFilter> flow;
+  std::string outputDir;
+  const CommonArguments common = parseArguments("pipeline", arguments, flow.Get(),
+    [&](const std::string& a, const auto& value)
+    {
+      if (a == "--output-dir")
+      {
+        outputDir = value();
+        return true;
+      }
+      return parseFlowOption(flow.Get(), a, value);
+    });
+  if (common.help)
+  {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (!common.output.empty())
+  {
+    throw UsageError{ "pipeline writes its results into --output-dir DIR: -o does not apply" };
+  }
+  if (outputDir.empty())
+  {
+    throw UsageError{ "pipeline needs --output-dir DIR" };
+  }
+  std::error_code error;
+  std::filesystem::create_directories(outputDir, error);
+  if (error || !std::filesystem::is_directory(outputDir))
+  {
+    throw RunError{ "cannot create the output directory '" + outputDir + "'" +
+      (error ? ": " + error.message() : std::string()) };
+  }
+  auto inDir = [&outputDir](const char* name)
+  { return (std::filesystem::path(outputDir) / name).string(); };
+  const std::string flowFile = inDir("flow.vtp");
+  const std::string cutFile = inDir("cut.vtp");
+  const std::string seamsFile = inDir("seams.vtp");
+  const std::string flatFile = inDir("flat.vtp");
+  const std::string layoutFile = inDir("layout.vtp");
+  const std::string svgFile = inDir("pattern.svg");
+  const std::string jsonFile = inDir("metrics.json");
+  auto print = [&common](const std::string& line)
+  {
+    if (!common.quiet)
+    {
+      std::cout << line << std::endl;
+    }
+  };
+
+  // Flow.
+  vtkSmartPointer<vtkPolyData> surface = readSurface(common.input);
+  const double flowSeconds = updateFilter(flow, surface, "flow", common.quiet);
+  vtkPolyData* flowed = flow->GetOutput();
+  if (flowed->GetNumberOfPolys() == 0)
+  {
+    throw RunError{ "'" + common.input + "' has no surface triangles" };
+  }
+  writeSurface(flowed, flowFile);
+  print(flowSummary(flow, flowSeconds, flowFile));
+
+  // Seam Cut of the flowed mesh (its DevelopabilityEnergy), with the flow's merge setting.
+  vtkNew<vtkDevelopabilitySeamCutFilter> cut;
+  cut->SetMergeCoincidentPoints(flow->GetMergeCoincidentPoints());
+  const double cutSeconds = updateFilter(cut, flowed, "cut", common.quiet);
+  writeSurface(cut->GetOutput(0), cutFile);
+  writeSurface(cut->GetOutput(1), seamsFile);
+  print(cutSummary(cut, cutSeconds, cutFile + " and " + seamsFile));
+
+  // Flatten and the cutting pattern with glue tabs and score lines.
+  vtkNew<vtkDevelopabilityFlattenFilter> flatten;
+  const double flattenSeconds = updateFilter(flatten, cut->GetOutput(0), "flatten", common.quiet);
+  vtkPolyData* flat = flatten->GetOutput(0);
+  writeSurface(flat, flatFile);
+  writeSurface(flatten->GetOutput(1), layoutFile);
+  print(flattenSummary(flatten, flattenSeconds, { flatFile, layoutFile }));
+  const auto patternStart = Clock::now();
+  developability::CuttingPatternOptions patternOptions;
+  patternOptions.glueTabs = true;
+  patternOptions.scoreLines = true;
+  const developability::CuttingPatternSummary pattern =
+    writeCuttingPattern(cuttingPatternInput(flat, true), patternOptions, svgFile);
+  const double patternSeconds = std::chrono::duration<double>(Clock::now() - patternStart).count();
+  print(patternSummary(pattern, patternOptions) + ", wrote " + svgFile);
+
+  // Metrics of the result against INPUT.
+  const auto metricsStart = Clock::now();
+  const std::vector<MetricEntry> entries =
+    developability::listDesignMetrics(measureDesign(flat, surface, flatFile));
+  const double metricsSeconds = std::chrono::duration<double>(Clock::now() - metricsStart).count();
+
+  namespace names = vtkDevelopabilityArrayNames;
+  vtkPolyData* cutMesh = cut->GetOutput(0);
+  const std::vector<std::pair<const char*, std::vector<MetricEntry>>> stages = {
+    { "flow",
+      { stageValue("seconds", flowSeconds),
+        stageValue("vertices", static_cast<double>(flowed->GetNumberOfPoints()), true),
+        stageValue("triangles", static_cast<double>(flowed->GetNumberOfPolys()), true),
+        stageValue("iterations", fieldValue(flowed, names::Iterations, 0), true),
+        stageValue("initial_energy", fieldValue(flowed, names::EnergyHistory, 0)),
+        stageValue("final_energy", fieldValue(flowed, names::TotalEnergy, 0)) } },
+    { "cut",
+      { stageValue("seconds", cutSeconds),
+        stageValue("punctures", fieldValue(cutMesh, names::NumberOfPunctures, 0), true),
+        stageValue("pieces", fieldValue(cutMesh, names::NumberOfPieces, 0), true),
+        stageValue("seam_length", fieldValue(cutMesh, names::SeamLength, 0)) } },
+    { "flatten",
+      { stageValue("seconds", flattenSeconds),
+        stageValue("pieces", fieldValue(flat, names::NumberOfPieces, 0), true),
+        stageValue("overlap_splits", fieldValue(flat, names::OverlapSplits, 0), true),
+        stageValue("glued_crack_edges", fieldValue(flat, names::GluedCrackEdges, 0), true) } },
+    { "pattern",
+      { stageValue("seconds", patternSeconds),
+        stageValue("outlines", static_cast<double>(pattern.outlines), true),
+        stageValue("seam_label_pairs", static_cast<double>(pattern.seamLabelPairs), true),
+        stageValue("glue_tabs", static_cast<double>(pattern.glueTabs), true),
+        stageValue("score_lines", static_cast<double>(pattern.scoreLines), true) } },
+    { "metrics", { stageValue("seconds", metricsSeconds) } },
+  };
+  std::ostringstream json;
+  json << "{\n  \"input\": " << developability::jsonString(common.input) << ",\n"
+       << "  \"output_dir\": " << developability::jsonString(outputDir) << ",\n"
+       << "  \"energy\": "
+       << developability::jsonString(
+            vtkDevelopabilityFlowFilter::GetEnergyTypeName(flow->GetEnergyType()))
+       << ",\n";
+  developability::writeJsonMembers(entries, "  ", json, true);
+  json << "  \"stages\": {\n";
+  for (size_t k = 0; k < stages.size(); ++k)
+  {
+    json << "    \"" << stages[k].first << "\": {\n";
+    developability::writeJsonMembers(stages[k].second, "      ", json);
+    json << "    }" << (k + 1 < stages.size() ? "," : "") << "\n";
+  }
+  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  json << "  },\n  \"seconds\": " << developability::jsonNumber(seconds) << "\n}\n";
+  writeTextFile(jsonFile, json.str());
+  if (!common.quiet)
+  {
+    std::ostringstream total;
+    total.precision(3);
+    total << "pipeline: " << seconds << " s in total, wrote " << jsonFile;
+    print(total.str());
+    developability::printMetricsTable(
+      "metrics of " + flatFile + " against " + common.input + ":", entries, std::cout);
+  }
+  return 0;
+}
+
+} // namespace developability::cli

@@ -1,0 +1,85 @@
+// developability — the command-line program of the Developability filters; one source file per
+// command (FlowCommand.cxx, SubdivideCommand.cxx, CutCommand.cxx, FlattenCommand.cxx,
+// PipelineCommand.cxx, MetricsCommand.cxx), what they share in CommandLine.h.
+//
+//   developability flow INPUT [-o OUTPUT] [--energy-type NAME] [--maximum-iterations N]
+//                             [--gradient-tolerance T] [--[no-]merge-coincident-points] [--quiet]
+//   developability subdivide INPUT [-o OUTPUT] [--number-of-subdivisions N] ...
+//   developability cut INPUT [-o OUT.vtp] [--energy-threshold E] [--angle-defect-threshold A]
+//                            [--energy-type NAME]
+//                            [--length-weight W] [--ruling-weight W] ...   (seams: OUT.seams.vtp)
+//   developability flatten INPUT [-o OUT.vtp] [--piece-margin M] [--[no-]resolve-overlaps]
+//                                [--svg FILE] [--units U] [--glue-tabs] [--tab-width W]
+//                                [--score-lines] [-q]              (layout: OUT.layout.vtp)
+//   developability pipeline INPUT --output-dir DIR [flow options] [-q]
+//                                flow -> cut -> flatten, DIR/flow.vtp ... pattern.svg, metrics.json
+//   developability metrics INPUT [REFERENCE] [--metrics-json FILE] [-q]     (quality metrics)
+//
+// Reads .obj .ply .stl .vtp .vtk, writes .vtp .obj .ply. Errors go to stderr with exit code 1
+// (2 for usage errors).
+
+#include "CommandLine.h"
+
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+using namespace developability::cli;
+
+int main(int argc, char* argv[])
+{
+  std::vector<std::string> arguments(argv + 1, argv + argc);
+  try
+  {
+    if (arguments.empty() || arguments[0] == "-h" || arguments[0] == "--help" ||
+      arguments[0] == "help")
+    {
+      std::cout << kUsage;
+      return arguments.empty() ? 2 : 0;
+    }
+    const std::string command = arguments[0];
+    arguments.erase(arguments.begin());
+    if (command == "flow")
+    {
+      return runFlow(arguments);
+    }
+    if (command == "subdivide")
+    {
+      return runSubdivide(arguments);
+    }
+    if (command == "cut")
+    {
+      return runCut(arguments);
+    }
+    if (command == "flatten")
+    {
+      return runFlatten(arguments);
+    }
+    if (command == "pipeline")
+    {
+      return runPipeline(arguments);
+    }
+    if (command == "metrics")
+    {
+      return runMetrics(arguments);
+    }
+    throw UsageError{ "unknown command '" + command +
+      "' (available: flow, subdivide, cut, flatten, pipeline, metrics)" };
+  }
+  catch (const UsageError& error)
+  {
+    std::cerr << "developability: " << error.message << "\n(see developability --help)\n";
+    return 2;
+  }
+  catch (const RunError& error)
+  {
+    std::cerr << "developability: error: " << error.message << "\n";
+    return 1;
+  }
+  catch (const std::exception& error)
+  {
+    std::cerr << "developability: error: " << error.what() << "\n";
+    return 1;
+  }
+}
