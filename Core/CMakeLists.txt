@@ -1,5 +1,7 @@
 # Developability Core: the whole engine, pure C++17 + Eigen (+ OpenMP). No VTK.
 add_library(DevelopabilityCore STATIC
+  src/Parameters.cpp
+  src/flatten/BoundaryMode.cpp
   src/mesh/HalfedgeMesh.cpp
   src/mesh/MeshGeometry.cpp
   src/mesh/ProceduralMeshes.cpp
@@ -10,14 +12,40 @@ add_library(DevelopabilityCore STATIC
   src/energy/Energy.cpp
   src/energy/EnergyAssembly.cpp
   src/energy/IntrinsicEnergy.cpp
+  src/optim/GradientDescent.cpp
+  src/optim/LBFGS.cpp
+  src/optim/LineSearch.cpp
   src/optim/Optimizer.cpp
   src/flow/DevelopabilityFlow.cpp
+  src/flow/FlowObjective.cpp
+  src/flow/FlowState.cpp
   src/flow/Remeshing.cpp
   src/flow/Subdivision.cpp
+  src/cut/CutGraph.cpp
+  src/cut/CutPieces.cpp
   src/cut/MeshCut.cpp
+  src/cut/Punctures.cpp
   src/cut/SeamCut.cpp
+  src/cut/SeamPolylines.cpp
+  src/cut/VertexAdjacency.cpp
+  src/flatten/Bff.cpp
+  src/flatten/CrackGluing.cpp
+  src/flatten/Distortion.cpp
   src/flatten/Flatten.cpp
-  src/pattern/CuttingPattern.cpp)
+  src/flatten/LayoutChecks.cpp
+  src/flatten/OverlapSplitting.cpp
+  src/flatten/Packing.cpp
+  src/flatten/Pieces.cpp
+  src/flatten/TrialLayout.cpp
+  src/pattern/BoundaryLoops.cpp
+  src/pattern/CuttingPattern.cpp
+  src/pattern/GlueTabs.cpp
+  src/pattern/PatternGeometry.cpp
+  src/pattern/ScoreLines.cpp
+  src/pattern/SeamLabels.cpp
+  src/pattern/SeamRuns.cpp
+  src/pattern/SvgWriter.cpp
+  src/pattern/TriangleGrid.cpp)
 add_library(Developability::Core ALIAS DevelopabilityCore)
 
 target_include_directories(DevelopabilityCore

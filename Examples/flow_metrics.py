@@ -1,4 +1,4 @@
-"""Quality metrics of a Developability Flow result against its input (SPEC section 6 subset).
+"""Quality metrics of a Developability Flow result against its input (a subset of `developability metrics`).
 
 usage: python3 flow_metrics.py INPUT_MESH FLOW_RESULT.vtp   (Debian's /usr/bin/python3 or pvpython)
 

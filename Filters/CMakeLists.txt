@@ -1,5 +1,6 @@
 # One VTK module, no ParaView calls: it builds against ParaView's VTK 9.2 and Debian's VTK 9.1.
 set(classes
+  vtkDevelopabilityAlgorithm
   vtkDevelopabilityFlattenFilter
   vtkDevelopabilityFlowFilter
   vtkDevelopabilitySeamCutFilter
@@ -8,7 +9,8 @@ set(classes
 vtk_module_add_module(Developability::Filters
   CLASSES ${classes}
   NOWRAP_HEADERS vtkDevelopabilityArrayNames.h
-  PRIVATE_HEADERS vtkDevelopabilityDistributedInput.h vtkDevelopabilityMeshConversion.h
+  PRIVATE_HEADERS vtkDevelopabilityAlgorithmInternals.h vtkDevelopabilityDistributedInput.h
+    vtkDevelopabilityMeshConversion.h
   SOURCES vtkDevelopabilityDistributedInput.cxx vtkDevelopabilityMeshConversion.cxx)
 vtk_module_link(Developability::Filters PRIVATE Developability::Core)
 vtk_module_compile_options(Developability::Filters PRIVATE

@@ -1,17 +1,15 @@
 #include "vtkDevelopabilityFlattenFilter.h"
 
+#include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityArrayNames.h"
-#include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
-#include "developability/Errors.h"
 #include "developability/flatten/Flatten.h"
 
 #include "vtkCellData.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
-#include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -21,7 +19,6 @@
 #include "vtkSmartPointer.h"
 
 #include <cstring>
-#include <exception>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
@@ -46,7 +43,6 @@ namespace
 {
 
 namespace conversion = vtkDevelopabilityMeshConversion;
-namespace distributed = vtkDevelopabilityDistributedInput;
 namespace names = vtkDevelopabilityArrayNames;
 
 /// Removes the active normals of @p attributes, if any (whatever their name).
@@ -198,6 +194,9 @@ vtkSmartPointer<vtkPolyData> buildLayout(
 vtkDevelopabilityFlattenFilter::vtkDevelopabilityFlattenFilter()
 {
   this->SetNumberOfOutputPorts(2);
+  this->FilterLabel = "Developability Flatten";
+  this->InvalidMeshMessage = "Cannot flatten this mesh";
+  this->SurfacesOnlyMessage = "only surfaces are flattened";
 }
 
 //------------------------------------------------------------------------------
@@ -240,101 +239,56 @@ void vtkDevelopabilityFlattenFilter::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
-int vtkDevelopabilityFlattenFilter::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDevelopabilityFlattenFilter::RequestSurfaceData(vtkPolyData* input,
+  vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
 {
-  vtkPolyData* pieceInput = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* layoutOutput = vtkPolyData::GetData(outputVector, 1);
-  if (!pieceInput || !output || !layoutOutput)
+  this->UpdateProgress(0.0);
+  // Never merge: the duplicated seam points of a cut mesh are the cut (SPEC §3).
+  const conversion::TriangleMeshInput source =
+    vtkDevelopabilityAlgorithmInternals::ExtractSurface(this, input, false);
+  if (source.mesh.empty())
   {
-    vtkErrorMacro("Missing input or output vtkPolyData.");
-    return 0;
+    return 1; // no surface cells: empty outputs
   }
-  try
+  if (this->UpdateProgressAndCheckAbort(0.1))
   {
-    // Under MPI the first rank flattens the whole surface and holds the result; the outputs of the
-    // other ranks stay empty (vtkDevelopabilityDistributedInput.h).
-    const distributed::WholeInput whole = distributed::gatherOnFirstRank(pieceInput);
-    vtkPolyData* input = whole.surface;
-    if (!whole.computesHere || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
-    {
-      return 1; // empty input gives empty outputs
-    }
-    this->UpdateProgress(0.0);
-    // Never merge: the duplicated seam points of a cut mesh are the cut (SPEC §3).
-    const conversion::TriangleMeshInput source = conversion::extractTriangleMesh(input, false);
-    if (source.ignoredVertexCells > 0 || source.ignoredLineCells > 0)
-    {
-      vtkWarningMacro("Ignoring " << source.ignoredVertexCells << " vertex cells and "
-                                  << source.ignoredLineCells
-                                  << " line cells: only surfaces are flattened.");
-    }
-    if (source.mesh.empty())
-    {
-      return 1; // no surface cells: empty outputs
-    }
-    this->UpdateProgress(0.1);
-    if (this->GetAbortExecute())
-    {
-      vtkWarningMacro("Developability Flatten aborted before flattening: the outputs are empty.");
-      return 1;
-    }
+    vtkWarningMacro("Developability Flatten aborted before flattening: the outputs are empty.");
+    return 1;
+  }
 
-    developability::FlattenOptions options;
-    options.pieceMargin = this->PieceMargin;
-    options.resolveOverlaps = this->ResolveOverlaps;
-    options.boundaryMode = static_cast<developability::BoundaryMode>(this->BoundaryMode);
-    options.glueCracks = this->GlueCracks;
-    options.crackTolerance = this->CrackTolerance;
-    const developability::FlattenResult result = developability::flattenPieces(
-      source.mesh, options, crackPointIdentity(source, input));
-    const Eigen::Index nV = result.mesh.vertices.rows();
-    const Eigen::Index nF = source.mesh.faces.rows();
-    if (result.mesh.faces.rows() != nF ||
-      static_cast<Eigen::Index>(result.originalVertex.size()) != nV || result.layout.rows() != nV ||
-      result.logConformalFactor.size() != nV ||
-      static_cast<Eigen::Index>(result.patchId.size()) != nF ||
-      result.quasiConformalDistortion.size() != nF || result.areaDistortion.size() != nF)
-    {
-      throw std::logic_error("the flattening result does not match the mesh's size");
-    }
-    if (result.overlappingPieces > 0)
-    {
-      vtkWarningMacro(<< result.overlappingPieces
-                      << (result.overlappingPieces == 1 ? " piece overlaps" : " pieces overlap")
-                      << " itself in the layout"
-                      << (this->ResolveOverlaps ? " after splitting" : " (ResolveOverlaps is off)")
-                      << ".");
-    }
-    this->UpdateProgress(0.9);
+  // Core validates the mesh and checks that every piece is a disk (TopologyError otherwise).
+  developability::FlattenOptions options;
+  options.pieceMargin = this->PieceMargin;
+  options.resolveOverlaps = this->ResolveOverlaps;
+  options.boundaryMode = static_cast<developability::BoundaryMode>(this->BoundaryMode);
+  options.glueCracks = this->GlueCracks;
+  options.crackTolerance = this->CrackTolerance;
+  const developability::FlattenResult result =
+    developability::flattenPieces(source.mesh, options, crackPointIdentity(source, input));
+  const Eigen::Index nV = result.mesh.vertices.rows();
+  const Eigen::Index nF = source.mesh.faces.rows();
+  if (result.mesh.faces.rows() != nF ||
+    static_cast<Eigen::Index>(result.originalVertex.size()) != nV || result.layout.rows() != nV ||
+    result.logConformalFactor.size() != nV ||
+    static_cast<Eigen::Index>(result.patchId.size()) != nF ||
+    result.quasiConformalDistortion.size() != nF || result.areaDistortion.size() != nF)
+  {
+    throw std::logic_error("the flattening result does not match the mesh's size");
+  }
+  if (result.overlappingPieces > 0)
+  {
+    vtkWarningMacro(<< result.overlappingPieces
+                    << (result.overlappingPieces == 1 ? " piece overlaps" : " pieces overlap")
+                    << " itself in the layout"
+                    << (this->ResolveOverlaps ? " after splitting" : " (ResolveOverlaps is off)")
+                    << ".");
+  }
+  this->UpdateProgress(0.9);
 
-    vtkSmartPointer<vtkPolyData> mesh = buildFlattenedMesh(source, input, result);
-    vtkSmartPointer<vtkPolyData> layout = buildLayout(mesh, result);
-    output->ShallowCopy(mesh);
-    layoutOutput->ShallowCopy(layout);
-    this->UpdateProgress(1.0);
-  }
-  catch (const developability::TopologyError& error)
-  {
-    vtkErrorMacro("Cannot flatten this mesh: " << error.what() << ".");
-    output->Initialize();
-    layoutOutput->Initialize();
-    return 0;
-  }
-  catch (const developability::InvalidInputError& error)
-  {
-    vtkErrorMacro("Cannot flatten this mesh: " << error.what() << ".");
-    output->Initialize();
-    layoutOutput->Initialize();
-    return 0;
-  }
-  catch (const std::exception& error)
-  {
-    vtkErrorMacro("Developability Flatten failed: " << error.what());
-    output->Initialize();
-    layoutOutput->Initialize();
-    return 0;
-  }
+  vtkSmartPointer<vtkPolyData> mesh = buildFlattenedMesh(source, input, result);
+  vtkSmartPointer<vtkPolyData> layout = buildLayout(mesh, result);
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(mesh);
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(layout);
+  this->UpdateProgress(1.0);
   return 1;
 }

@@ -57,13 +57,14 @@
 #define vtkDevelopabilityFlattenFilter_h
 
 #include "DevelopabilityFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDevelopabilityAlgorithm.h"
 
-class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilityFlattenFilter : public vtkPolyDataAlgorithm
+class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilityFlattenFilter
+  : public vtkDevelopabilityAlgorithm
 {
 public:
   static vtkDevelopabilityFlattenFilter* New();
-  vtkTypeMacro(vtkDevelopabilityFlattenFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDevelopabilityFlattenFilter, vtkDevelopabilityAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -138,7 +139,8 @@ protected:
   vtkDevelopabilityFlattenFilter();
   ~vtkDevelopabilityFlattenFilter() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestSurfaceData(vtkPolyData* surface, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
 
   double PieceMargin = 0.05;
   bool ResolveOverlaps = true;

@@ -1,11 +1,11 @@
 #include "vtkDevelopabilityFlowFilter.h"
 
+#include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/flow/DevelopabilityFlow.h"
-#include "developability/Errors.h"
 
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
@@ -79,7 +79,13 @@ void addFlowArrays(vtkPolyData* output, const Eigen::VectorXd& vertexEnergy,
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkDevelopabilityFlowFilter::vtkDevelopabilityFlowFilter() = default;
+vtkDevelopabilityFlowFilter::vtkDevelopabilityFlowFilter()
+{
+  this->FilterLabel = "Developability Flow";
+  this->InvalidMeshMessage = "Cannot run Developability Flow on this mesh";
+  this->SurfacesOnlyMessage = "only surfaces flow";
+  this->TopologyErrorsAreInternal = true; // the input's topology is validated before Core runs
+}
 
 //------------------------------------------------------------------------------
 vtkDevelopabilityFlowFilter::~vtkDevelopabilityFlowFilter() = default;
@@ -218,13 +224,12 @@ int vtkDevelopabilityFlowFilter::RequestUpdateExtent(
 int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
+  if (!this->CheckInputAndOutputs(inputVector, outputVector))
   {
-    vtkErrorMacro("Missing input or output vtkPolyData.");
     return 0;
   }
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const bool timeRequested = this->SnapshotInterval > 0 && outInfo &&
     outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
@@ -249,11 +254,15 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
     vtkErrorMacro("Developability Flow failed: " << error.what());
     return 0;
   }
-  if (run && !this->RunFlow(input))
+  if (run)
   {
+    // The superclass gathers the pieces, skips an empty input (nothing cached), calls
+    // RequestSurfaceData() and reports its errors (the output is then empty).
     this->Cache.reset();
-    output->Initialize();
-    return 0;
+    if (!this->ExecuteOnWholeSurface(inputVector, outputVector))
+    {
+      return 0;
+    }
   }
   if (!this->Cache)
   {
@@ -286,153 +295,126 @@ int vtkDevelopabilityFlowFilter::RequestData(vtkInformation* vtkNotUsed(request)
 }
 
 //------------------------------------------------------------------------------
-int vtkDevelopabilityFlowFilter::RunFlow(vtkPolyData* piece)
+void vtkDevelopabilityFlowFilter::RequestDataOnOtherRank(
+  vtkInformationVector** inputVector, vtkInformationVector* vtkNotUsed(outputVector))
 {
-  this->Cache.reset();
-  try
+  // Under MPI the first rank runs the flow on the whole surface and holds the result; the other
+  // ranks keep an empty result, keyed like the first rank's by their own piece.
+  vtkPolyData* piece = vtkPolyData::GetData(inputVector[0], 0);
+  auto cache = std::make_unique<FlowCache>();
+  cache->result = vtkSmartPointer<vtkPolyData>::New();
+  cache->input = piece;
+  cache->inputTime = piece->GetMTime();
+  cache->built.Modified();
+  this->Cache = std::move(cache);
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityFlowFilter::RequestSurfaceData(vtkPolyData* input,
+  vtkInformationVector** inputVector, vtkInformationVector* vtkNotUsed(outputVector))
+{
+  using Internals = vtkDevelopabilityAlgorithmInternals;
+  vtkPolyData* piece = vtkPolyData::GetData(inputVector[0], 0); // this rank's part: the cache key
+  const conversion::TriangleMeshInput source =
+    Internals::ExtractSurface(this, input, this->MergeCoincidentPoints);
+  if (source.mesh.empty())
   {
-    // Under MPI the first rank runs the flow on the whole surface and holds the result; the other
-    // ranks keep an empty result, keyed like the first rank's by their own piece.
-    const distributed::WholeInput whole = distributed::gatherOnFirstRank(piece);
-    if (!whole.computesHere)
-    {
-      auto cache = std::make_unique<FlowCache>();
-      cache->result = vtkSmartPointer<vtkPolyData>::New();
-      cache->input = piece;
-      cache->inputTime = piece->GetMTime();
-      cache->built.Modified();
-      this->Cache = std::move(cache);
-      return 1;
-    }
-    vtkPolyData* input = whole.surface;
-    if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
-    {
-      return 1; // empty input gives empty output, nothing cached
-    }
-    const conversion::TriangleMeshInput source =
-      conversion::extractTriangleMesh(input, this->MergeCoincidentPoints);
-    if (source.ignoredVertexCells > 0 || source.ignoredLineCells > 0)
-    {
-      vtkWarningMacro("Ignoring " << source.ignoredVertexCells << " vertex cells and "
-                                  << source.ignoredLineCells << " line cells: only surfaces flow.");
-    }
-    if (source.mesh.empty())
-    {
-      return 1; // no surface cells: empty output, nothing cached
-    }
-    const developability::MeshValidationReport report =
-      developability::validateTriangleMesh(source.mesh);
-    if (!report.isValid())
-    {
-      vtkErrorMacro("Cannot run Developability Flow on this mesh: "
-        << report.describe()
-        << (this->MergeCoincidentPoints ? "" : " (MergeCoincidentPoints is off)") << ".");
-      return 0;
-    }
+    return 1; // no surface cells: empty output, nothing cached
+  }
+  if (!Internals::ValidateSurface(
+        this, source.mesh, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/false))
+  {
+    return 0;
+  }
 
-    developability::DevelopabilityFlowOptions options;
-    options.energyType = static_cast<developability::EnergyType>(this->EnergyType);
-    options.optimizer = static_cast<developability::OptimizerType>(this->Optimizer);
-    options.maximumIterations = this->MaximumIterations;
-    options.gradientTolerance = this->GradientTolerance;
-    options.stepSize = this->StepSize;
-    options.subdivisionLevels = this->SubdivisionLevels;
-    options.remesh = this->Remesh;
-    options.remeshMinimumAngle = vtkMath::RadiansFromDegrees(this->SmallAngleThreshold);
-    options.fidelityWeight = this->FidelityWeight;
-    options.maximumDisplacement = this->MaximumDisplacement;
-    if (!this->FixedPointsArray.empty())
-    {
-      options.fixedVertices = conversion::markedVertices(source, this->FixedPointsArray);
-    }
+  developability::DevelopabilityFlowOptions options;
+  options.energyType = static_cast<developability::EnergyType>(this->EnergyType);
+  options.optimizer = static_cast<developability::OptimizerType>(this->Optimizer);
+  options.maximumIterations = this->MaximumIterations;
+  options.gradientTolerance = this->GradientTolerance;
+  options.stepSize = this->StepSize;
+  options.subdivisionLevels = this->SubdivisionLevels;
+  options.remesh = this->Remesh;
+  options.remeshMinimumAngle = vtkMath::RadiansFromDegrees(this->SmallAngleThreshold);
+  options.fidelityWeight = this->FidelityWeight;
+  options.maximumDisplacement = this->MaximumDisplacement;
+  if (!this->FixedPointsArray.empty())
+  {
+    options.fixedVertices = conversion::markedVertices(source, this->FixedPointsArray);
+  }
 
-    // Snapshots become outputs as they arrive (their EnergyHistory is set after the run); the
-    // final one is the result, built below, superseding a snapshot of the same iteration.
-    auto cache = std::make_unique<FlowCache>();
-    std::vector<double> snapshotEnergies;
-    if (this->SnapshotInterval > 0)
+  // Snapshots become outputs as they arrive (their EnergyHistory is set after the run); the
+  // final one is the result, built below, superseding a snapshot of the same iteration.
+  auto cache = std::make_unique<FlowCache>();
+  std::vector<double> snapshotEnergies;
+  if (this->SnapshotInterval > 0)
+  {
+    options.snapshotInterval = this->SnapshotInterval;
+    options.onSnapshot = [&](const developability::DevelopabilityFlowSnapshot& snapshot)
     {
-      options.snapshotInterval = this->SnapshotInterval;
-      options.onSnapshot = [&](const developability::DevelopabilityFlowSnapshot& snapshot)
+      if (!cache->iterations.empty() && cache->iterations.back() == snapshot.iteration)
       {
-        if (!cache->iterations.empty() && cache->iterations.back() == snapshot.iteration)
-        {
-          cache->iterations.pop_back();
-          cache->snapshots.pop_back();
-          snapshotEnergies.pop_back();
-        }
-        vtkSmartPointer<vtkPolyData> mesh;
-        if (!snapshot.final)
-        {
-          const bool changed = snapshot.mesh.faces.rows() != source.mesh.faces.rows() ||
-            snapshot.mesh.faces != source.mesh.faces;
-          mesh = conversion::buildOutput(source, snapshot.mesh.vertices, snapshot.mesh.faces, input,
-            changed ? &snapshot.vertexOrigin : nullptr, changed ? &snapshot.faceOrigin : nullptr);
-        }
-        cache->iterations.push_back(snapshot.iteration);
-        cache->snapshots.push_back(mesh);
-        snapshotEnergies.push_back(snapshot.totalEnergy);
-        if (mesh)
-        {
-          addFlowArrays(mesh, snapshot.vertexEnergy, snapshot.gaussianCurvature,
-            snapshot.rulingDirection, snapshot.totalEnergy, {}, snapshot.iteration);
-        }
-      };
+        cache->iterations.pop_back();
+        cache->snapshots.pop_back();
+        snapshotEnergies.pop_back();
+      }
+      vtkSmartPointer<vtkPolyData> mesh;
+      if (!snapshot.final)
+      {
+        const bool changed = snapshot.mesh.faces.rows() != source.mesh.faces.rows() ||
+          snapshot.mesh.faces != source.mesh.faces;
+        mesh = conversion::buildOutput(source, snapshot.mesh.vertices, snapshot.mesh.faces, input,
+          changed ? &snapshot.vertexOrigin : nullptr, changed ? &snapshot.faceOrigin : nullptr);
+      }
+      cache->iterations.push_back(snapshot.iteration);
+      cache->snapshots.push_back(mesh);
+      snapshotEnergies.push_back(snapshot.totalEnergy);
+      if (mesh)
+      {
+        addFlowArrays(mesh, snapshot.vertexEnergy, snapshot.gaussianCurvature,
+          snapshot.rulingDirection, snapshot.totalEnergy, {}, snapshot.iteration);
+      }
+    };
+  }
+
+  ++this->NumberOfFlowRuns;
+  const developability::DevelopabilityFlowResult result =
+    developability::runDevelopabilityFlow(source.mesh, options, Internals::MakeProgress(this));
+
+  cache->result = conversion::buildOutput(source, result.mesh.vertices, result.mesh.faces, input,
+    result.connectivityChanged ? &result.vertexOrigin : nullptr,
+    result.connectivityChanged ? &result.faceOrigin : nullptr);
+  addFlowArrays(cache->result, result.vertexEnergy, result.gaussianCurvature,
+    result.rulingDirection, result.totalEnergy, result.energyHistory, result.iterations);
+  conversion::setFieldArray(
+    cache->result, vtkDevelopabilityArrayNames::Evaluations, result.evaluations);
+  for (size_t k = 0; k < cache->snapshots.size(); ++k)
+  {
+    if (!cache->snapshots[k])
+    {
+      cache->snapshots[k] = cache->result; // the final snapshot
+      continue;
     }
-    developability::Progress progress;
-    progress.report = [this](double fraction) { this->UpdateProgress(fraction); };
-    progress.shouldAbort = [this]() { return this->GetAbortExecute() != 0; };
-
-    ++this->NumberOfFlowRuns;
-    const developability::DevelopabilityFlowResult result =
-      developability::runDevelopabilityFlow(source.mesh, options, progress);
-
-    cache->result = conversion::buildOutput(source, result.mesh.vertices, result.mesh.faces, input,
-      result.connectivityChanged ? &result.vertexOrigin : nullptr,
-      result.connectivityChanged ? &result.faceOrigin : nullptr);
-    addFlowArrays(cache->result, result.vertexEnergy, result.gaussianCurvature,
-      result.rulingDirection, result.totalEnergy, result.energyHistory, result.iterations);
+    // The energy history up to the snapshot, ending on its own total.
+    const size_t count =
+      std::min(result.energyHistory.size(), static_cast<size_t>(cache->iterations[k]) + 1);
+    std::vector<double> history(result.energyHistory.begin(), result.energyHistory.begin() + count);
+    if (!history.empty())
+    {
+      history.back() = snapshotEnergies[k];
+    }
     conversion::setFieldArray(
-      cache->result, vtkDevelopabilityArrayNames::Evaluations, result.evaluations);
-    for (size_t k = 0; k < cache->snapshots.size(); ++k)
-    {
-      if (!cache->snapshots[k])
-      {
-        cache->snapshots[k] = cache->result; // the final snapshot
-        continue;
-      }
-      // The energy history up to the snapshot, ending on its own total.
-      const size_t count =
-        std::min(result.energyHistory.size(), static_cast<size_t>(cache->iterations[k]) + 1);
-      std::vector<double> history(
-        result.energyHistory.begin(), result.energyHistory.begin() + count);
-      if (!history.empty())
-      {
-        history.back() = snapshotEnergies[k];
-      }
-      conversion::setFieldArray(
-        cache->snapshots[k], vtkDevelopabilityArrayNames::EnergyHistory, history);
-    }
-    if (result.aborted)
-    {
-      vtkWarningMacro("Developability Flow aborted after "
-        << result.iterations << " iterations; returning the best mesh so far.");
-    }
-    cache->input = piece;
-    cache->inputTime = piece->GetMTime();
-    cache->built.Modified();
-    cache->reusable = !result.aborted;
-    this->Cache = std::move(cache);
+      cache->snapshots[k], vtkDevelopabilityArrayNames::EnergyHistory, history);
   }
-  catch (const developability::InvalidInputError& error)
+  if (result.aborted)
   {
-    vtkErrorMacro("Cannot run Developability Flow on this mesh: " << error.what() << ".");
-    return 0;
+    vtkWarningMacro("Developability Flow aborted after "
+      << result.iterations << " iterations; returning the best mesh so far.");
   }
-  catch (const std::exception& error)
-  {
-    vtkErrorMacro("Developability Flow failed: " << error.what());
-    return 0;
-  }
+  cache->input = piece;
+  cache->inputTime = piece->GetMTime();
+  cache->built.Modified();
+  cache->reusable = !result.aborted;
+  this->Cache = std::move(cache);
   return 1;
 }

@@ -49,16 +49,16 @@
 #define vtkDevelopabilityFlowFilter_h
 
 #include "DevelopabilityFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDevelopabilityAlgorithm.h"
 
 #include <memory> // for the flow cache
 #include <string> // for FixedPointsArray
 
-class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilityFlowFilter : public vtkPolyDataAlgorithm
+class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilityFlowFilter : public vtkDevelopabilityAlgorithm
 {
 public:
   static vtkDevelopabilityFlowFilter* New();
-  vtkTypeMacro(vtkDevelopabilityFlowFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDevelopabilityFlowFilter, vtkDevelopabilityAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /// Values of EnergyType (SPEC §3).
@@ -256,11 +256,20 @@ protected:
 
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  /// Serves the requested time from the cache, running the flow first (ExecuteOnWholeSurface():
+  /// gather, empty input, RequestSurfaceData(), errors) when the cache does not hold this input
+  /// and these parameters on some rank. Collective under MPI.
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
-  /// Runs the flow on the surface of which @p piece is this rank's part (the whole input when
-  /// serial) and fills the cache (result and snapshots). Returns 1 on success. Collective under MPI.
-  int RunFlow(vtkPolyData* piece);
+  /// Runs the flow on @p surface, the whole surface of which port 0 of @p inputVector holds this
+  /// rank's part, and fills the cache (result and snapshots), keyed by that part. Returns 1 on
+  /// success.
+  int RequestSurfaceData(vtkPolyData* surface, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  /// On the ranks that do not compute under MPI: caches an empty result keyed by this rank's part.
+  void RequestDataOnOtherRank(
+    vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
   int EnergyType = COVARIANCE;
   int Optimizer = LBFGS;

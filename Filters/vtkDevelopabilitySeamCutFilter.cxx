@@ -1,7 +1,7 @@
 #include "vtkDevelopabilitySeamCutFilter.h"
 
+#include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityArrayNames.h"
-#include "vtkDevelopabilityDistributedInput.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/Errors.h"
@@ -12,7 +12,6 @@
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
-#include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -21,8 +20,6 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
-#include <exception>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,7 +35,6 @@ namespace
 {
 
 namespace conversion = vtkDevelopabilityMeshConversion;
-namespace distributed = vtkDevelopabilityDistributedInput;
 using developability::Index;
 
 /// The numeric point array @p name of the triangulated input, or nullptr when there is none.
@@ -224,6 +220,9 @@ vtkSmartPointer<vtkPolyData> buildSeams(const conversion::TriangleMeshInput& sou
 vtkDevelopabilitySeamCutFilter::vtkDevelopabilitySeamCutFilter()
 {
   this->SetNumberOfOutputPorts(2);
+  this->FilterLabel = "Developability Seam Cut";
+  this->InvalidMeshMessage = "Cannot cut this mesh";
+  this->SurfacesOnlyMessage = "only surfaces are cut";
 }
 
 //------------------------------------------------------------------------------
@@ -259,150 +258,96 @@ void vtkDevelopabilitySeamCutFilter::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
-int vtkDevelopabilitySeamCutFilter::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDevelopabilitySeamCutFilter::RequestSurfaceData(vtkPolyData* input,
+  vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
 {
-  vtkPolyData* pieceInput = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  vtkPolyData* seamOutput = vtkPolyData::GetData(outputVector, 1);
-  if (!pieceInput || !output || !seamOutput)
+  using Internals = vtkDevelopabilityAlgorithmInternals;
+  this->UpdateProgress(0.0);
+  const conversion::TriangleMeshInput source =
+    Internals::ExtractSurface(this, input, this->MergeCoincidentPoints);
+  if (source.mesh.empty())
   {
-    vtkErrorMacro("Missing input or output vtkPolyData.");
+    return 1; // no surface cells: empty outputs
+  }
+
+  // E_i and r_i: from the input's arrays, or evaluated on the (already validated) mesh.
+  CutInputs inputs;
+  vtkDataArray* energyArray =
+    pointArrayWithComponents(source, vtkDevelopabilityArrayNames::DevelopabilityEnergy, 1);
+  vtkDataArray* rulingArray =
+    pointArrayWithComponents(source, vtkDevelopabilityArrayNames::RulingDirection, 3);
+  const bool evaluate = !energyArray || !rulingArray;
+
+  // The cut itself allows zero-area triangles; evaluating the energy does not.
+  if (!Internals::ValidateSurface(
+        this, source.mesh, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/!evaluate))
+  {
     return 0;
   }
-  try
+
+  if (evaluate)
   {
-    // Under MPI the first rank cuts the whole surface and holds the result; the outputs of the
-    // other ranks stay empty (vtkDevelopabilityDistributedInput.h).
-    const distributed::WholeInput whole = distributed::gatherOnFirstRank(pieceInput);
-    vtkPolyData* input = whole.surface;
-    if (!whole.computesHere || input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+    const developability::DevelopabilityEvaluation evaluated =
+      developability::evaluateDevelopability(
+        source.mesh, static_cast<developability::EnergyType>(this->EnergyType));
+    if (!energyArray)
     {
-      return 1; // empty input gives empty outputs
+      inputs.vertexEnergy = evaluated.vertexEnergy;
+      inputs.energyComputed = true;
     }
-    this->UpdateProgress(0.0);
-    const conversion::TriangleMeshInput source =
-      conversion::extractTriangleMesh(input, this->MergeCoincidentPoints);
-    if (source.ignoredVertexCells > 0 || source.ignoredLineCells > 0)
+    if (!rulingArray)
     {
-      vtkWarningMacro("Ignoring " << source.ignoredVertexCells << " vertex cells and "
-                                  << source.ignoredLineCells
-                                  << " line cells: only surfaces are cut.");
+      inputs.rulingDirection = evaluated.rulingDirection;
+      inputs.rulingsComputed = true;
     }
-    if (source.mesh.empty())
+    if (!source.triangles->GetPointData()->GetArray(vtkDevelopabilityArrayNames::GaussianCurvature))
     {
-      return 1; // no surface cells: empty outputs
+      inputs.gaussianCurvature = evaluated.gaussianCurvature;
+      inputs.curvatureComputed = true;
     }
-
-    // E_i and r_i: from the input's arrays, or evaluated on the (already validated) mesh.
-    CutInputs inputs;
-    vtkDataArray* energyArray =
-      pointArrayWithComponents(source, vtkDevelopabilityArrayNames::DevelopabilityEnergy, 1);
-    vtkDataArray* rulingArray =
-      pointArrayWithComponents(source, vtkDevelopabilityArrayNames::RulingDirection, 3);
-    const bool evaluate = !energyArray || !rulingArray;
-
-    // The cut itself allows zero-area triangles; evaluating the energy does not.
-    developability::MeshValidationReport report = developability::validateTriangleMesh(source.mesh);
-    if (!evaluate)
-    {
-      report.zeroAreaFaces = 0;
-    }
-    if (!report.isValid())
-    {
-      vtkErrorMacro("Cannot cut this mesh: "
-        << report.describe()
-        << (this->MergeCoincidentPoints ? "" : " (MergeCoincidentPoints is off)") << ".");
-      return 0;
-    }
-
-    if (evaluate)
-    {
-      const developability::DevelopabilityEvaluation evaluated =
-        developability::evaluateDevelopability(
-          source.mesh, static_cast<developability::EnergyType>(this->EnergyType));
-      if (!energyArray)
-      {
-        inputs.vertexEnergy = evaluated.vertexEnergy;
-        inputs.energyComputed = true;
-      }
-      if (!rulingArray)
-      {
-        inputs.rulingDirection = evaluated.rulingDirection;
-        inputs.rulingsComputed = true;
-      }
-      if (!source.triangles->GetPointData()->GetArray(
-            vtkDevelopabilityArrayNames::GaussianCurvature))
-      {
-        inputs.gaussianCurvature = evaluated.gaussianCurvature;
-        inputs.curvatureComputed = true;
-      }
-    }
-    if (energyArray)
-    {
-      inputs.vertexEnergy = sampleAtMeshVertices(source, energyArray).col(0);
-    }
-    if (rulingArray)
-    {
-      inputs.rulingDirection = sampleAtMeshVertices(source, rulingArray);
-    }
-    this->UpdateProgress(0.4);
-    if (this->GetAbortExecute())
-    {
-      vtkWarningMacro("Developability Seam Cut aborted before cutting: the outputs are empty.");
-      return 1;
-    }
-
-    developability::SeamCutOptions options;
-    options.energyThreshold = this->EnergyThreshold;
-    options.angleDefectThreshold = this->AngleDefectThreshold;
-    options.lengthWeight = this->LengthWeight;
-    options.rulingWeight = this->RulingWeight;
-    const developability::SeamCutResult result = developability::cutAlongSeams(
-      source.mesh, inputs.vertexEnergy, inputs.rulingDirection, options);
-    this->UpdateProgress(0.9);
-
-    // Port 0: the cut mesh, attributes copied from the point each copy comes from.
-    vtkSmartPointer<vtkPolyData> cut = conversion::buildOutput(
-      source, result.mesh.vertices, result.mesh.faces, input, &result.originalVertex, nullptr);
-    carryNormals(source, cut, result.originalVertex);
-    addComputedArrays(inputs, cut, result.originalVertex);
-    std::vector<vtkIdType> originalIds(result.originalVertex.size());
-    for (size_t p = 0; p < originalIds.size(); ++p)
-    {
-      originalIds[p] = source.meshToInputPoint[result.originalVertex[p]];
-    }
-    conversion::setPointIdArray(cut, vtkDevelopabilityArrayNames::vtkOriginalPointIds, originalIds);
-    conversion::setCellArray(cut, vtkDevelopabilityArrayNames::PatchId, result.patchId);
-    addSummary(cut, result);
-
-    // Port 1: the seam polylines.
-    vtkSmartPointer<vtkPolyData> seams = buildSeams(source, result, inputs);
-
-    output->ShallowCopy(cut);
-    seamOutput->ShallowCopy(seams);
-    this->UpdateProgress(1.0);
   }
-  catch (const developability::TopologyError& error)
+  if (energyArray)
   {
-    vtkErrorMacro("Cannot cut this mesh: " << error.what() << ".");
-    output->Initialize();
-    seamOutput->Initialize();
-    return 0;
+    inputs.vertexEnergy = sampleAtMeshVertices(source, energyArray).col(0);
   }
-  catch (const developability::InvalidInputError& error)
+  if (rulingArray)
   {
-    vtkErrorMacro("Cannot cut this mesh: " << error.what() << ".");
-    output->Initialize();
-    seamOutput->Initialize();
-    return 0;
+    inputs.rulingDirection = sampleAtMeshVertices(source, rulingArray);
   }
-  catch (const std::exception& error)
+  if (this->UpdateProgressAndCheckAbort(0.4))
   {
-    vtkErrorMacro("Developability Seam Cut failed: " << error.what());
-    output->Initialize();
-    seamOutput->Initialize();
-    return 0;
+    vtkWarningMacro("Developability Seam Cut aborted before cutting: the outputs are empty.");
+    return 1;
   }
+
+  developability::SeamCutOptions options;
+  options.energyThreshold = this->EnergyThreshold;
+  options.angleDefectThreshold = this->AngleDefectThreshold;
+  options.lengthWeight = this->LengthWeight;
+  options.rulingWeight = this->RulingWeight;
+  const developability::SeamCutResult result = developability::cutAlongSeams(
+    source.mesh, inputs.vertexEnergy, inputs.rulingDirection, options);
+  this->UpdateProgress(0.9);
+
+  // Port 0: the cut mesh, attributes copied from the point each copy comes from.
+  vtkSmartPointer<vtkPolyData> cut = conversion::buildOutput(
+    source, result.mesh.vertices, result.mesh.faces, input, &result.originalVertex, nullptr);
+  carryNormals(source, cut, result.originalVertex);
+  addComputedArrays(inputs, cut, result.originalVertex);
+  std::vector<vtkIdType> originalIds(result.originalVertex.size());
+  for (size_t p = 0; p < originalIds.size(); ++p)
+  {
+    originalIds[p] = source.meshToInputPoint[result.originalVertex[p]];
+  }
+  conversion::setPointIdArray(cut, vtkDevelopabilityArrayNames::vtkOriginalPointIds, originalIds);
+  conversion::setCellArray(cut, vtkDevelopabilityArrayNames::PatchId, result.patchId);
+  addSummary(cut, result);
+
+  // Port 1: the seam polylines.
+  vtkSmartPointer<vtkPolyData> seams = buildSeams(source, result, inputs);
+
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(cut);
+  vtkPolyData::GetData(outputVector, 1)->ShallowCopy(seams);
+  this->UpdateProgress(1.0);
   return 1;
 }

@@ -45,13 +45,14 @@
 #define vtkDevelopabilitySeamCutFilter_h
 
 #include "DevelopabilityFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDevelopabilityAlgorithm.h"
 
-class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilitySeamCutFilter : public vtkPolyDataAlgorithm
+class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilitySeamCutFilter
+  : public vtkDevelopabilityAlgorithm
 {
 public:
   static vtkDevelopabilitySeamCutFilter* New();
-  vtkTypeMacro(vtkDevelopabilitySeamCutFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDevelopabilitySeamCutFilter, vtkDevelopabilityAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -146,7 +147,8 @@ protected:
   vtkDevelopabilitySeamCutFilter();
   ~vtkDevelopabilitySeamCutFilter() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestSurfaceData(vtkPolyData* surface, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
 
   double EnergyThreshold = 1e-3;
   double AngleDefectThreshold = 0.05;

@@ -1,15 +1,13 @@
 #include "vtkDevelopabilitySubdivideFilter.h"
 
+#include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityMeshConversion.h"
-
-#include "developability/Errors.h"
 
 #include "developability/flow/Subdivision.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkFieldData.h"
-#include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -17,7 +15,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 
-#include <exception>
 #include <utility>
 
 vtkStandardNewMacro(vtkDevelopabilitySubdivideFilter);
@@ -68,7 +65,14 @@ vtkSmartPointer<vtkPolyData> carryAttributes(
 } // namespace
 
 //------------------------------------------------------------------------------
-vtkDevelopabilitySubdivideFilter::vtkDevelopabilitySubdivideFilter() = default;
+vtkDevelopabilitySubdivideFilter::vtkDevelopabilitySubdivideFilter()
+{
+  this->FilterLabel = "Developability Subdivide";
+  this->InvalidMeshMessage = "Cannot subdivide this mesh";
+  this->SurfacesOnlyMessage = "only surfaces are subdivided";
+  this->GathersWholeSurface = false;      // local: each piece is subdivided as it is
+  this->TopologyErrorsAreInternal = true; // the input's topology is validated before Core runs
+}
 
 //------------------------------------------------------------------------------
 void vtkDevelopabilitySubdivideFilter::PrintSelf(ostream& os, vtkIndent indent)
@@ -79,78 +83,41 @@ void vtkDevelopabilitySubdivideFilter::PrintSelf(ostream& os, vtkIndent indent)
 }
 
 //------------------------------------------------------------------------------
-int vtkDevelopabilitySubdivideFilter::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+int vtkDevelopabilitySubdivideFilter::RequestSurfaceData(vtkPolyData* input,
+  vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0], 0);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
-  if (!input || !output)
+  using Internals = vtkDevelopabilityAlgorithmInternals;
+  const vtkDevelopabilityMeshConversion::TriangleMeshInput source =
+    Internals::ExtractSurface(this, input, this->MergeCoincidentPoints);
+  if (source.mesh.empty())
   {
-    vtkErrorMacro("Missing input or output vtkPolyData.");
-    return 0;
+    return 1; // no surface cells: empty output
   }
-  if (input->GetNumberOfPoints() == 0 || input->GetNumberOfCells() == 0)
+  // Subdivision is combinatorial: zero-area triangles are allowed (their children are too).
+  if (!Internals::ValidateSurface(
+        this, source.mesh, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/true))
   {
-    return 1; // empty input gives empty output
+    return 0;
   }
 
-  try
+  // Level 0: the triangulated, merged input with the attribute policy of every filter.
+  vtkSmartPointer<vtkPolyData> current = vtkDevelopabilityMeshConversion::buildOutput(
+    source, source.mesh.vertices, source.mesh.faces, input);
+  developability::TriangleMesh mesh = source.mesh;
+  const int levels = this->NumberOfSubdivisions;
+  for (int level = 0; level < levels; ++level)
   {
-    namespace conversion = vtkDevelopabilityMeshConversion;
-    const conversion::TriangleMeshInput source =
-      conversion::extractTriangleMesh(input, this->MergeCoincidentPoints);
-    if (source.ignoredVertexCells > 0 || source.ignoredLineCells > 0)
+    developability::SubdivisionStep step = developability::subdivideMidpointOnce(mesh);
+    current = carryAttributes(current, step);
+    mesh = std::move(step.mesh);
+    if (this->UpdateProgressAndCheckAbort(static_cast<double>(level + 1) / levels) &&
+      level + 1 < levels)
     {
-      vtkWarningMacro("Ignoring " << source.ignoredVertexCells << " vertex cells and "
-                                  << source.ignoredLineCells
-                                  << " line cells: only surfaces are subdivided.");
+      vtkWarningMacro("Developability Subdivide aborted after "
+        << level + 1 << " of " << levels << " levels; returning the last completed level.");
+      break;
     }
-    if (source.mesh.empty())
-    {
-      return 1; // no surface cells: empty output
-    }
-    // Subdivision is combinatorial: zero-area triangles are allowed (their children are too).
-    developability::MeshValidationReport report = developability::validateTriangleMesh(source.mesh);
-    report.zeroAreaFaces = 0;
-    if (!report.isValid())
-    {
-      vtkErrorMacro("Cannot subdivide this mesh: "
-        << report.describe()
-        << (this->MergeCoincidentPoints ? "" : " (MergeCoincidentPoints is off)") << ".");
-      return 0;
-    }
-
-    // Level 0: the triangulated, merged input with the attribute policy of every filter.
-    vtkSmartPointer<vtkPolyData> current =
-      conversion::buildOutput(source, source.mesh.vertices, source.mesh.faces, input);
-    developability::TriangleMesh mesh = source.mesh;
-    const int levels = this->NumberOfSubdivisions;
-    for (int level = 0; level < levels; ++level)
-    {
-      developability::SubdivisionStep step = developability::subdivideMidpointOnce(mesh);
-      current = carryAttributes(current, step);
-      mesh = std::move(step.mesh);
-      this->UpdateProgress(static_cast<double>(level + 1) / levels);
-      if (this->GetAbortExecute() && level + 1 < levels)
-      {
-        vtkWarningMacro("Developability Subdivide aborted after "
-          << level + 1 << " of " << levels << " levels; returning the last completed level.");
-        break;
-      }
-    }
-    output->ShallowCopy(current);
   }
-  catch (const developability::InvalidInputError& error)
-  {
-    vtkErrorMacro("Cannot subdivide this mesh: " << error.what() << ".");
-    output->Initialize();
-    return 0;
-  }
-  catch (const std::exception& error)
-  {
-    vtkErrorMacro("Developability Subdivide failed: " << error.what());
-    output->Initialize();
-    return 0;
-  }
+  vtkPolyData::GetData(outputVector, 0)->ShallowCopy(current);
   return 1;
 }

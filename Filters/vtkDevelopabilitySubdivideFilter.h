@@ -31,13 +31,14 @@
 #define vtkDevelopabilitySubdivideFilter_h
 
 #include "DevelopabilityFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkDevelopabilityAlgorithm.h"
 
-class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilitySubdivideFilter : public vtkPolyDataAlgorithm
+class DEVELOPABILITYFILTERS_EXPORT vtkDevelopabilitySubdivideFilter
+  : public vtkDevelopabilityAlgorithm
 {
 public:
   static vtkDevelopabilitySubdivideFilter* New();
-  vtkTypeMacro(vtkDevelopabilitySubdivideFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkDevelopabilitySubdivideFilter, vtkDevelopabilityAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
@@ -63,7 +64,8 @@ protected:
   vtkDevelopabilitySubdivideFilter();
   ~vtkDevelopabilitySubdivideFilter() override = default;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestSurfaceData(vtkPolyData* surface, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
 
   int NumberOfSubdivisions = 1;
   bool MergeCoincidentPoints = true;

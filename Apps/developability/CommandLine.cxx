@@ -28,7 +28,12 @@
 namespace developability::cli
 {
 
-const char* const kUsage = R"(usage: developability <command> INPUT [options]
+namespace
+{
+
+/// The fixed parts of the help text; the options of the filters' parameters come from the
+/// parameter table (parameterHelp()).
+const char* const kUsageHead = R"(usage: developability <command> INPUT [options]
 
 Commands:
   flow        evolve the mesh toward a piecewise developable surface (Developability Flow)
@@ -51,62 +56,17 @@ Options of every command:
   -q, --quiet                     no progress bar, no summary
   -h, --help                      show this help
 
-Options of `flow` (defaults equal those of the Developability Flow filter):
-  --energy-type NAME              energy to minimize: Covariance (default), CovarianceMax,
-                                  Combinatorial, CombinatorialMax, IntrinsicCovariance,
-                                  IntrinsicMaxWidth
-  --optimizer NAME                LBFGS (default), GradientDescent, FixedStep
-  --maximum-iterations N          accepted steps per level, 0 = evaluate only (default 200)
-  --gradient-tolerance T          stop a level when |gradient| <= T * |gradient at its start|
-                                  (default 0.001)
-  --subdivision-levels L          coarse-to-fine schedule: L 4-1 subdivisions (default 2)
-  --remesh, --no-remesh           flip/collapse small-angle triangles (default on)
-  --small-angle-threshold DEG     corner angle below which remeshing acts (default 2)
-  --fidelity-weight W             penalty on the distance to the start positions (default 0)
-  --maximum-displacement D        largest distance a point may move, as a fraction of the
-                                  bounding-box diagonal, in [0, 1] (default 0.02; 0 = no limit)
-  --fixed-points-array NAME       point-data array whose non-zero points stay fixed
-  --step-size S                   FixedStep: largest move per step, fraction of the diagonal
-                                  (default 0.001)
-
-Options of `subdivide`:
-  --number-of-subdivisions N      levels of 4-1 subdivision (default 1)
-
-Options of `cut` (defaults equal those of the Developability Seam Cut filter):
-  --energy-threshold E            interior points with DevelopabilityEnergy > E are punctures the
-                                  cut passes through (the paper's epsilon; default 0.001)
-  --angle-defect-threshold A      interior points with |GaussianCurvature| > A radians are
-                                  punctures too (cone points; default 0.05)
-  --energy-type NAME              energy computed when INPUT has no DevelopabilityEnergy point
-                                  array (e.g. not a flow output): Covariance (default),
-                                  CovarianceMax, Combinatorial, CombinatorialMax,
-                                  IntrinsicCovariance, IntrinsicMaxWidth
-  --length-weight W               weight of the edge length in the cut's edge weight (default 1)
-  --ruling-weight W               weight of the misalignment with the rulings (default 1); the
-                                  two weights may not both be 0
-  With -o OUT.vtp (or .obj, .ply) the cut mesh goes to OUT.vtp and the seam polylines to
+)";
+const char* const kCutNote = R"(  With -o OUT.vtp (or .obj, .ply) the cut mesh goes to OUT.vtp and the seam polylines to
   OUT.seams.vtp (always .vtp).
 
-Options of `flatten` (defaults equal those of the Developability Flatten filter):
-  INPUT is a mesh whose connected components are topological disks, typically the output of
+)";
+const char* const kFlattenIntro = R"(  INPUT is a mesh whose connected components are topological disks, typically the output of
   `cut` (.vtp keeps its vtkOriginalPointIds). Coincident points are never merged: the duplicated
   points along the seams are the cut (an .stl stores every triangle apart and flattens triangle
   by triangle). A piece that is not a disk is an error naming the piece.
-  --piece-margin M                gap between the pieces of the layout, as a fraction of the
-                                  largest piece's extent, in [0, 10] (default 0.05)
-  --resolve-overlaps              split pieces whose layout overlaps itself between the crossing
-                                  boundary segments and flatten again (default)
-  --no-resolve-overlaps           keep overlapping pieces whole (a warning names their number)
-  --glue-cracks                   zip seam branches that end inside a piece closed while their
-                                  two sides lie on each other in the layout, and flatten again
-                                  (default; sides found by vtkOriginalPointIds or equal positions)
-  --no-glue-cracks                keep every seam of INPUT open
-  --crack-tolerance T             how close the two sides of a crack must lie to be glued, as a
-                                  fraction of the seam edge's length, in [0, 1] (default 0.02)
-  --boundary-mode MODE            what each piece's boundary keeps: BoundaryLengths (default: its
-                                  3D edge lengths, conformal, isometric on developable pieces) or
-                                  BoundaryAngles (its 3D corner angles; the lengths follow)
-  --svg FILE                      also write the cutting pattern as SVG: one outline per piece,
+)";
+const char* const kFlattenPattern = R"(  --svg FILE                      also write the cutting pattern as SVG: one outline per piece,
                                   a label P<k> per piece, the same label a<n> on both sides of
                                   every seam (sides found by vtkOriginalPointIds, or by equal 3D
                                   positions when INPUT lacks that array)
@@ -126,7 +86,8 @@ Options of `flatten` (defaults equal those of the Developability Flatten filter)
   With -o OUT.vtp (or .obj, .ply) the 3D mesh with its texture coordinates goes to OUT.vtp and
   the flat layout (z = 0) to OUT.layout.vtp (always .vtp).
 
-Options of `pipeline` (developability pipeline INPUT --output-dir DIR [options]):
+)";
+const char* const kUsageTail = R"(Options of `pipeline` (developability pipeline INPUT --output-dir DIR [options]):
   Runs flow -> cut -> flatten with the filters' defaults, printing each stage's summary as it
   finishes and the metrics table (see `metrics`) at the end, and writes into DIR (created when
   missing): flow.vtp, cut.vtp, seams.vtp, flat.vtp, layout.vtp, the cutting pattern pattern.svg
@@ -198,6 +159,140 @@ OMP_NUM_THREADS sets the number of threads; results do not depend on it.
 Exit status: 0 on success, 1 when reading, validating, computing or writing fails, 2 on usage
 errors.
 )";
+
+} // namespace
+
+std::string parameterHelp(const char* algorithm)
+{
+  constexpr size_t indent = 34;
+  constexpr size_t width = 100;
+  std::string text;
+  for (const developability::Parameter& p : developability::parameterTable())
+  {
+    if (p.algorithm != algorithm || !p.commandLine)
+    {
+      continue;
+    }
+    using Type = developability::ParameterType;
+    std::string option = "  " + p.option();
+    if (p.type == Type::Boolean)
+    {
+      option += ", --no-" + p.option().substr(2);
+    }
+    else if (!p.valueName.empty())
+    {
+      option += " " + p.valueName;
+    }
+    // The summary, then its default and range; "default X" never breaks across lines (\x01).
+    std::string description = p.summary;
+    if (!description.empty() && description.back() == '.')
+    {
+      description.pop_back();
+    }
+    switch (p.type)
+    {
+      case Type::Boolean:
+        description += "; default\x01" + p.defaultText() + ".";
+        break;
+      case Type::Enumeration:
+      {
+        std::string entries;
+        for (size_t k = 0; k < p.entries.size(); ++k)
+        {
+          entries += (k ? ", " : "") + p.entries[k] +
+            (static_cast<double>(k) == p.defaultValue ? "\x01(default)" : "");
+        }
+        description += ". " + p.valueName + ": " + entries + ".";
+        break;
+      }
+      case Type::Text:
+        description += "; default: none.";
+        break;
+      default:
+      {
+        std::ostringstream range;
+        range << p.minimum << " to " << p.maximum;
+        description += "; default\x01" + p.defaultText() + ", range " + range.str() +
+          (p.unit.empty() ? "" : " (" + p.unit + ")") + ".";
+      }
+    }
+    // The option in the first column, the description wrapped beside it.
+    std::string line = option;
+    if (line.size() + 1 > indent)
+    {
+      text += line + "\n";
+      line.clear();
+    }
+    line.resize(indent, ' ');
+    std::istringstream words(description);
+    std::string word;
+    bool first = true;
+    while (words >> word)
+    {
+      if (!first && line.size() + 1 + word.size() > width)
+      {
+        text += line + "\n";
+        line = std::string(indent, ' ');
+        first = true;
+      }
+      line += (first ? "" : " ") + word;
+      first = false;
+    }
+    text += line + "\n";
+  }
+  std::replace(text.begin(), text.end(), '\x01', ' ');
+  return text;
+}
+
+const developability::Parameter& parameterOf(const char* algorithm, const char* name)
+{
+  return developability::findParameter(algorithm, name);
+}
+
+int parseIntegerParameter(const developability::Parameter& parameter, const std::string& text)
+{
+  return parseInteger(parameter.option(), text, static_cast<long>(parameter.minimum),
+    static_cast<long>(parameter.maximum));
+}
+
+double parseNumberParameter(const developability::Parameter& parameter, const std::string& text)
+{
+  return parseNumber(parameter.option(), text, parameter.minimum, parameter.maximum);
+}
+
+int parseEnumerationParameter(const developability::Parameter& parameter, const std::string& text)
+{
+  std::string available;
+  for (size_t k = 0; k < parameter.entries.size(); ++k)
+  {
+    if (parameter.entries[k] == text)
+    {
+      return static_cast<int>(k);
+    }
+    available += (k ? ", " : "") + parameter.entries[k];
+  }
+  throw UsageError{ "unknown " + parameter.option() + " '" + text + "' (available: " + available +
+    ")" };
+}
+
+std::string usageText()
+{
+  std::string text = kUsageHead;
+  text += "Options of `flow` (defaults equal those of the Developability Flow filter):\n";
+  text += parameterHelp("DevelopabilityFlow");
+  text += "\nOptions of `subdivide`:\n";
+  text += parameterHelp("DevelopabilitySubdivide");
+  text += "\nOptions of `cut` (defaults equal those of the Developability Seam Cut filter):\n";
+  text += parameterHelp("DevelopabilitySeamCut");
+  text += kCutNote;
+  text += "Options of `flatten` (defaults equal those of the Developability Flatten filter):\n";
+  text += kFlattenIntro;
+  text += parameterHelp("DevelopabilityFlatten");
+  text += kFlattenPattern;
+  text += kUsageTail;
+  return text;
+}
+
 
 std::string lowerExtension(const std::string& path)
 {
@@ -339,19 +434,6 @@ double parseNumber(const std::string& option, const std::string& text, double lo
     throw UsageError{ option + " expects a number in " + range.str() + ", got '" + text + "'" };
   }
   return value;
-}
-
-/// The EnergyType value of an --energy-type text (the XML entry texts).
-int parseEnergyType(const std::string& name)
-{
-  const int type = vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(name.c_str());
-  if (type < 0)
-  {
-    throw UsageError{ "unknown or unavailable --energy-type '" + name +
-      "' (available: Covariance, CovarianceMax, Combinatorial, CombinatorialMax, "
-      "IntrinsicCovariance, IntrinsicMaxWidth)" };
-  }
-  return type;
 }
 
 double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple)

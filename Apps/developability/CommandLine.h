@@ -6,6 +6,7 @@
 
 #include "DesignMetrics.h"
 
+#include "developability/Parameters.h"
 #include "developability/pattern/CuttingPattern.h"
 
 #include "vtkDevelopabilityFlattenFilter.h"
@@ -42,8 +43,25 @@ struct RunError
   std::string message;
 };
 
-/// The text of `developability --help`.
-extern const char* const kUsage;
+/// The text of `developability --help`; the options of the filters' parameters, their defaults
+/// and ranges come from the parameter table (developability/Parameters.h).
+std::string usageText();
+
+/// The help lines of the command-line options of @p algorithm's parameters ("DevelopabilityFlow",
+/// …): one entry per parameter with its option, value name, description, default and range.
+std::string parameterHelp(const char* algorithm);
+
+/// The parameter @p name of the filter @p algorithm (see developability::findParameter).
+const developability::Parameter& parameterOf(const char* algorithm, const char* name);
+
+/// The integer value @p text of the Integer parameter @p parameter, in its range; otherwise a
+/// UsageError naming its option and range.
+int parseIntegerParameter(const developability::Parameter& parameter, const std::string& text);
+/// The number @p text of the Real parameter @p parameter, in its range; otherwise a UsageError.
+double parseNumberParameter(const developability::Parameter& parameter, const std::string& text);
+/// The value of the Enumeration parameter @p parameter named by @p text (one of its entries);
+/// otherwise a UsageError listing them.
+int parseEnumerationParameter(const developability::Parameter& parameter, const std::string& text);
 
 /// The extension of @p path in lower case, with its dot ("" when there is none).
 std::string lowerExtension(const std::string& path);
@@ -152,8 +170,6 @@ int parseInteger(const std::string& option, const std::string& text, long lo, lo
 /// The number @p text of @p option, in [@p lo, @p hi]; otherwise a UsageError.
 double parseNumber(const std::string& option, const std::string& text, double lo, double hi);
 
-/// The EnergyType value of an --energy-type text (the XML entry texts).
-int parseEnergyType(const std::string& name);
 
 /// Component 0 of tuple @p tuple of the field-data array @p name of @p data (0 when absent).
 double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple);
@@ -266,38 +282,34 @@ void writeTextFile(const std::string& path, const std::string& text);
 template <class Value>
 bool parseFlowOption(vtkDevelopabilityFlowFilter* flow, const std::string& a, const Value& value)
 {
-  if (a == "--energy-type")
+  auto parameter = [](const char* name) -> const developability::Parameter&
+  { return parameterOf("DevelopabilityFlow", name); };
+  auto is = [&a, &parameter](const char* name) { return a == parameter(name).option(); };
+  if (is("EnergyType"))
   {
-    flow->SetEnergyType(parseEnergyType(value()));
+    flow->SetEnergyType(parseEnumerationParameter(parameter("EnergyType"), value()));
   }
-  else if (a == "--maximum-iterations")
+  else if (is("MaximumIterations"))
   {
-    flow->SetMaximumIterations(parseInteger(a, value(), 0, 100000));
+    flow->SetMaximumIterations(parseIntegerParameter(parameter("MaximumIterations"), value()));
   }
-  else if (a == "--gradient-tolerance")
+  else if (is("GradientTolerance"))
   {
-    flow->SetGradientTolerance(parseNumber(a, value(), 0.0, 1.0));
+    flow->SetGradientTolerance(parseNumberParameter(parameter("GradientTolerance"), value()));
   }
-  else if (a == "--optimizer")
+  else if (is("Optimizer"))
   {
-    const std::string name = value();
-    const int type = vtkDevelopabilityFlowFilter::GetOptimizerFromName(name.c_str());
-    if (type < 0)
-    {
-      throw UsageError{ "unknown --optimizer '" + name +
-        "' (available: LBFGS, GradientDescent, FixedStep)" };
-    }
-    flow->SetOptimizer(type);
+    flow->SetOptimizer(parseEnumerationParameter(parameter("Optimizer"), value()));
   }
-  else if (a == "--step-size")
+  else if (is("StepSize"))
   {
-    flow->SetStepSize(parseNumber(a, value(), 1e-6, 0.1));
+    flow->SetStepSize(parseNumberParameter(parameter("StepSize"), value()));
   }
-  else if (a == "--subdivision-levels")
+  else if (is("SubdivisionLevels"))
   {
-    flow->SetSubdivisionLevels(parseInteger(a, value(), 0, 4));
+    flow->SetSubdivisionLevels(parseIntegerParameter(parameter("SubdivisionLevels"), value()));
   }
-  else if (a == "--remesh")
+  else if (is("Remesh"))
   {
     flow->RemeshOn();
   }
@@ -305,19 +317,19 @@ bool parseFlowOption(vtkDevelopabilityFlowFilter* flow, const std::string& a, co
   {
     flow->RemeshOff();
   }
-  else if (a == "--small-angle-threshold")
+  else if (is("SmallAngleThreshold"))
   {
-    flow->SetSmallAngleThreshold(parseNumber(a, value(), 0.01, 20.0));
+    flow->SetSmallAngleThreshold(parseNumberParameter(parameter("SmallAngleThreshold"), value()));
   }
-  else if (a == "--fidelity-weight")
+  else if (is("FidelityWeight"))
   {
-    flow->SetFidelityWeight(parseNumber(a, value(), 0.0, 1e9));
+    flow->SetFidelityWeight(parseNumberParameter(parameter("FidelityWeight"), value()));
   }
-  else if (a == "--maximum-displacement")
+  else if (is("MaximumDisplacement"))
   {
-    flow->SetMaximumDisplacement(parseNumber(a, value(), 0.0, 1.0));
+    flow->SetMaximumDisplacement(parseNumberParameter(parameter("MaximumDisplacement"), value()));
   }
-  else if (a == "--fixed-points-array")
+  else if (is("FixedPointsArray"))
   {
     flow->SetFixedPointsArray(value().c_str());
   }

@@ -26,25 +26,30 @@ int runCut(const std::vector<std::string>& arguments)
   const CommonArguments common = parseArguments("cut", arguments, cut.Get(),
     [&cut](const std::string& a, const auto& value)
     {
-      if (a == "--energy-threshold")
+      if (a == parameterOf("DevelopabilitySeamCut", "EnergyThreshold").option())
       {
-        cut->SetEnergyThreshold(parseNumber(a, value(), 0.0, 1e9));
+        cut->SetEnergyThreshold(
+          parseNumberParameter(parameterOf("DevelopabilitySeamCut", "EnergyThreshold"), value()));
       }
-      else if (a == "--angle-defect-threshold")
+      else if (a == parameterOf("DevelopabilitySeamCut", "AngleDefectThreshold").option())
       {
-        cut->SetAngleDefectThreshold(parseNumber(a, value(), 0.0, 1e9));
+        cut->SetAngleDefectThreshold(
+          parseNumberParameter(parameterOf("DevelopabilitySeamCut", "AngleDefectThreshold"), value()));
       }
-      else if (a == "--energy-type")
+      else if (a == parameterOf("DevelopabilitySeamCut", "EnergyType").option())
       {
-        cut->SetEnergyType(parseEnergyType(value()));
+        cut->SetEnergyType(
+          parseEnumerationParameter(parameterOf("DevelopabilitySeamCut", "EnergyType"), value()));
       }
-      else if (a == "--length-weight")
+      else if (a == parameterOf("DevelopabilitySeamCut", "LengthWeight").option())
       {
-        cut->SetLengthWeight(parseNumber(a, value(), 0.0, 1e9));
+        cut->SetLengthWeight(
+          parseNumberParameter(parameterOf("DevelopabilitySeamCut", "LengthWeight"), value()));
       }
-      else if (a == "--ruling-weight")
+      else if (a == parameterOf("DevelopabilitySeamCut", "RulingWeight").option())
       {
-        cut->SetRulingWeight(parseNumber(a, value(), 0.0, 1e9));
+        cut->SetRulingWeight(
+          parseNumberParameter(parameterOf("DevelopabilitySeamCut", "RulingWeight"), value()));
       }
       else
       {
@@ -54,7 +59,7 @@ int runCut(const std::vector<std::string>& arguments)
     });
   if (common.help)
   {
-    std::cout << kUsage;
+    std::cout << usageText();
     return 0;
   }
   if (cut->GetLengthWeight() == 0.0 && cut->GetRulingWeight() == 0.0)

@@ -136,11 +136,12 @@ int runFlatten(const std::vector<std::string>& arguments)
   const CommonArguments common = parseArguments("flatten", arguments, flatten.Get(),
     [&](const std::string& a, const auto& value)
     {
-      if (a == "--piece-margin")
+      if (a == parameterOf("DevelopabilityFlatten", "PieceMargin").option())
       {
-        flatten->SetPieceMargin(parseNumber(a, value(), 0.0, 10.0));
+        flatten->SetPieceMargin(
+          parseNumberParameter(parameterOf("DevelopabilityFlatten", "PieceMargin"), value()));
       }
-      else if (a == "--resolve-overlaps")
+      else if (a == parameterOf("DevelopabilityFlatten", "ResolveOverlaps").option())
       {
         flatten->ResolveOverlapsOn();
       }
@@ -148,7 +149,7 @@ int runFlatten(const std::vector<std::string>& arguments)
       {
         flatten->ResolveOverlapsOff();
       }
-      else if (a == "--glue-cracks")
+      else if (a == parameterOf("DevelopabilityFlatten", "GlueCracks").option())
       {
         flatten->GlueCracksOn();
       }
@@ -156,20 +157,15 @@ int runFlatten(const std::vector<std::string>& arguments)
       {
         flatten->GlueCracksOff();
       }
-      else if (a == "--crack-tolerance")
+      else if (a == parameterOf("DevelopabilityFlatten", "CrackTolerance").option())
       {
-        flatten->SetCrackTolerance(parseNumber(a, value(), 0.0, 1.0));
+        flatten->SetCrackTolerance(
+          parseNumberParameter(parameterOf("DevelopabilityFlatten", "CrackTolerance"), value()));
       }
-      else if (a == "--boundary-mode")
+      else if (a == parameterOf("DevelopabilityFlatten", "BoundaryMode").option())
       {
-        const std::string name = value();
-        const int mode = vtkDevelopabilityFlattenFilter::GetBoundaryModeFromName(name.c_str());
-        if (mode < 0)
-        {
-          throw UsageError{ "unknown --boundary-mode '" + name +
-            "' (available: BoundaryLengths, BoundaryAngles)" };
-        }
-        flatten->SetBoundaryMode(mode);
+        flatten->SetBoundaryMode(
+          parseEnumerationParameter(parameterOf("DevelopabilityFlatten", "BoundaryMode"), value()));
       }
       else if (a == "--svg")
       {
@@ -218,7 +214,7 @@ int runFlatten(const std::vector<std::string>& arguments)
     });
   if (common.help)
   {
-    std::cout << kUsage;
+    std::cout << usageText();
     return 0;
   }
   if (!units.empty() && svgFile.empty())

@@ -45,7 +45,7 @@ int runPipeline(const std::vector<std::string>& arguments)
     });
   if (common.help)
   {
-    std::cout << kUsage;
+    std::cout << usageText();
     return 0;
   }
   if (!common.output.empty())

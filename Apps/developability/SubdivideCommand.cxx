@@ -18,16 +18,17 @@ int runSubdivide(const std::vector<std::string>& arguments)
   const CommonArguments common = parseArguments("subdivide", arguments, subdivide.Get(),
     [&subdivide](const std::string& a, const auto& value)
     {
-      if (a == "--number-of-subdivisions")
+      if (a == parameterOf("DevelopabilitySubdivide", "NumberOfSubdivisions").option())
       {
-        subdivide->SetNumberOfSubdivisions(parseInteger(a, value(), 0, 8));
+        subdivide->SetNumberOfSubdivisions(parseIntegerParameter(
+          parameterOf("DevelopabilitySubdivide", "NumberOfSubdivisions"), value()));
         return true;
       }
       return false;
     });
   if (common.help)
   {
-    std::cout << kUsage;
+    std::cout << usageText();
     return 0;
   }
   const double seconds = runFilter(subdivide, common, "subdivide");

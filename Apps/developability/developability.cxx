@@ -35,7 +35,7 @@ int main(int argc, char* argv[])
     if (arguments.empty() || arguments[0] == "-h" || arguments[0] == "--help" ||
       arguments[0] == "help")
     {
-      std::cout << kUsage;
+      std::cout << usageText();
       return arguments.empty() ? 2 : 0;
     }
     const std::string command = arguments[0];

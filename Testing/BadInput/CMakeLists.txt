@@ -1,4 +1,4 @@
-# The bad-input corpus of issue 9 (generated at test time by generate_bad_inputs.py, Python 3
+# The bad-input corpus (generated at test time by generate_bad_inputs.py, Python 3
 # standard library only) through the CLI's flow, cut, flatten, subdivide and pipeline: no crash, no hang, refused
 # inputs named, the scaled meshes give the unscaled result (README.md, "Bad input").
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Writes the bad-input corpus of issue 9 as .obj files (Python 3 standard library only).
+"""Writes the bad-input corpus as .obj files (Python 3 standard library only).
 
 usage: generate_bad_inputs.py SOURCE_DIR OUTPUT_DIR
 

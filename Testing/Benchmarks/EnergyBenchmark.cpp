@@ -1,5 +1,5 @@
 // developability-bench: energy-and-gradient evaluation timings for every implemented energy type,
-// on perturbed icospheres from 10^3 to over 10^6 vertices, with 1 and 2 threads (SPEC §6).
+// on perturbed icospheres from 10^3 to over 10^6 vertices, with 1 and 2 threads.
 // Prints a table to stdout and writes the JSON records to the file given with --json.
 //
 //   developability-bench [--json FILE] [--max-level L] [--repetitions R]

@@ -422,7 +422,7 @@ expect_status 2 "unknown optimizer" "$cli" flow "$source_dir/Data/cube.obj" --op
 expect_status 1 "missing fixed-points array" "$cli" flow "$source_dir/Data/cube.obj" --fixed-points-array Nope -q
 grep -q "no numeric point-data array named 'Nope'" "$work/stderr" || fail "missing fixed-points array not reported"
 
-# A real mesh: 50 iterations lower the covariance energy by at least 20 % (issue 2, "done when").
+# A real mesh: 50 iterations lower the covariance energy by at least 20 % .
 real_mesh="$source_dir/../shared/data/bunny.obj"
 if [ -f "$real_mesh" ]; then
   expect_status 0 "flow on the bunny" "$cli" flow "$real_mesh" --maximum-iterations 50 --subdivision-levels 0 -o "$work/bunny.vtp"

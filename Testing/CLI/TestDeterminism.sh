@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Determinism (issue 9): `developability pipeline` with the same input and options gives
+# Determinism: `developability pipeline` with the same input and options gives
 # byte-identical files across runs and thread counts (OMP_NUM_THREADS 1, 2 and 2 again): flow.vtp,
 # cut.vtp, seams.vtp, flat.vtp, layout.vtp, pattern.svg, and metrics.json except its "seconds" and output_dir.
 # Also the single commands (flow with subdivision and remeshing, cut, flatten) written as .vtp.

@@ -5,7 +5,7 @@
 # (1e-9), Σλ against the flow's TotalEnergy, a mesh at distance 0 from itself, the pieces and seam
 # length of a cut mesh against Seam Cut's field data, a flattened mesh merged back to the flowed
 # one; the pipeline writes every file, its metrics.json parses (python3's json) with the keys of
-# SPEC §6 and per-stage seconds, equals `metrics flat.vtp INPUT`, and flat.vtp has no flipped
+# the documented metrics and per-stage seconds, equals `metrics flat.vtp INPUT`, and flat.vtp has no flipped
 # triangle (checked on its texture coordinates). Real meshes from ../shared/data when present.
 # usage: TestMetricsPipeline.sh DEVELOPABILITY_EXECUTABLE SOURCE_DIR WORK_DIR
 set -u

@@ -11,6 +11,7 @@ add_executable(DevelopabilityCoreTests
   TestIntrinsicEnergy.cpp
   TestMeshGeometry.cpp
   TestOptimizer.cpp
+  TestParameters.cpp
   TestProceduralMeshes.cpp
   TestRegressions.cpp
   TestRemeshing.cpp
@@ -18,5 +19,7 @@ add_executable(DevelopabilityCoreTests
   TestSubdivision.cpp
   TestTriangleMesh.cpp)
 target_link_libraries(DevelopabilityCoreTests PRIVATE Developability::Core GTest::gtest_main)
+target_compile_definitions(DevelopabilityCoreTests PRIVATE
+  DEVELOPABILITY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(DevelopabilityCoreTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 gtest_discover_tests(DevelopabilityCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

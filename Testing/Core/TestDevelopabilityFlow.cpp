@@ -112,7 +112,7 @@ TEST(DevelopabilityFlow, AbortReturnsAValidBestMesh)
   EXPECT_TRUE(r.vertexEnergy.allFinite());
 }
 
-// Issue 9: an abort at any poll (every iteration of both levels, around remeshing and the
+// An abort at any poll (every iteration of both levels, around remeshing and the
 // subdivision) returns a valid mesh whose arrays are those of the returned mesh.
 TEST(DevelopabilityFlow, AbortAtEveryPollReturnsAValidMeshWithItsArrays)
 {

@@ -192,7 +192,7 @@ TEST(Regressions, TriangleSpanningTwoHundredOrdersOfMagnitude)
   }
 }
 
-// Issue 9: near-degenerate triangles push the cotan Laplacian toward singularity; Flatten then
+// Near-degenerate triangles push the cotan Laplacian toward singularity; Flatten then
 // either reports a SolverError or returns a finite layout — never NaN. Thinner triangles than
 // validation's zero-area tolerance are refused before any solve.
 TEST(Regressions, FlattenOfNearlyDegenerateDisksIsFiniteOrReported)

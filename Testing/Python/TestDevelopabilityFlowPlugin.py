@@ -130,7 +130,7 @@ for name, value in expected.items():
 entries = [(e.get("value"), e.get("text")) for e in proxy_xml.findall(".//IntVectorProperty[@name='EnergyType']//Entry")]
 check(entries == [("0", "Covariance"), ("1", "CovarianceMax"), ("2", "Combinatorial"),
                   ("3", "CombinatorialMax"), ("4", "IntrinsicCovariance"), ("5", "IntrinsicMaxWidth")],
-      "EnergyType entries (SPEC section 3 values): %r" % entries)
+      "EnergyType entries (the fixed values): %r" % entries)
 
 # 2. MaximumIterations=0 reproduces the definitions on a closed mesh...
 flow.EnergyType = "Covariance"

@@ -1,5 +1,5 @@
 """Brute-force numpy references of the six developability energies, straight from the definitions of
-Stein, Grinspun, Crane 2018 (eq. 1-6, App. B.4, B.5, B.5.1) and the conventions of SPEC section 4.
+Stein, Grinspun, Crane 2018 (eq. 1-6, App. B.4, B.5, B.5.1) and the conventions documented in docs/filters.md.
 Deliberately simple and independent of the C++ code (no prefix sums, no shared helpers).
 """
 import itertools

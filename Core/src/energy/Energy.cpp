@@ -67,19 +67,23 @@ std::unique_ptr<DevelopabilityEnergy> createEnergy(
   }
 }
 
+DevelopabilityEvaluation evaluateDevelopability(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces, const VertexStars& stars, DevelopabilityEnergy& energy)
+{
+  DevelopabilityEvaluation evaluation;
+  // E_i of the chosen energy, Ω_i from the tip angles, r_i from A_i = Σ θ N Nᵀ (eq. 4).
+  evaluation.totalEnergy = energy.evaluate(vertices, nullptr, &evaluation.vertexEnergy);
+  evaluation.gaussianCurvature = computeAngleDefects(computeFaceGeometry(vertices, faces), stars);
+  evaluation.rulingDirection = computeNormalCovariance(vertices, faces, stars).rulingDirection;
+  return evaluation;
+}
+
 DevelopabilityEvaluation evaluateDevelopability(const TriangleMesh& mesh, EnergyType type)
 {
   const HalfedgeMesh connectivity(mesh.faces, mesh.numberOfVertices());
   const VertexStars stars = buildVertexStars(connectivity);
   const std::unique_ptr<DevelopabilityEnergy> energy = createEnergy(type, mesh.faces, stars);
-  DevelopabilityEvaluation evaluation;
-  // E_i of the chosen energy, Ω_i from the tip angles, r_i from A_i = Σ θ N Nᵀ (eq. 4).
-  evaluation.totalEnergy = energy->evaluate(mesh.vertices, nullptr, &evaluation.vertexEnergy);
-  evaluation.gaussianCurvature =
-    computeAngleDefects(computeFaceGeometry(mesh.vertices, mesh.faces), stars);
-  evaluation.rulingDirection =
-    computeNormalCovariance(mesh.vertices, mesh.faces, stars).rulingDirection;
-  return evaluation;
+  return evaluateDevelopability(mesh.vertices, mesh.faces, stars, *energy);
 }
 
 } // namespace developability

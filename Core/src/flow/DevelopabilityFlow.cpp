@@ -1,26 +1,25 @@
 #include "developability/flow/DevelopabilityFlow.h"
 
-#include "developability/energy/CovarianceEnergy.h"
 #include "developability/Errors.h"
+#include "developability/energy/CovarianceEnergy.h"
+#include "developability/flow/Remeshing.h"
 #include "developability/mesh/HalfedgeMesh.h"
 #include "developability/mesh/MeshGeometry.h"
-#include "developability/flow/Remeshing.h"
-#include "developability/flow/Subdivision.h"
+#include "flow/FlowObjective.h"
+#include "flow/FlowState.h"
 
-#include <algorithm>
-#include <array>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <numeric>
 #include <string>
+#include <utility>
 
 namespace developability
 {
 namespace
 {
-
-using RowMajorPositions = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;
 
 /// Centre and scale of the map x ↦ (x − centre) / scale to a unit bounding-box diagonal.
 struct Normalization
@@ -66,28 +65,12 @@ Normalization unitDiagonalNormalization(
   return n;
 }
 
+/// The positions as one flat vector, row by row (the optimizer's unknowns).
 Eigen::VectorXd flatten(const Eigen::MatrixX3d& positions)
 {
   Eigen::VectorXd x(3 * positions.rows());
   Eigen::Map<RowMajorPositions>(x.data(), positions.rows(), 3) = positions;
   return x;
-}
-
-/// Each vertex's share a_i of the total area (⅓ of its faces' areas), Σ a_i = 1.
-Eigen::VectorXd vertexAreaShares(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
-{
-  const FaceGeometry geometry = computeFaceGeometry(vertices, faces);
-  Eigen::VectorXd shares = Eigen::VectorXd::Zero(vertices.rows());
-  for (Index f = 0; f < static_cast<Index>(faces.rows()); ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      shares[faces(f, c)] += geometry.areas[f] / 3.0;
-    }
-  }
-  const double total = shares.sum();
-  const double vertexCount = static_cast<double>(vertices.rows());
-  return total > 0.0 ? Eigen::VectorXd(shares * (vertexCount / total)) : shares;
 }
 
 /// Number of corners whose tip angle is below @p minimumAngle (< π/2), without trigonometry:
@@ -115,172 +98,21 @@ Index countSmallAngles(
   return count;
 }
 
-/// The mesh being flowed (normalized coordinates) with everything carried along with it.
-struct FlowState
-{
-  TriangleMesh mesh;
-  std::vector<char> fixed; ///< per vertex
-  Eigen::MatrixX3d anchor; ///< fidelity targets f⁰ per vertex
-  std::vector<Index> vertexOrigin;
-  std::vector<Index> faceOrigin;
-  bool connectivityChanged = false;
-};
-
-/// Connectivity, stars and energy of one topology (the energy keeps references to the first two).
-struct TopologyState
-{
-  Eigen::MatrixX3i faces;
-  HalfedgeMesh connectivity;
-  VertexStars stars;
-  std::unique_ptr<DevelopabilityEnergy> energy;
-  Eigen::VectorXd areaShares;
-
-  TopologyState(const FlowState& state, EnergyType type)
-    : faces(state.mesh.faces)
-    , connectivity(faces, state.mesh.numberOfVertices())
-    , stars(buildVertexStars(connectivity))
-    , energy(createEnergy(type, faces, stars))
-    , areaShares(vertexAreaShares(state.anchor, faces))
-  {
-  }
-};
-
-/// One 4-1 subdivision of the state: midpoints get the midpoint of their parents' anchors, are
-/// fixed when both parents are, and descend from their first parent; children from their parent.
-void subdivideState(FlowState& state)
-{
-  const Index oldVertices = state.mesh.numberOfVertices();
-  SubdivisionStep step = subdivideMidpointOnce(state.mesh);
-  const Index newVertices = step.mesh.numberOfVertices();
-  Eigen::MatrixX3d anchor(newVertices, 3);
-  anchor.topRows(oldVertices) = state.anchor;
-  state.fixed.resize(static_cast<size_t>(newVertices));
-  state.vertexOrigin.resize(static_cast<size_t>(newVertices));
-  for (Index k = 0; k < newVertices - oldVertices; ++k)
-  {
-    const auto& parents = step.edgeVertexParents[k];
-    anchor.row(oldVertices + k) =
-      0.5 * (state.anchor.row(parents[0]) + state.anchor.row(parents[1]));
-    state.fixed[oldVertices + k] = (state.fixed[parents[0]] && state.fixed[parents[1]]) ? 1 : 0;
-    state.vertexOrigin[oldVertices + k] = state.vertexOrigin[parents[0]];
-  }
-  std::vector<Index> faceOrigin(step.faceParent.size());
-  for (size_t f = 0; f < faceOrigin.size(); ++f)
-  {
-    faceOrigin[f] = state.faceOrigin[step.faceParent[f]];
-  }
-  state.faceOrigin.swap(faceOrigin);
-  state.anchor = anchor;
-  state.mesh = std::move(step.mesh);
-  state.connectivityChanged = true;
-}
-
-/// Applies remeshSmallAngles() to the state. Returns the remeshing result's counts.
-RemeshingResult remeshState(FlowState& state, double minimumAngle)
-{
-  RemeshingOptions remeshing;
-  remeshing.minimumAngle = minimumAngle;
-  remeshing.fixedVertices = state.fixed;
-  RemeshingResult result = remeshSmallAngles(state.mesh, remeshing);
-  if (!result.changed())
-  {
-    return result;
-  }
-  // Vertices follow their source; faces keep the origin of the old face with the same vertices,
-  // else of an old face at the source of their first vertex.
-  const Index nV = result.mesh.numberOfVertices();
-  std::vector<char> fixed(static_cast<size_t>(nV));
-  std::vector<Index> vertexOrigin(static_cast<size_t>(nV));
-  Eigen::MatrixX3d anchor(nV, 3);
-  for (Index v = 0; v < nV; ++v)
-  {
-    const Index source = result.vertexSource[v];
-    fixed[v] = state.fixed[source];
-    vertexOrigin[v] = state.vertexOrigin[source];
-    anchor.row(v) = state.anchor.row(source);
-  }
-  // The old faces by sorted vertex triple, in a sorted array (one allocation, where a std::map
-  // made one per face); stable, so a repeated triple keeps its first face.
-  using FaceKey = std::pair<std::array<Index, 3>, Index>;
-  std::vector<FaceKey> oldFaceOrigin(static_cast<size_t>(state.mesh.numberOfFaces()));
-  std::vector<Index> originAtVertex(static_cast<size_t>(state.mesh.numberOfVertices()), 0);
-  for (Index f = 0; f < state.mesh.numberOfFaces(); ++f)
-  {
-    std::array<Index, 3> key = { state.mesh.faces(f, 0), state.mesh.faces(f, 1),
-      state.mesh.faces(f, 2) };
-    for (Index corner : key)
-    {
-      originAtVertex[corner] = state.faceOrigin[f];
-    }
-    std::sort(key.begin(), key.end());
-    oldFaceOrigin[f] = { key, state.faceOrigin[f] };
-  }
-  const auto byKey = [](const FaceKey& a, const FaceKey& b) { return a.first < b.first; };
-  std::stable_sort(oldFaceOrigin.begin(), oldFaceOrigin.end(), byKey);
-  std::vector<Index> faceOrigin(static_cast<size_t>(result.mesh.numberOfFaces()));
-  for (Index f = 0; f < result.mesh.numberOfFaces(); ++f)
-  {
-    std::array<Index, 3> key;
-    for (int c = 0; c < 3; ++c)
-    {
-      key[c] = result.vertexSource[result.mesh.faces(f, c)];
-    }
-    const Index first = key[0];
-    std::sort(key.begin(), key.end());
-    const auto it = std::lower_bound(
-      oldFaceOrigin.begin(), oldFaceOrigin.end(), FaceKey{ key, 0 }, byKey);
-    faceOrigin[f] =
-      it != oldFaceOrigin.end() && it->first == key ? it->second : originAtVertex[first];
-  }
-  state.mesh = result.mesh;
-  state.fixed.swap(fixed);
-  state.vertexOrigin.swap(vertexOrigin);
-  state.faceOrigin.swap(faceOrigin);
-  state.anchor = anchor;
-  state.connectivityChanged = true;
-  return result;
-}
-
-/// The per-vertex outputs of SPEC §4 of @p vertices, stored in @p snapshot: E_i with @p energy
-/// (built on @p faces and @p stars), Ω_i and the rulings. All are scale invariant, so normalized
-/// coordinates give the values of the input's. Returns Σ_i E_i.
+/// The per-vertex outputs of @p vertices, stored in @p snapshot: E_i with @p energy (built on
+/// @p faces and @p stars), their sum Σ_i E_i, Ω_i and the rulings. All are scale invariant, so
+/// normalized coordinates give the values of the input's.
 void evaluateSnapshotArrays(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces,
   const VertexStars& stars, DevelopabilityEnergy& energy, DevelopabilityFlowSnapshot& snapshot)
 {
-  snapshot.totalEnergy = energy.evaluate(vertices, nullptr, &snapshot.vertexEnergy);
-  snapshot.gaussianCurvature = computeAngleDefects(computeFaceGeometry(vertices, faces), stars);
-  snapshot.rulingDirection = computeNormalCovariance(vertices, faces, stars).rulingDirection;
+  DevelopabilityEvaluation evaluation = evaluateDevelopability(vertices, faces, stars, energy);
+  snapshot.totalEnergy = evaluation.totalEnergy;
+  snapshot.vertexEnergy = std::move(evaluation.vertexEnergy);
+  snapshot.gaussianCurvature = std::move(evaluation.gaussianCurvature);
+  snapshot.rulingDirection = std::move(evaluation.rulingDirection);
 }
 
-} // namespace
-
-double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3d& anchor,
-  double limit, Eigen::MatrixX3d* gradient)
-{
-  if (!(limit > 0.0))
-  {
-    return 0.0;
-  }
-  double penalty = 0.0;
-  for (Index v = 0; v < static_cast<Index>(positions.rows()); ++v)
-  {
-    const Eigen::RowVector3d displacement = positions.row(v) - anchor.row(v);
-    const double distance = displacement.norm();
-    if (distance > limit)
-    {
-      const double excess = distance - limit;
-      penalty += displacementLimitStiffness * excess * excess;
-      if (gradient)
-      {
-        gradient->row(v) += (2.0 * displacementLimitStiffness * excess / distance) * displacement;
-      }
-    }
-  }
-  return penalty;
-}
-
-DevelopabilityFlowResult runDevelopabilityFlow(
-  const TriangleMesh& input, const DevelopabilityFlowOptions& options, const Progress& progress)
+/// Throws InvalidInputError for the options runDevelopabilityFlow() refuses.
+void validateFlowOptions(const TriangleMesh& input, const DevelopabilityFlowOptions& options)
 {
   if (!isEnergyTypeImplemented(options.energyType))
   {
@@ -310,13 +142,377 @@ DevelopabilityFlowResult runDevelopabilityFlow(
     throw InvalidInputError("fixedVertices has " + std::to_string(options.fixedVertices.size()) +
       " entries for " + std::to_string(input.numberOfVertices()) + " vertices");
   }
+}
 
+/// The vertices of the faces of @p input (1), the isolated ones (0).
+std::vector<char> referencedVertices(const TriangleMesh& input)
+{
+  std::vector<char> referenced(static_cast<size_t>(input.numberOfVertices()), 0);
+  for (Index f = 0; f < input.numberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      referenced[input.faces(f, c)] = 1;
+    }
+  }
+  return referenced;
+}
+
+/// What a level carries from one optimizer run to the next (the restarts after remeshing).
+struct LevelState
+{
+  int level = 0;     ///< subdivisions before it
+  int remaining = 0; ///< accepted iterations left in the level's budget
+  /// Absolute gradient threshold of the level: the tolerance relative to its first run's start.
+  double gradientThreshold = -1.0;
+  /// Corners below triggerAngle that the last remeshing could not repair.
+  Index unfixableSmallAngles = 0;
+  /// A restart after remeshing begins its first (steepest-descent) line search with the step
+  /// the previous run of the level took there, not with the default length: late in a level
+  /// that saves the 3–5 halvings that would bring the default down to it (measured).
+  double restartStepLength = OptimizerOptions().initialStepLength;
+};
+
+/// The flow proper (options.maximumIterations > 0) on normalized coordinates: the levels with
+/// their subdivisions, the optimizer runs of each level with remeshing restarts, the snapshots,
+/// and the flowed mesh written back into the result in the input's frame.
+class FlowRun
+{
+public:
+  /// Normalizes @p input; @p result holds the identity origins and receives the flow's outputs.
+  FlowRun(const TriangleMesh& input, const DevelopabilityFlowOptions& options,
+    const Progress& progress, DevelopabilityFlowResult& result);
+
+  /// Runs every level (or until an abort) and stores the flowed mesh in the result.
+  void run();
+
+private:
+  /// Back to the input's frame, isolated vertices to their input positions.
+  Eigen::MatrixX3d mapBack(
+    const Eigen::MatrixX3d& normalized, const std::vector<Index>& origin) const;
+  /// Snapshot 0: the input itself.
+  void recordInputSnapshot();
+  /// Optimizer runs on the current mesh until the level's budget is spent, it converges or an
+  /// abort, remeshing between runs and after the last.
+  void runLevel(int level);
+  /// One optimizer run on the current topology. Returns true when it stopped for remeshing.
+  bool optimizeOnce(LevelState& level);
+  /// The optimizer's options for the next run of @p level.
+  OptimizerOptions optimizerOptions(const LevelState& level) const;
+  /// The progress of a run of @p level, mapped into the whole flow's [0, 1].
+  Progress levelProgress(const LevelState& level) const;
+  /// After an accepted step to @p positions: a snapshot when due; returns true to stop for
+  /// remeshing when corners fell below triggerAngle (more than the last remeshing left).
+  bool afterStep(const Eigen::MatrixX3d& positions, int globalIteration, const LevelState& level,
+    const TopologyState& topology);
+  /// Adds the run's counts to the result and takes its end point. Returns true when it stopped
+  /// for remeshing.
+  bool finishRun(const OptimizerResult& run, LevelState& level);
+  /// Remeshes the current mesh and counts the flips and collapses.
+  void remesh();
+  /// The flowed mesh, its origins and the run's flags into the result.
+  void assembleResult();
+
+  const TriangleMesh& input;
+  const DevelopabilityFlowOptions& options;
+  const Progress& progress;
+  DevelopabilityFlowResult& result;
+  /// Isolated vertices take no part (no face, no energy term, no area).
+  const std::vector<char> referenced;
+  const Normalization normalization;
+  FlowState state;
+  /// Snapshots (snapshotInterval): the input, then every N-th accepted iteration over all levels.
+  const bool recording;
+  const double triggerAngle;
+  bool historyStarted = false;
+};
+
+FlowRun::FlowRun(const TriangleMesh& input, const DevelopabilityFlowOptions& options,
+  const Progress& progress, DevelopabilityFlowResult& result)
+  : input(input)
+  , options(options)
+  , progress(progress)
+  , result(result)
+  , referenced(referencedVertices(input))
+  , normalization(unitDiagonalNormalization(input.vertices, referenced))
+  , recording(options.snapshotInterval > 0 && static_cast<bool>(options.onSnapshot))
+  , triggerAngle(remeshTriggerFraction * options.remeshMinimumAngle)
+{
+  // Optimize on normalized coordinates (f − c)/s. Isolated vertices wait at the centre and get
+  // their input positions back.
+  state.mesh.vertices = (input.vertices.rowwise() - normalization.centre) / normalization.scale;
+  for (Index v = 0; v < input.numberOfVertices(); ++v)
+  {
+    if (!referenced[v])
+    {
+      state.mesh.vertices.row(v).setZero();
+    }
+  }
+  state.mesh.faces = input.faces;
+  state.fixed = options.fixedVertices.empty()
+    ? std::vector<char>(static_cast<size_t>(input.numberOfVertices()), 0)
+    : options.fixedVertices;
+  state.anchor = state.mesh.vertices;
+  state.vertexOrigin = result.vertexOrigin;
+  state.faceOrigin = result.faceOrigin;
+}
+
+void FlowRun::run()
+{
+  if (recording)
+  {
+    recordInputSnapshot();
+  }
+  for (int level = 0; level <= options.subdivisionLevels && !result.aborted; ++level)
+  {
+    if (level > 0)
+    {
+      subdivideState(state);
+      ++result.levels;
+    }
+    runLevel(level);
+  }
+  assembleResult();
+}
+
+Eigen::MatrixX3d FlowRun::mapBack(
+  const Eigen::MatrixX3d& normalized, const std::vector<Index>& origin) const
+{
+  Eigen::MatrixX3d mapped = (normalized * normalization.scale).rowwise() + normalization.centre;
+  for (Index v = 0; v < mapped.rows(); ++v)
+  {
+    if (!referenced[origin[v]])
+    {
+      mapped.row(v) = input.vertices.row(origin[v]);
+    }
+  }
+  return mapped;
+}
+
+void FlowRun::recordInputSnapshot()
+{
+  TopologyState topology(state, options.energyType);
+  DevelopabilityFlowSnapshot snapshot;
+  snapshot.mesh = input;
+  snapshot.vertexOrigin = state.vertexOrigin;
+  snapshot.faceOrigin = state.faceOrigin;
+  evaluateSnapshotArrays(
+    state.mesh.vertices, state.mesh.faces, topology.stars, *topology.energy, snapshot);
+  options.onSnapshot(snapshot);
+}
+
+void FlowRun::runLevel(int level)
+{
+  LevelState schedule;
+  schedule.level = level;
+  schedule.remaining = options.maximumIterations;
+  while (schedule.remaining > 0)
+  {
+    if (!optimizeOnce(schedule))
+    {
+      break; // this level is done, or aborted
+    }
+    remesh();
+    schedule.unfixableSmallAngles =
+      countSmallAngles(state.mesh.vertices, state.mesh.faces, triggerAngle);
+  }
+  if (options.remesh && !result.aborted)
+  {
+    // Small angles made by the level's last steps: fix them before subdividing or returning.
+    remesh();
+  }
+}
+
+bool FlowRun::optimizeOnce(LevelState& level)
+{
+  TopologyState topology(state, options.energyType);
+  const Index nV = state.mesh.numberOfVertices();
+  Eigen::MatrixX3d positions(nV, 3);
+  // Objective: E(f) + displacement limit + w Σ a_i |f_i − f_i⁰|², fixed rows of the gradient
+  // zeroed.
+  FlowObjective flowObjective(
+    topology, state.anchor, state.fixed, options.fidelityWeight, options.maximumDisplacement);
+  const Objective objective = std::ref(flowObjective);
+
+  OptimizerOptions optimizer = optimizerOptions(level);
+  // After each step: record the energy alone, and stop for remeshing when corners fell
+  // below triggerAngle (more than the last remeshing left).
+  std::vector<double> energyAfterSteps;
+  const int iterationsBefore = result.iterations;
+  optimizer.afterIteration = [&](const Eigen::VectorXd& x, double value, int iteration)
+  {
+    positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
+    // The optimizer evaluated the objective at x last (OptimizerOptions::afterIteration).
+    energyAfterSteps.push_back(flowObjective.penalized() ? flowObjective.lastEnergy() : value);
+    return afterStep(positions, iterationsBefore + iteration, level, topology);
+  };
+  const Progress runProgress = levelProgress(level);
+
+  const OptimizerResult run =
+    minimize(objective, flatten(state.mesh.vertices), optimizer, runProgress);
+  if (!historyStarted)
+  {
+    positions = state.mesh.vertices;
+    result.energyHistory.push_back(flowObjective.penalized()
+        ? topology.energy->evaluate(positions, nullptr, nullptr)
+        : run.valueHistory.front());
+    historyStarted = true;
+  }
+  result.energyHistory.insert(
+    result.energyHistory.end(), energyAfterSteps.begin(), energyAfterSteps.end());
+  return finishRun(run, level);
+}
+
+OptimizerOptions FlowRun::optimizerOptions(const LevelState& level) const
+{
+  OptimizerOptions optimizer;
+  optimizer.type = options.optimizer;
+  optimizer.maximumIterations = level.remaining;
+  optimizer.gradientTolerance = options.gradientTolerance;
+  optimizer.gradientThreshold = level.gradientThreshold;
+  optimizer.memory = options.lbfgsMemory;
+  optimizer.stepSize = options.stepSize;
+  optimizer.initialStepLength = level.restartStepLength;
+  return optimizer;
+}
+
+Progress FlowRun::levelProgress(const LevelState& level) const
+{
+  const int done = options.maximumIterations - level.remaining;
+  const int remaining = level.remaining;
+  const int levelIndex = level.level;
+  const int levels = options.subdivisionLevels;
+  Progress runProgress;
+  runProgress.shouldAbort = progress.shouldAbort;
+  runProgress.report = [this, done, remaining, levelIndex, levels](double fraction)
+  {
+    const double withinLevel =
+      (done + fraction * remaining) / static_cast<double>(options.maximumIterations);
+    progress.reportFraction((levelIndex + withinLevel) / (levels + 1));
+  };
+  return runProgress;
+}
+
+bool FlowRun::afterStep(const Eigen::MatrixX3d& positions, int globalIteration,
+  const LevelState& level, const TopologyState& topology)
+{
+  if (recording && globalIteration % options.snapshotInterval == 0)
+  {
+    // The mesh after this step, before any remeshing, mapped back to the input's frame.
+    DevelopabilityFlowSnapshot snapshot;
+    snapshot.iteration = globalIteration;
+    snapshot.level = level.level;
+    snapshot.mesh.vertices = mapBack(positions, state.vertexOrigin);
+    snapshot.mesh.faces = state.mesh.faces;
+    snapshot.vertexOrigin = state.vertexOrigin;
+    snapshot.faceOrigin = state.faceOrigin;
+    evaluateSnapshotArrays(positions, state.mesh.faces, topology.stars, *topology.energy, snapshot);
+    options.onSnapshot(snapshot);
+  }
+  return options.remesh &&
+    countSmallAngles(positions, state.mesh.faces, triggerAngle) > level.unfixableSmallAngles;
+}
+
+bool FlowRun::finishRun(const OptimizerResult& run, LevelState& level)
+{
+  if (level.gradientThreshold < 0.0)
+  {
+    level.gradientThreshold = options.gradientTolerance * run.initialGradientNorm;
+  }
+  result.iterations += run.iterations;
+  result.evaluations += run.evaluations;
+  if (run.steepestStepLength > 0.0)
+  {
+    level.restartStepLength = run.steepestStepLength;
+  }
+  level.remaining -= run.iterations;
+  state.mesh.vertices =
+    Eigen::Map<const RowMajorPositions>(run.x.data(), state.mesh.numberOfVertices(), 3);
+  result.stopReason = run.stopReason;
+  if (run.stopReason == StopReason::Aborted)
+  {
+    result.aborted = true;
+    return false;
+  }
+  return run.stopReason == StopReason::Interrupted;
+}
+
+void FlowRun::remesh()
+{
+  const RemeshingResult remeshed = remeshState(state, options.remeshMinimumAngle);
+  result.flips += remeshed.flips;
+  result.collapses += remeshed.collapses;
+}
+
+void FlowRun::assembleResult()
+{
+  result.converged = result.stopReason == StopReason::GradientTolerance ||
+    result.stopReason == StopReason::Stagnation;
+  result.mesh.vertices = mapBack(state.mesh.vertices, state.vertexOrigin);
+  result.mesh.faces = state.mesh.faces;
+  result.vertexOrigin = state.vertexOrigin;
+  result.faceOrigin = state.faceOrigin;
+  result.connectivityChanged = state.connectivityChanged;
+}
+
+/// The result before any flow: the input with identity origins.
+DevelopabilityFlowResult identityResult(const TriangleMesh& input)
+{
   DevelopabilityFlowResult result;
   result.mesh = input;
   result.vertexOrigin.resize(static_cast<size_t>(input.numberOfVertices()));
   std::iota(result.vertexOrigin.begin(), result.vertexOrigin.end(), 0);
   result.faceOrigin.resize(static_cast<size_t>(input.numberOfFaces()));
   std::iota(result.faceOrigin.begin(), result.faceOrigin.end(), 0);
+  return result;
+}
+
+/// The outputs on the final mesh in the input's coordinates (the energies are scale invariant):
+/// E_i, Σ_i E_i (also the last value of the history), Ω_i and the rulings.
+void evaluateOutputs(DevelopabilityFlowResult& result, EnergyType type, bool evaluateOnly)
+{
+  DevelopabilityEvaluation evaluation = evaluateDevelopability(result.mesh, type);
+  result.totalEnergy = evaluation.totalEnergy;
+  result.vertexEnergy = std::move(evaluation.vertexEnergy);
+  result.gaussianCurvature = std::move(evaluation.gaussianCurvature);
+  result.rulingDirection = std::move(evaluation.rulingDirection);
+  ++result.evaluations;
+  if (evaluateOnly || result.energyHistory.empty())
+  {
+    result.energyHistory = { result.totalEnergy };
+  }
+  else
+  {
+    // The same energy on the mapped-back mesh: make history and TotalEnergy agree to the digit.
+    result.energyHistory.back() = result.totalEnergy;
+  }
+}
+
+/// The last snapshot: the result itself.
+void sendFinalSnapshot(
+  const DevelopabilityFlowResult& result, const DevelopabilityFlowOptions& options)
+{
+  DevelopabilityFlowSnapshot snapshot;
+  snapshot.iteration = result.iterations;
+  snapshot.level = result.levels;
+  snapshot.final = true;
+  snapshot.mesh = result.mesh;
+  snapshot.vertexEnergy = result.vertexEnergy;
+  snapshot.gaussianCurvature = result.gaussianCurvature;
+  snapshot.rulingDirection = result.rulingDirection;
+  snapshot.totalEnergy = result.totalEnergy;
+  snapshot.vertexOrigin = result.vertexOrigin;
+  snapshot.faceOrigin = result.faceOrigin;
+  options.onSnapshot(snapshot);
+}
+
+} // namespace
+
+DevelopabilityFlowResult runDevelopabilityFlow(
+  const TriangleMesh& input, const DevelopabilityFlowOptions& options, const Progress& progress)
+{
+  validateFlowOptions(input, options);
+  DevelopabilityFlowResult result = identityResult(input);
   if (input.empty())
   {
     result.vertexEnergy = Eigen::VectorXd::Zero(input.numberOfVertices());
@@ -329,262 +525,13 @@ DevelopabilityFlowResult runDevelopabilityFlow(
   const bool evaluateOnly = options.maximumIterations <= 0;
   if (!evaluateOnly)
   {
-    // Optimize on normalized coordinates (f − c)/s. Isolated vertices take no part (no face, no
-    // energy term, no area): they wait at the centre and get their input positions back.
-    std::vector<char> referenced(static_cast<size_t>(input.numberOfVertices()), 0);
-    for (Index f = 0; f < input.numberOfFaces(); ++f)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        referenced[input.faces(f, c)] = 1;
-      }
-    }
-    const Normalization normalization = unitDiagonalNormalization(input.vertices, referenced);
-    FlowState state;
-    state.mesh.vertices = (input.vertices.rowwise() - normalization.centre) / normalization.scale;
-    for (Index v = 0; v < input.numberOfVertices(); ++v)
-    {
-      if (!referenced[v])
-      {
-        state.mesh.vertices.row(v).setZero();
-      }
-    }
-    // Back to the input's frame, isolated vertices to their input positions.
-    auto mapBack = [&](const Eigen::MatrixX3d& normalized, const std::vector<Index>& origin)
-    {
-      Eigen::MatrixX3d mapped = (normalized * normalization.scale).rowwise() + normalization.centre;
-      for (Index v = 0; v < mapped.rows(); ++v)
-      {
-        if (!referenced[origin[v]])
-        {
-          mapped.row(v) = input.vertices.row(origin[v]);
-        }
-      }
-      return mapped;
-    };
-    state.mesh.faces = input.faces;
-    state.fixed = options.fixedVertices.empty()
-      ? std::vector<char>(static_cast<size_t>(input.numberOfVertices()), 0)
-      : options.fixedVertices;
-    state.anchor = state.mesh.vertices;
-    state.vertexOrigin = result.vertexOrigin;
-    state.faceOrigin = result.faceOrigin;
-
-    // Snapshots (snapshotInterval): the input, then every N-th accepted iteration over all levels.
-    const bool recording = options.snapshotInterval > 0 && static_cast<bool>(options.onSnapshot);
-    if (recording)
-    {
-      TopologyState topology(state, options.energyType);
-      DevelopabilityFlowSnapshot snapshot;
-      snapshot.mesh = input;
-      snapshot.vertexOrigin = state.vertexOrigin;
-      snapshot.faceOrigin = state.faceOrigin;
-      evaluateSnapshotArrays(
-        state.mesh.vertices, state.mesh.faces, topology.stars, *topology.energy, snapshot);
-      options.onSnapshot(snapshot);
-    }
-
-    const int levels = options.subdivisionLevels;
-    const double triggerAngle = remeshTriggerFraction * options.remeshMinimumAngle;
-    bool stop = false;
-    bool historyStarted = false;
-    for (int level = 0; level <= levels && !stop; ++level)
-    {
-      if (level > 0)
-      {
-        subdivideState(state);
-        ++result.levels;
-      }
-      int remaining = options.maximumIterations;
-      double levelGradientThreshold = -1.0;
-      // Corners below triggerAngle that the last remeshing could not repair.
-      Index unfixableSmallAngles = 0;
-      // A restart after remeshing begins its first (steepest-descent) line search with the step
-      // the previous run of the level took there, not with the default length: late in a level
-      // that saves the 3–5 halvings that would bring the default down to it (measured).
-      double restartStepLength = OptimizerOptions().initialStepLength;
-      while (remaining > 0)
-      {
-        TopologyState topology(state, options.energyType);
-        const Index nV = state.mesh.numberOfVertices();
-        Eigen::MatrixX3d positions(nV, 3);
-        Eigen::MatrixX3d gradientMatrix(nV, 3);
-        const double weight = options.fidelityWeight;
-        const bool penalized = weight > 0.0 || options.maximumDisplacement > 0.0;
-        double lastEnergy = 0.0; // E alone at the last evaluated point, for the history
-        // Objective: E(f) + displacement limit + w Σ a_i |f_i − f_i⁰|², fixed rows of the
-        // gradient zeroed.
-        const Objective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* gradient)
-        {
-          positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
-          double value =
-            topology.energy->evaluate(positions, gradient ? &gradientMatrix : nullptr, nullptr);
-          lastEnergy = value;
-          value += displacementLimitPenalty(positions, state.anchor, options.maximumDisplacement,
-            gradient ? &gradientMatrix : nullptr);
-          if (weight > 0.0)
-          {
-            const Eigen::MatrixX3d displacement = positions - state.anchor;
-            value +=
-              weight * (displacement.rowwise().squaredNorm().transpose() * topology.areaShares)(0);
-            if (gradient)
-            {
-              gradientMatrix += 2.0 * weight *
-                (displacement.array().colwise() * topology.areaShares.array()).matrix();
-            }
-          }
-          if (gradient)
-          {
-            for (Index v = 0; v < nV; ++v)
-            {
-              if (state.fixed[v])
-              {
-                gradientMatrix.row(v).setZero();
-              }
-            }
-            gradient->resize(3 * nV);
-            Eigen::Map<RowMajorPositions>(gradient->data(), nV, 3) = gradientMatrix;
-          }
-          return value;
-        };
-
-        OptimizerOptions optimizer;
-        optimizer.type = options.optimizer;
-        optimizer.maximumIterations = remaining;
-        optimizer.gradientTolerance = options.gradientTolerance;
-        optimizer.gradientThreshold = levelGradientThreshold;
-        optimizer.memory = options.lbfgsMemory;
-        optimizer.stepSize = options.stepSize;
-        optimizer.initialStepLength = restartStepLength;
-        // After each step: record the energy alone, and stop for remeshing when corners fell
-        // below triggerAngle (more than the last remeshing left).
-        std::vector<double> energyAfterSteps;
-        const int iterationsBefore = result.iterations;
-        optimizer.afterIteration = [&](const Eigen::VectorXd& x, double value, int iteration)
-        {
-          positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
-          // The optimizer evaluated the objective at x last (OptimizerOptions::afterIteration).
-          energyAfterSteps.push_back(penalized ? lastEnergy : value);
-          const int globalIteration = iterationsBefore + iteration;
-          if (recording && globalIteration % options.snapshotInterval == 0)
-          {
-            // The mesh after this step, before any remeshing, mapped back to the input's frame.
-            DevelopabilityFlowSnapshot snapshot;
-            snapshot.iteration = globalIteration;
-            snapshot.level = level;
-            snapshot.mesh.vertices = mapBack(positions, state.vertexOrigin);
-            snapshot.mesh.faces = state.mesh.faces;
-            snapshot.vertexOrigin = state.vertexOrigin;
-            snapshot.faceOrigin = state.faceOrigin;
-            evaluateSnapshotArrays(
-              positions, state.mesh.faces, topology.stars, *topology.energy, snapshot);
-            options.onSnapshot(snapshot);
-          }
-          return options.remesh &&
-            countSmallAngles(positions, state.mesh.faces, triggerAngle) > unfixableSmallAngles;
-        };
-        const int done = options.maximumIterations - remaining;
-        Progress levelProgress;
-        levelProgress.shouldAbort = progress.shouldAbort;
-        levelProgress.report = [&](double fraction)
-        {
-          const double withinLevel =
-            (done + fraction * remaining) / static_cast<double>(options.maximumIterations);
-          progress.reportFraction((level + withinLevel) / (levels + 1));
-        };
-
-        const OptimizerResult run =
-          minimize(objective, flatten(state.mesh.vertices), optimizer, levelProgress);
-        if (!historyStarted)
-        {
-          positions = state.mesh.vertices;
-          result.energyHistory.push_back(penalized
-              ? topology.energy->evaluate(positions, nullptr, nullptr)
-              : run.valueHistory.front());
-          historyStarted = true;
-        }
-        result.energyHistory.insert(
-          result.energyHistory.end(), energyAfterSteps.begin(), energyAfterSteps.end());
-        if (levelGradientThreshold < 0.0)
-        {
-          levelGradientThreshold = options.gradientTolerance * run.initialGradientNorm;
-        }
-        result.iterations += run.iterations;
-        result.evaluations += run.evaluations;
-        if (run.steepestStepLength > 0.0)
-        {
-          restartStepLength = run.steepestStepLength;
-        }
-        remaining -= run.iterations;
-        state.mesh.vertices = Eigen::Map<const RowMajorPositions>(run.x.data(), nV, 3);
-        result.stopReason = run.stopReason;
-        if (run.stopReason == StopReason::Aborted)
-        {
-          result.aborted = true;
-          stop = true;
-          break;
-        }
-        if (run.stopReason != StopReason::Interrupted)
-        {
-          break; // this level is done
-        }
-        const RemeshingResult remeshed = remeshState(state, options.remeshMinimumAngle);
-        result.flips += remeshed.flips;
-        result.collapses += remeshed.collapses;
-        unfixableSmallAngles =
-          countSmallAngles(state.mesh.vertices, state.mesh.faces, triggerAngle);
-      }
-      if (options.remesh && !result.aborted)
-      {
-        // Small angles made by the level's last steps: fix them before subdividing or returning.
-        const RemeshingResult remeshed = remeshState(state, options.remeshMinimumAngle);
-        result.flips += remeshed.flips;
-        result.collapses += remeshed.collapses;
-      }
-    }
-    result.converged = result.stopReason == StopReason::GradientTolerance ||
-      result.stopReason == StopReason::Stagnation;
-    result.mesh.vertices = mapBack(state.mesh.vertices, state.vertexOrigin);
-    result.mesh.faces = state.mesh.faces;
-    result.vertexOrigin = state.vertexOrigin;
-    result.faceOrigin = state.faceOrigin;
-    result.connectivityChanged = state.connectivityChanged;
+    FlowRun flow(input, options, progress, result);
+    flow.run();
   }
-
-  // Outputs on the final mesh in the input's coordinates (the energies are scale invariant).
-  const HalfedgeMesh connectivity(result.mesh.faces, result.mesh.numberOfVertices());
-  const VertexStars stars = buildVertexStars(connectivity);
-  const std::unique_ptr<DevelopabilityEnergy> energy =
-    createEnergy(options.energyType, result.mesh.faces, stars);
-  result.totalEnergy = energy->evaluate(result.mesh.vertices, nullptr, &result.vertexEnergy);
-  ++result.evaluations;
-  if (evaluateOnly || result.energyHistory.empty())
-  {
-    result.energyHistory = { result.totalEnergy };
-  }
-  else
-  {
-    // The same energy on the mapped-back mesh: make history and TotalEnergy agree to the digit.
-    result.energyHistory.back() = result.totalEnergy;
-  }
-  result.gaussianCurvature =
-    computeAngleDefects(computeFaceGeometry(result.mesh.vertices, result.mesh.faces), stars);
-  result.rulingDirection =
-    computeNormalCovariance(result.mesh.vertices, result.mesh.faces, stars).rulingDirection;
+  evaluateOutputs(result, options.energyType, evaluateOnly);
   if (options.snapshotInterval > 0 && options.onSnapshot)
   {
-    DevelopabilityFlowSnapshot snapshot;
-    snapshot.iteration = result.iterations;
-    snapshot.level = result.levels;
-    snapshot.final = true;
-    snapshot.mesh = result.mesh;
-    snapshot.vertexEnergy = result.vertexEnergy;
-    snapshot.gaussianCurvature = result.gaussianCurvature;
-    snapshot.rulingDirection = result.rulingDirection;
-    snapshot.totalEnergy = result.totalEnergy;
-    snapshot.vertexOrigin = result.vertexOrigin;
-    snapshot.faceOrigin = result.faceOrigin;
-    options.onSnapshot(snapshot);
+    sendFinalSnapshot(result, options);
   }
   progress.reportFraction(1.0);
   return result;

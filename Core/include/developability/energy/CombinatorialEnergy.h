@@ -3,7 +3,7 @@
 /// The combinatorial width energies of paper §4.1.1 and §4.1.4: E^P = Σ_i min_P π(P) (eq. 1–2,
 /// gradient App. B.2) and its branching-free variant Σ_i min_P π^max(P) (eq. 5).
 ///
-/// Conventions (SPEC §4):
+/// Conventions (where the paper leaves a choice):
 /// - The bipartitions P = {F_1, F_2} of a vertex star St(i) are its splittings into two contiguous
 ///   (edge-connected) arcs of the cyclic face order of VertexStars, each of at least one face: a
 ///   star of k faces has k(k−1)/2 of them, enumerated by two cut positions 0 ≤ c_1 < c_2 < k

@@ -80,4 +80,9 @@ struct DevelopabilityEvaluation
 /// invariant. Throws InvalidInputError for an energy type this build does not implement.
 DevelopabilityEvaluation evaluateDevelopability(const TriangleMesh& mesh, EnergyType type);
 
+/// The same at positions @p vertices (#V×3) of a connectivity whose @p stars and @p energy are
+/// already built (on @p faces): what the flow evaluates for its snapshots without rebuilding them.
+DevelopabilityEvaluation evaluateDevelopability(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces, const VertexStars& stars, DevelopabilityEnergy& energy);
+
 } // namespace developability

@@ -57,7 +57,7 @@ struct MinimumWidth2D
   int minimizer = -1; ///< argmin_j ⟨x_j, u⟩ (lowest index on ties)
 };
 
-/// Minimum width of the convex hull of the columns x_j of @p points (no ± symmetrization, SPEC §4):
+/// Minimum width of the convex hull of the columns x_j of @p points (no ± symmetrization):
 /// min over pairs a < b of the width in the unit direction u_ab = R(x_b − x_a)/|x_b − x_a|
 /// (R the rotation by +90°, the altitude direction), which attains the minimum since the optimal
 /// direction is perpendicular to a hull edge. O(k³), no allocation. Ties: the first pair in
@@ -154,7 +154,7 @@ private:
   LogMappedStarNormals logMap_; ///< scratch, sized once
 };
 
-/// Intrinsic maximum-width energy (App. B.5.1, SPEC §4): E = Σ_i w_i² with w_i the minimum width of
+/// Intrinsic maximum-width energy (App. B.5.1): E = Σ_i w_i² with w_i the minimum width of
 /// the convex hull of the points {Ñ_f : f ∈ St(i)} ⊂ R² (no ± symmetrization), i.e.
 /// w_i² = min_{|u|=1} max_{f,g} ⟨Ñ_f − Ñ_g, u⟩², evaluated by computeMinimumWidth().
 /// Subgradient: the gradient of the maximizing term h² = ⟨Ñ_M − Ñ_m, u_ab⟩² at the minimizing pair

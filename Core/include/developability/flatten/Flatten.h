@@ -30,6 +30,7 @@
 
 #include "developability/mesh/TriangleMesh.h"
 
+#include <string>
 #include <vector>
 
 namespace developability
@@ -50,6 +51,13 @@ enum class BoundaryMode
   /// change (seams then need more care when glued).
   BoundaryAngles
 };
+
+/// The enumeration text ("BoundaryLengths", "BoundaryAngles"; "Unknown" otherwise): the plugin's
+/// entry texts and the CLI's values of BoundaryMode.
+const char* boundaryModeName(BoundaryMode mode);
+/// Parses an enumeration text (exact); returns false and leaves @p mode unchanged when @p text
+/// names no boundary mode.
+bool parseBoundaryMode(const std::string& text, BoundaryMode& mode);
 
 struct FlattenOptions
 {

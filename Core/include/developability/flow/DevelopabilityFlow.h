@@ -4,7 +4,7 @@
 /// (centred, unit bounding-box diagonal, so that step sizes and tolerances are scale free), descend
 /// on the selected energy with the selected optimizer, flip or collapse small-angle triangles when
 /// they appear, subdivide and continue for the requested number of levels, map the result back and
-/// evaluate the per-vertex outputs of SPEC §4.
+/// evaluate the per-vertex outputs (E_i, Ω_i, rulings).
 
 #include "developability/energy/Energy.h"
 #include "developability/optim/Optimizer.h"
@@ -20,7 +20,7 @@ namespace developability
 
 /// One recorded state of the flow (DevelopabilityFlowOptions::snapshotInterval): the mesh after
 /// `iteration` accepted iterations counted across all levels, in the input's coordinates, with the
-/// per-vertex outputs of SPEC §4 evaluated on it.
+/// per-vertex outputs (E_i, Ω_i, rulings) evaluated on it.
 struct DevelopabilityFlowSnapshot
 {
   int iteration = 0; ///< accepted iterations so far, over all levels (0: the input)
@@ -52,7 +52,7 @@ struct DevelopabilityFlowOptions
   /// Accepted steps per resolution level. 0 = evaluate only: no iteration, no remeshing, no
   /// subdivision; the output is the input, vertex for vertex.
   int maximumIterations = 200;
-  /// Stop a level when |∇E| ≤ gradientTolerance · |∇E| at the start of that level (SPEC §3).
+  /// Stop a level when |∇E| ≤ gradientTolerance · |∇E| at the start of that level.
   double gradientTolerance = 1e-3;
   /// L > 0: the coarse-to-fine schedule of §4.2/§5.2, optimize, 4-1 subdivide, optimize, … L times.
   /// Default 2 by measurement (README): the only level count at which every test mesh's energy

@@ -19,7 +19,7 @@ namespace developability
 /// f(x), and ∇f(x) into @p gradient when it is non-null (the objective may resize it to x.size()).
 using Objective = std::function<double(const Eigen::VectorXd& x, Eigen::VectorXd* gradient)>;
 
-/// The descent methods, with the fixed enumeration values of SPEC §3 (property `Optimizer`).
+/// The descent methods, with their fixed enumeration values (the filter property `Optimizer`).
 enum class OptimizerType : int
 {
   LBFGS = 0,           ///< L-BFGS, two-loop recursion, Lewis–Overton weak-Wolfe line search
@@ -27,7 +27,7 @@ enum class OptimizerType : int
   FixedStep = 2,       ///< x ← x − stepSize · g / |g|_∞, every step accepted
 };
 
-/// The enumeration text of SPEC §3: "LBFGS", "GradientDescent", "FixedStep" ("Unknown" otherwise).
+/// The enumeration text (the plugin entry texts and CLI values): "LBFGS", "GradientDescent", "FixedStep" ("Unknown" otherwise).
 const char* optimizerTypeName(OptimizerType type);
 /// Parses an enumeration text (exact, case-sensitive); returns false and leaves @p type unchanged
 /// when @p text names no optimizer.

@@ -1,0 +1,456 @@
+#include "flatten/OverlapSplitting.h"
+#include "flatten/Bff.h"
+#include "flatten/LayoutChecks.h"
+#include "flatten/TrialLayout.h"
+#include "mesh/DisjointSets.h"
+
+#include "developability/cut/MeshCut.h"
+#include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace developability
+{
+namespace flatten
+{
+namespace
+{
+
+/// Shortest path (3D lengths) from @p source through interior vertices to a boundary vertex
+/// accepted by @p isTarget, over non-boundary edges; its halfedges (from the target back to the
+/// source) are appended to @p path. Returns false when there is none.
+template <typename IsTarget>
+bool shortestInteriorPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivity, Index source,
+  const std::vector<Index>& loopPosition, IsTarget isTarget, std::vector<Index>& path)
+{
+  using Entry = std::pair<double, Index>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::vector<std::pair<Index, double>> reached; // (vertex, distance), to find and reset
+  static thread_local std::vector<double> distance;
+  static thread_local std::vector<Index> parentHalfedge;
+  if (distance.size() != static_cast<size_t>(mesh.numberOfVertices()))
+  {
+    distance.assign(
+      static_cast<size_t>(mesh.numberOfVertices()), std::numeric_limits<double>::infinity());
+    parentHalfedge.assign(static_cast<size_t>(mesh.numberOfVertices()), -1);
+  }
+  std::vector<Index> visited{ source };
+  distance[source] = 0.0;
+  queue.emplace(0.0, source);
+  Index target = -1;
+  while (!queue.empty())
+  {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[v])
+    {
+      continue;
+    }
+    if (v != source && loopPosition[v] >= 0)
+    {
+      target = v; // only accepted boundary vertices are ever queued
+      break;
+    }
+    // Outgoing halfedges counter-clockwise (for a boundary vertex from the one after the
+    // boundary up to the boundary halfedge).
+    const Index start = connectivity.vertexHalfedge(v);
+    for (Index h = start; !connectivity.isBoundaryHalfedge(h);)
+    {
+      if (!connectivity.isBoundaryEdge(connectivity.edge(h)))
+      {
+        const Index u = connectivity.head(h);
+        const double candidate = d + (mesh.vertices.row(u) - mesh.vertices.row(v)).norm();
+        if ((loopPosition[u] < 0 || isTarget(loopPosition[u])) && candidate < distance[u])
+        {
+          if (std::isinf(distance[u]))
+          {
+            visited.push_back(u);
+          }
+          distance[u] = candidate;
+          parentHalfedge[u] = h;
+          queue.emplace(candidate, u);
+        }
+      }
+      h = connectivity.rotateCounterClockwise(h);
+      if (h == start)
+      {
+        break;
+      }
+    }
+  }
+  if (target >= 0)
+  {
+    for (Index v = target; v != source; v = connectivity.tail(parentHalfedge[v]))
+    {
+      path.push_back(parentHalfedge[v]);
+    }
+  }
+  for (const Index v : visited)
+  {
+    distance[v] = std::numeric_limits<double>::infinity();
+    parentHalfedge[v] = -1;
+  }
+  return target >= 0;
+}
+
+/// The halfedges (into @p path) of a path that splits @p piece so that boundary segments @p
+/// crossing.first and @p crossing.second end up in different pieces: the shortest interior path
+/// from the middle vertex of the shorter boundary arc between the two segments (or, failing that,
+/// the nearest vertex of that arc with such a path) to the other arc. Returns false when there is
+/// none.
+bool findSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
+  const Piece& piece, std::pair<Index, Index> crossing, std::vector<Index>& loopPosition,
+  std::vector<Index>& path)
+{
+  const std::vector<Index>& loop = piece.boundary;
+  const Index n = static_cast<Index>(loop.size());
+  const Index s = crossing.first, t = crossing.second;
+  for (Index m = 0; m < n; ++m)
+  {
+    loopPosition[loop[m]] = m;
+  }
+  // Arc A: positions s+1 … t; arc B: t+1 … s (cyclically).
+  const Index lengthA = t - s, lengthB = n - lengthA;
+  const bool fromA = lengthA <= lengthB;
+  const Index first = fromA ? s + 1 : t + 1, count = fromA ? lengthA : lengthB;
+  const auto inOtherArc = [&](Index position)
+  {
+    const bool inA = position > s && position <= t;
+    return fromA ? !inA : inA;
+  };
+  bool found = false;
+  const Index middle = (count - 1) / 2;
+  for (Index k = 0; k < count && !found; ++k)
+  {
+    // middle, middle+1, middle−1, middle+2, …
+    const Index offset = middle + ((k % 2 == 1) ? (k + 1) / 2 : -(k / 2));
+    if (offset < 0 || offset >= count)
+    {
+      continue;
+    }
+    found = shortestInteriorPath(
+      mesh, connectivity, loop[(first + offset) % n], loopPosition, inOtherArc, path);
+  }
+  for (Index m = 0; m < n; ++m)
+  {
+    loopPosition[loop[m]] = -1;
+  }
+  return found;
+}
+
+/// The crossing to resolve first: the one whose shorter boundary arc is longest (it separates
+/// the largest overlapping regions).
+std::pair<Index, Index> widestCrossing(
+  const std::vector<std::pair<Index, Index>>& crossings, Index loopLength)
+{
+  std::pair<Index, Index> best = crossings.front();
+  Index bestArc = -1;
+  for (const auto& crossing : crossings)
+  {
+    const Index gap = crossing.second - crossing.first;
+    const Index arc = std::min(gap, loopLength - gap);
+    if (arc > bestArc)
+    {
+      bestArc = arc;
+      best = crossing;
+    }
+  }
+  return best;
+}
+
+/// Overlap splitting of one piece in progress: the piece (mesh), the splits so far as edges of
+/// it, and the current mesh, cut along all of them, with the layout of its parts (result).
+struct PieceSplitter
+{
+  PieceSplitter(const TriangleMesh& piece, const FlattenOptions& flattenOptions,
+    const Eigen::MatrixX2d& initialCornerLayout, double initialClosingCorrection);
+
+  /// The connectivity of result.mesh.
+  const HalfedgeMesh& currentConnectivity() const
+  {
+    return cutConnectivity ? *cutConnectivity : inputConnectivity;
+  }
+  /// The input edge that halfedge h of the cut mesh copies (the faces are numbered alike).
+  Index inputEdgeOf(const HalfedgeMesh& cut, Index h) const;
+  /// result.mesh := the input cut along splitEdges.
+  void recut();
+  /// Flattens every part of result.mesh into result.layout. A part none of whose faces changed
+  /// (changedFace) since the last call keeps its layout, kept per face corner (the vertex numbers
+  /// change with every cut).
+  void flattenAll();
+  /// While a piece overlaps itself, split it between two crossing boundary segments.
+  void splitOverlaps();
+  /// Re-glue: undo each split, smallest pieces first, whose merged piece flattens without a
+  /// crossing or a flipped triangle (splits are found greedily and some turn out unnecessary once
+  /// the pieces around them are separate). Each trial flattens only the merged piece.
+  void reglueSplits();
+
+  const TriangleMesh& mesh;
+  const FlattenOptions& options;
+  PieceOutcome result;
+  // The splits are kept as edges of the input, and the current mesh is always the input cut
+  // along all of them (cutting along paths one after the other or all at once is the same).
+  const HalfedgeMesh inputConnectivity;
+  std::optional<HalfedgeMesh> cutConnectivity; // of result.mesh once it has been cut
+  std::vector<char> splitEdges;
+  std::vector<std::vector<Index>> paths; // the input edges of each split
+  const Index nF;
+  std::vector<char> changedFace;
+  Eigen::MatrixX2d cornerLayout;
+  std::vector<double> closingOfFace;
+};
+
+PieceSplitter::PieceSplitter(const TriangleMesh& piece, const FlattenOptions& flattenOptions,
+  const Eigen::MatrixX2d& initialCornerLayout, double initialClosingCorrection)
+  : mesh(piece)
+  , options(flattenOptions)
+  , inputConnectivity(piece.faces, piece.numberOfVertices())
+  , splitEdges(static_cast<size_t>(inputConnectivity.numberOfEdges()), 0)
+  , nF(piece.numberOfFaces())
+  , changedFace(static_cast<size_t>(nF), 1)
+  , cornerLayout(3 * nF, 2)
+  , closingOfFace(static_cast<size_t>(nF), 0.0)
+{
+  result.mesh = mesh;
+  result.originalVertex.resize(static_cast<size_t>(mesh.numberOfVertices()));
+  std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
+  if (initialCornerLayout.rows() == 3 * nF && nF > 0)
+  {
+    cornerLayout = initialCornerLayout;
+    std::fill(changedFace.begin(), changedFace.end(), 0);
+    std::fill(closingOfFace.begin(), closingOfFace.end(), initialClosingCorrection);
+  }
+}
+
+Index PieceSplitter::inputEdgeOf(const HalfedgeMesh& cut, Index h) const
+{
+  const Index inside = cut.isBoundaryHalfedge(h) ? cut.twin(h) : h;
+  const Index tail = result.originalVertex[cut.tail(inside)];
+  Index g = inputConnectivity.faceHalfedge(cut.face(inside));
+  while (inputConnectivity.tail(g) != tail)
+  {
+    g = inputConnectivity.next(g);
+  }
+  return inputConnectivity.edge(g);
+}
+
+void PieceSplitter::recut()
+{
+  EdgeCutResult cut = cutAlongEdges(mesh, inputConnectivity, splitEdges);
+  result.mesh = std::move(cut.mesh);
+  result.originalVertex = std::move(cut.originalVertex);
+  cutConnectivity.emplace(result.mesh.faces, result.mesh.numberOfVertices());
+}
+
+void PieceSplitter::flattenAll()
+{
+  PieceSet& set = result.set;
+  std::vector<std::vector<std::pair<Index, Index>>>& crossings = result.crossings;
+  const TriangleMesh& current = result.mesh;
+  const Index nV = current.numberOfVertices();
+  set = findPieces(current, currentConnectivity());
+  std::optional<FaceGeometry> geometry; // computed for the first piece that changed
+  const Index numberOfPieces = static_cast<Index>(set.pieces.size());
+  result.layout = Eigen::MatrixX2d::Zero(nV, 2);
+  result.closingCorrection.assign(static_cast<size_t>(numberOfPieces), 0.0);
+  std::vector<Index> local(static_cast<size_t>(nV), -1);
+  crossings.assign(static_cast<size_t>(numberOfPieces), {});
+  for (Index p = 0; p < numberOfPieces; ++p)
+  {
+    const std::vector<Index>& faces = set.pieces[p].faces;
+    const bool changed =
+      std::any_of(faces.begin(), faces.end(), [&](Index f) { return changedFace[f] != 0; });
+    if (changed)
+    {
+      if (!geometry)
+      {
+        geometry = computeFaceGeometry(current.vertices, current.faces);
+      }
+      result.closingCorrection[p] =
+        flattenPiece(current, *geometry, set.pieces[p], options.boundaryMode, local, result.layout);
+    }
+    else
+    {
+      for (const Index f : faces)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          result.layout.row(current.faces(f, c)) = cornerLayout.row(3 * f + c);
+        }
+      }
+      result.closingCorrection[p] = closingOfFace[faces.front()];
+    }
+    crossings[p] = boundaryCrossings(set.pieces[p].boundary, result.layout);
+    for (const Index f : faces)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        cornerLayout.row(3 * f + c) = result.layout.row(current.faces(f, c));
+      }
+      closingOfFace[f] = result.closingCorrection[p];
+      changedFace[f] = 0;
+    }
+  }
+}
+
+void PieceSplitter::splitOverlaps()
+{
+  const PieceSet& set = result.set;
+  const std::vector<std::vector<std::pair<Index, Index>>>& crossings = result.crossings;
+  while (options.resolveOverlaps && result.overlapSplits < options.maximumOverlapSplits)
+  {
+    const TriangleMesh& current = result.mesh;
+    const HalfedgeMesh& connectivity = currentConnectivity();
+    std::vector<Index> loopPosition(static_cast<size_t>(current.numberOfVertices()), -1);
+    Index splits = 0;
+    for (Index p = 0; p < static_cast<Index>(set.pieces.size()) &&
+         result.overlapSplits + splits < options.maximumOverlapSplits;
+         ++p)
+    {
+      std::vector<Index> path;
+      if (crossings[p].empty() ||
+        !findSeparatingPath(current, connectivity, set.pieces[p],
+          widestCrossing(crossings[p], static_cast<Index>(set.pieces[p].boundary.size())),
+          loopPosition, path))
+      {
+        continue;
+      }
+      for (const Index f : set.pieces[p].faces)
+      {
+        changedFace[f] = 1;
+      }
+      std::vector<Index> edges;
+      for (const Index h : path)
+      {
+        const Index e = inputEdgeOf(connectivity, h);
+        splitEdges[e] = 1;
+        edges.push_back(e);
+      }
+      paths.push_back(std::move(edges));
+      ++splits;
+    }
+    if (splits == 0)
+    {
+      break;
+    }
+    result.overlapSplits += splits;
+    recut();
+    flattenAll();
+  }
+}
+
+void PieceSplitter::reglueSplits()
+{
+  if (paths.empty())
+  {
+    return;
+  }
+  const PieceSet& set = result.set;
+  const Index numberOfPieces = static_cast<Index>(set.pieces.size());
+  DisjointSets groups(numberOfPieces);
+  std::vector<std::vector<Index>> groupFaces(static_cast<size_t>(numberOfPieces));
+  for (Index p = 0; p < numberOfPieces; ++p)
+  {
+    groupFaces[p] = set.pieces[p].faces;
+  }
+  const std::vector<Index> patchAtSplit = set.patchId;
+  // The pieces (groups) along both sides of a split: removing it glues all of them together.
+  const auto sides = [&](const std::vector<Index>& edges)
+  {
+    std::vector<Index> found;
+    for (const Index e : edges)
+    {
+      found.push_back(groups.find(patchAtSplit[inputConnectivity.face(2 * e)]));
+      found.push_back(groups.find(patchAtSplit[inputConnectivity.face(2 * e + 1)]));
+    }
+    std::sort(found.begin(), found.end());
+    found.erase(std::unique(found.begin(), found.end()), found.end());
+    return found;
+  };
+  std::vector<size_t> order(paths.size());
+  std::iota(order.begin(), order.end(), 0);
+  const auto smallestSide = [&](size_t k)
+  {
+    size_t smallest = std::numeric_limits<size_t>::max();
+    for (const Index g : sides(paths[k]))
+    {
+      smallest = std::min(smallest, groupFaces[g].size());
+    }
+    return smallest;
+  };
+  std::stable_sort(order.begin(), order.end(),
+    [&](size_t a, size_t b) { return smallestSide(a) < smallestSide(b); });
+  for (const size_t k : order)
+  {
+    const std::vector<Index> glued = sides(paths[k]);
+    if (glued.size() < 2)
+    {
+      continue; // already one piece: gluing would not give a disk
+    }
+    for (const Index e : paths[k])
+    {
+      splitEdges[e] = 0;
+    }
+    const EdgeCutResult trial = cutAlongEdges(mesh, inputConnectivity, splitEdges);
+    // The merged piece on its own.
+    std::vector<Index> mergedFaces;
+    for (const Index g : glued)
+    {
+      mergedFaces.insert(mergedFaces.end(), groupFaces[g].begin(), groupFaces[g].end());
+    }
+    TrialLayout layout;
+    const bool accepted = flattenAsOnePiece(extractSubmesh(trial.mesh, mergedFaces).mesh,
+                            options.boundaryMode, layout) &&
+      layout.boundaryCrossings == 0 && layout.flippedTriangles == 0;
+    if (accepted)
+    {
+      ++result.regluedSplits;
+      for (const Index f : mergedFaces)
+      {
+        changedFace[f] = 1;
+      }
+      for (const Index g : glued)
+      {
+        groups.unite(glued.front(), g);
+        groupFaces[g].clear();
+      }
+      groupFaces[groups.find(glued.front())] = std::move(mergedFaces);
+    }
+    else
+    {
+      for (const Index e : paths[k])
+      {
+        splitEdges[e] = 1;
+      }
+    }
+  }
+  if (result.regluedSplits > 0)
+  {
+    result.overlapSplits -= result.regluedSplits; // the splits kept
+    recut();
+    flattenAll();
+  }
+}
+
+} // namespace
+
+PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& options,
+  const Eigen::MatrixX2d& initialCornerLayout, double initialClosingCorrection)
+{
+  PieceSplitter splitter(mesh, options, initialCornerLayout, initialClosingCorrection);
+  splitter.flattenAll();
+  splitter.splitOverlaps();
+  splitter.reglueSplits();
+  return std::move(splitter.result);
+}
+
+} // namespace flatten
+} // namespace developability

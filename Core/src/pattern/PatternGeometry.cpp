@@ -1,0 +1,233 @@
+#include "pattern/PatternGeometry.h"
+#include "pattern/SeamRuns.h"
+#include "pattern/TriangleGrid.h"
+
+#include "developability/Errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+
+namespace developability
+{
+namespace pattern
+{
+
+namespace
+{
+
+/// Throws InvalidInputError for input or options writeCuttingPatternSvg() rejects.
+void checkInput(const CuttingPatternInput& input, const CuttingPatternOptions& options)
+{
+  if (!isCuttingPatternUnit(options.units))
+  {
+    throw InvalidInputError(
+      "unknown cutting-pattern unit '" + options.units + "' (available: mm, cm, m, in, px)");
+  }
+  if (input.patchId.size() != input.triangles.size())
+  {
+    throw InvalidInputError("the cutting pattern needs one PatchId per triangle");
+  }
+  if (!input.originalPointIds.empty() && input.originalPointIds.size() != input.layout.size())
+  {
+    throw InvalidInputError("the cutting pattern needs one original point id per point");
+  }
+  if (!std::isfinite(options.tabWidth))
+  {
+    throw InvalidInputError("the glue tab width is not a number");
+  }
+  if (options.scoreLines)
+  {
+    if (input.rulingDirection.size() != input.layout.size())
+    {
+      throw InvalidInputError(
+        "score lines need the point data RulingDirection (one 3-vector per point)");
+    }
+    if (input.surfacePoints.size() != input.layout.size())
+    {
+      throw InvalidInputError("score lines need the 3D position of every point");
+    }
+  }
+  const long long nPoints = static_cast<long long>(input.layout.size());
+  for (const auto& triangle : input.triangles)
+  {
+    for (const long long id : triangle)
+    {
+      if (id < 0 || id >= nPoints)
+      {
+        throw InvalidInputError("a triangle of the cutting pattern uses point " +
+          std::to_string(id) + " of " + std::to_string(nPoints));
+      }
+    }
+  }
+  for (const int piece : input.patchId)
+  {
+    if (piece < 0)
+    {
+      throw InvalidInputError("negative PatchId in the cutting pattern");
+    }
+  }
+}
+
+/// The extent @p lo – @p hi of the points used by triangles; (0, 0) – (1, 1) without triangles.
+void usedExtent(const CuttingPatternInput& input, Point& lo, Point& hi)
+{
+  const std::vector<Point>& uv = input.layout;
+  lo = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  hi = { -lo[0], -lo[1] };
+  for (const auto& triangle : input.triangles)
+  {
+    for (const long long id : triangle)
+    {
+      for (int c = 0; c < 2; ++c)
+      {
+        lo[c] = std::min(lo[c], uv[id][c]);
+        hi[c] = std::max(hi[c], uv[id][c]);
+      }
+    }
+  }
+  if (input.triangles.empty())
+  {
+    lo[0] = lo[1] = 0.0;
+    hi[0] = hi[1] = 1.0;
+  }
+}
+
+/// Per piece of @p pattern (whose boundary loops are known): its area, bounding box (returned)
+/// and boundary loops, and the point of its label.
+std::vector<Box> measurePieces(const CuttingPatternInput& input, CuttingPattern& pattern)
+{
+  const std::vector<Point>& uv = input.layout;
+  const std::vector<BoundaryEdge>& edges = pattern.edges;
+  const std::vector<std::vector<int>>& loops = pattern.loops;
+  // Per piece: area, area centroid, and its loops.
+  int nPieces = 0;
+  for (const int piece : input.patchId)
+  {
+    nPieces = std::max(nPieces, piece + 1);
+  }
+  pattern.pieces = nPieces;
+  std::vector<double>& area = pattern.area;
+  area.assign(nPieces, 0.0);
+  std::vector<Point> centroid(nPieces, Point{ 0.0, 0.0 });
+  for (size_t t = 0; t < input.triangles.size(); ++t)
+  {
+    const Point& a = uv[input.triangles[t][0]];
+    const Point& b = uv[input.triangles[t][1]];
+    const Point& c = uv[input.triangles[t][2]];
+    const double w = std::abs(cross(a, b, c)) / 2.0;
+    const int piece = input.patchId[t];
+    area[piece] += w;
+    for (int k = 0; k < 2; ++k)
+    {
+      centroid[piece][k] += w * (a[k] + b[k] + c[k]) / 3.0;
+    }
+  }
+  std::vector<Box> pieceBox(nPieces);
+  for (size_t t = 0; t < input.triangles.size(); ++t)
+  {
+    for (const long long id : input.triangles[t])
+    {
+      pieceBox[input.patchId[t]].add(uv[id]);
+    }
+  }
+  std::vector<std::vector<int>>& loopsOfPiece = pattern.loopsOfPiece;
+  loopsOfPiece.resize(nPieces);
+  for (size_t l = 0; l < loops.size(); ++l)
+  {
+    loopsOfPiece[edges[loops[l].front()].piece].push_back(static_cast<int>(l));
+  }
+  // The label point: the area centroid, or the centroid of the piece's triangle nearest to it
+  // when it falls outside the piece (a bent strip).
+  std::vector<Point>& labelPoint = pattern.labelPoint;
+  labelPoint.resize(nPieces);
+  std::vector<bool> inside(nPieces, false);
+  std::vector<double> nearest(nPieces, std::numeric_limits<double>::infinity());
+  for (int piece = 0; piece < nPieces; ++piece)
+  {
+    if (area[piece] > 0.0)
+    {
+      centroid[piece] = { centroid[piece][0] / area[piece], centroid[piece][1] / area[piece] };
+    }
+    labelPoint[piece] = centroid[piece];
+  }
+  for (size_t t = 0; t < input.triangles.size(); ++t)
+  {
+    const int piece = input.patchId[t];
+    const Point& a = uv[input.triangles[t][0]];
+    const Point& b = uv[input.triangles[t][1]];
+    const Point& c = uv[input.triangles[t][2]];
+    if (inside[piece] || area[piece] <= 0.0)
+    {
+      continue;
+    }
+    if (insideTriangle(centroid[piece], a, b, c))
+    {
+      inside[piece] = true;
+      labelPoint[piece] = centroid[piece];
+      continue;
+    }
+    const Point center = { (a[0] + b[0] + c[0]) / 3.0, (a[1] + b[1] + c[1]) / 3.0 };
+    const double distance =
+      std::hypot(center[0] - centroid[piece][0], center[1] - centroid[piece][1]);
+    if (distance < nearest[piece])
+    {
+      nearest[piece] = distance;
+      labelPoint[piece] = center;
+    }
+  }
+  return pieceBox;
+}
+
+} // namespace
+
+CuttingPattern computeCuttingPattern(
+  const CuttingPatternInput& input, const CuttingPatternOptions& options)
+{
+  checkInput(input, options);
+  const std::vector<Point>& uv = input.layout;
+  CuttingPattern pattern;
+  usedExtent(input, pattern.lo, pattern.hi);
+  const Point& lo = pattern.lo;
+  const Point& hi = pattern.hi;
+  pattern.diagonal = std::max(std::hypot(hi[0] - lo[0], hi[1] - lo[1]), 1e-12);
+
+  pattern.edges = boundaryEdges(input, pattern.loops);
+  pattern.runs = seamRuns(input, pattern.edges, pattern.loops);
+  const std::vector<Box> pieceBox = measurePieces(input, pattern);
+  pattern.labelOfRun = labelSeamRuns(pattern.edges, pattern.runs, pattern.summary);
+
+  // Where tabs and score lines look for the triangles at a point.
+  std::optional<TriangleGrid> grid;
+  if (options.glueTabs || options.scoreLines)
+  {
+    grid.emplace(uv, input.triangles);
+  }
+
+  // Glue tabs, run by run: at full width, else at half width, else none.
+  if (options.glueTabs && !pattern.runs.empty())
+  {
+    pattern.tabs = placeGlueTabs(uv, input.triangles, pattern.edges, pattern.runs,
+      pattern.labelOfRun, pieceBox, options, *grid, pattern.diagonal, pattern.summary);
+  }
+
+  if (options.scoreLines)
+  {
+    pattern.lines = scoreLines(input, options, pieceBox, *grid);
+    pattern.summary.scoreLines = static_cast<int>(pattern.lines.size());
+  }
+
+  for (int piece = 0; piece < pattern.pieces; ++piece)
+  {
+    pattern.labelSize.push_back(
+      std::min(0.04 * pattern.diagonal, 0.3 * std::sqrt(pattern.area[piece])));
+  }
+  pattern.seamLabels = placeSeamLabels(
+    uv, pattern.edges, pattern.runs, pattern.labelOfRun, pattern.area, pattern.diagonal);
+  return pattern;
+}
+
+} // namespace pattern
+} // namespace developability

@@ -1,0 +1,55 @@
+#pragma once
+/// @file PatternGeometry.h
+/// Everything a cutting pattern draws, computed once from a CuttingPatternInput: the outlines
+/// (boundary loops) of the pieces, their labels, the seam runs and their labels, the glue tabs and
+/// the score lines. The writers (SvgWriter.h) only draw it.
+
+#include "pattern/BoundaryLoops.h"
+#include "pattern/GlueTabs.h"
+#include "pattern/PlanarGeometry.h"
+#include "pattern/ScoreLines.h"
+#include "pattern/SeamLabels.h"
+
+#include "developability/pattern/CuttingPattern.h"
+
+#include <vector>
+
+namespace developability
+{
+namespace pattern
+{
+
+/// The geometry of a cutting pattern, in layout coordinates (y up).
+struct CuttingPattern
+{
+  /// Extent of the used points (isolated points do not count); (0, 0) – (1, 1) without triangles.
+  Point lo = { 0.0, 0.0 };
+  Point hi = { 0.0, 0.0 };
+  double diagonal = 0.0; ///< |hi − lo|, at least 1e-12
+  int pieces = 0;        ///< 1 + the largest PatchId
+
+  std::vector<BoundaryEdge> edges;            ///< the boundary edges
+  std::vector<std::vector<int>> loops;        ///< per boundary loop, its edges in order
+  std::vector<std::vector<int>> loopsOfPiece; ///< per piece, its boundary loops
+  std::vector<double> area;                   ///< per piece, its layout area
+  std::vector<Point> labelPoint;              ///< per piece, where its label "P<k>" goes
+  std::vector<double> labelSize;              ///< per piece, the font size of its label
+
+  std::vector<std::vector<int>> runs; ///< per seam run, its boundary edges in loop order
+  std::vector<int> labelOfRun;        ///< per seam run, its label n of "a<n>"
+  std::vector<SeamLabel> seamLabels;
+  std::vector<GlueTab> tabs;
+  std::vector<ScoreLine> lines;
+
+  /// seamLabelPairs, glueTabs, glueTabsHalved, glueTabsDropped and scoreLines (the outlines and
+  /// boundary loops are counted by the writer that draws them).
+  CuttingPatternSummary summary;
+};
+
+/// The cutting pattern of @p input (see writeCuttingPatternSvg()); throws InvalidInputError for
+/// input or options that function rejects.
+CuttingPattern computeCuttingPattern(
+  const CuttingPatternInput& input, const CuttingPatternOptions& options);
+
+} // namespace pattern
+} // namespace developability

@@ -1,0 +1,179 @@
+#include "vtkDevelopabilityAlgorithm.h"
+
+#include "vtkDevelopabilityAlgorithmInternals.h"
+#include "vtkDevelopabilityDistributedInput.h"
+
+#include "developability/Errors.h"
+
+#include "vtkInformationVector.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+
+#include <exception>
+
+//------------------------------------------------------------------------------
+vtkDevelopabilityAlgorithm::vtkDevelopabilityAlgorithm() = default;
+
+//------------------------------------------------------------------------------
+vtkDevelopabilityAlgorithm::~vtkDevelopabilityAlgorithm() = default;
+
+//------------------------------------------------------------------------------
+void vtkDevelopabilityAlgorithm::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityAlgorithm::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->CheckInputAndOutputs(inputVector, outputVector))
+  {
+    return 0;
+  }
+  return this->ExecuteOnWholeSurface(inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+void vtkDevelopabilityAlgorithm::RequestDataOnOtherRank(
+  vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* vtkNotUsed(outputVector))
+{
+}
+
+//------------------------------------------------------------------------------
+bool vtkDevelopabilityAlgorithm::CheckInputAndOutputs(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  bool present = vtkPolyData::GetData(inputVector[0], 0) != nullptr;
+  for (int port = 0; present && port < this->GetNumberOfOutputPorts(); ++port)
+  {
+    present = vtkPolyData::GetData(outputVector, port) != nullptr;
+  }
+  if (!present)
+  {
+    vtkErrorMacro("Missing input or output vtkPolyData.");
+  }
+  return present;
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityAlgorithm::ExecuteOnWholeSurface(
+  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  int status = 0;
+  try
+  {
+    vtkSmartPointer<vtkPolyData> surface = vtkPolyData::GetData(inputVector[0], 0);
+    if (this->GathersWholeSurface)
+    {
+      // Under MPI the first rank computes on the whole surface and holds the result; the outputs
+      // of the other ranks stay empty (vtkDevelopabilityDistributedInput.h).
+      const vtkDevelopabilityDistributedInput::WholeInput whole =
+        vtkDevelopabilityDistributedInput::gatherOnFirstRank(surface);
+      if (!whole.computesHere)
+      {
+        this->RequestDataOnOtherRank(inputVector, outputVector);
+        return 1;
+      }
+      surface = whole.surface;
+    }
+    if (surface->GetNumberOfPoints() == 0 || surface->GetNumberOfCells() == 0)
+    {
+      return 1; // empty input gives empty outputs
+    }
+    status = this->RequestSurfaceData(surface, inputVector, outputVector);
+  }
+  catch (const developability::TopologyError& error)
+  {
+    if (this->TopologyErrorsAreInternal)
+    {
+      vtkErrorMacro(<< this->FilterLabel << " failed: " << error.what());
+    }
+    else
+    {
+      vtkErrorMacro(<< this->InvalidMeshMessage << ": " << error.what() << ".");
+    }
+  }
+  catch (const developability::InvalidInputError& error)
+  {
+    vtkErrorMacro(<< this->InvalidMeshMessage << ": " << error.what() << ".");
+  }
+  catch (const developability::SolverError& error)
+  {
+    vtkErrorMacro(<< this->FilterLabel << " failed: " << error.what());
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorMacro(<< this->FilterLabel << " failed: " << error.what());
+  }
+  if (!status)
+  {
+    this->InitializeOutputs(outputVector);
+  }
+  return status;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDevelopabilityAlgorithm::UpdateProgressAndCheckAbort(double fraction)
+{
+  this->UpdateProgress(fraction);
+  return this->GetAbortExecute() != 0;
+}
+
+//------------------------------------------------------------------------------
+void vtkDevelopabilityAlgorithm::InitializeOutputs(vtkInformationVector* outputVector)
+{
+  for (int port = 0; port < this->GetNumberOfOutputPorts(); ++port)
+  {
+    if (vtkPolyData* output = vtkPolyData::GetData(outputVector, port))
+    {
+      output->Initialize();
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkDevelopabilityMeshConversion::TriangleMeshInput
+vtkDevelopabilityAlgorithmInternals::ExtractSurface(
+  vtkDevelopabilityAlgorithm* self, vtkPolyData* input, bool mergeCoincidentPoints)
+{
+  vtkDevelopabilityMeshConversion::TriangleMeshInput source =
+    vtkDevelopabilityMeshConversion::extractTriangleMesh(input, mergeCoincidentPoints);
+  if (source.ignoredVertexCells > 0 || source.ignoredLineCells > 0)
+  {
+    vtkWarningWithObjectMacro(self,
+      "Ignoring " << source.ignoredVertexCells << " vertex cells and " << source.ignoredLineCells
+                  << " line cells: " << self->SurfacesOnlyMessage << ".");
+  }
+  return source;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDevelopabilityAlgorithmInternals::ValidateSurface(vtkDevelopabilityAlgorithm* self,
+  const developability::TriangleMesh& mesh, bool mergeCoincidentPoints, bool allowZeroAreaTriangles)
+{
+  developability::MeshValidationReport report = developability::validateTriangleMesh(mesh);
+  if (allowZeroAreaTriangles)
+  {
+    report.zeroAreaFaces = 0;
+  }
+  if (report.isValid())
+  {
+    return true;
+  }
+  vtkErrorWithObjectMacro(self, << self->InvalidMeshMessage << ": " << report.describe()
+                                << (mergeCoincidentPoints ? "" : " (MergeCoincidentPoints is off)")
+                                << ".");
+  return false;
+}
+
+//------------------------------------------------------------------------------
+developability::Progress vtkDevelopabilityAlgorithmInternals::MakeProgress(
+  vtkDevelopabilityAlgorithm* self, double start, double end)
+{
+  developability::Progress progress;
+  progress.report = [self, start, end](double fraction)
+  { self->UpdateProgress(start + (end - start) * fraction); };
+  progress.shouldAbort = [self]() { return self->GetAbortExecute() != 0; };
+  return progress;
+}

@@ -1,0 +1,48 @@
+/**
+ * @file vtkDevelopabilityAlgorithmInternals.h
+ * Private, Core-typed helpers of vtkDevelopabilityAlgorithm (kept out of its wrapped public
+ * header): extraction of the input's surface to a Core mesh, validation and progress, each with
+ * the messages shared by every Developability filter.
+ */
+#ifndef vtkDevelopabilityAlgorithmInternals_h
+#define vtkDevelopabilityAlgorithmInternals_h
+
+#include "vtkDevelopabilityMeshConversion.h"
+
+#include "developability/Progress.h"
+#include "developability/mesh/TriangleMesh.h"
+
+class vtkDevelopabilityAlgorithm;
+class vtkPolyData;
+
+class vtkDevelopabilityAlgorithmInternals
+{
+public:
+  /**
+   * The triangulated surface of @p input (vtkDevelopabilityMeshConversion::extractTriangleMesh),
+   * with the warning "Ignoring N vertex cells and M line cells: <SurfacesOnlyMessage>." of
+   * @p self when the input has vertex or line cells. An empty mesh means no surface cells (the
+   * filter's outputs stay empty). Throws developability::InvalidInputError on unconvertible input.
+   */
+  static vtkDevelopabilityMeshConversion::TriangleMeshInput ExtractSurface(
+    vtkDevelopabilityAlgorithm* self, vtkPolyData* input, bool mergeCoincidentPoints);
+
+  /**
+   * Whether @p mesh is a valid triangle mesh (developability::validateTriangleMesh; zero-area
+   * triangles allowed when @p allowZeroAreaTriangles). Otherwise reports
+   * "<InvalidMeshMessage>: <problems>[ (MergeCoincidentPoints is off)]." on @p self and returns
+   * false.
+   */
+  static bool ValidateSurface(vtkDevelopabilityAlgorithm* self,
+    const developability::TriangleMesh& mesh, bool mergeCoincidentPoints,
+    bool allowZeroAreaTriangles);
+
+  /**
+   * A Core progress callback for @p self: fractions f ∈ [0, 1] are reported as
+   * UpdateProgress(start + (end − start) f), and the abort request is GetAbortExecute().
+   */
+  static developability::Progress MakeProgress(
+    vtkDevelopabilityAlgorithm* self, double start = 0.0, double end = 1.0);
+};
+
+#endif
