@@ -4,6 +4,8 @@
 #include "vtkDevelopabilityDistributedInput.h"
 
 #include "developability/Errors.h"
+#include "developability/energy/Energy.h"
+#include "developability/Parameters.h"
 
 #include "vtkInformationVector.h"
 #include "vtkPolyData.h"
@@ -176,4 +178,29 @@ developability::Progress vtkDevelopabilityAlgorithmInternals::MakeProgress(
   { self->UpdateProgress(start + (end - start) * fraction); };
   progress.shouldAbort = [self]() { return self->GetAbortExecute() != 0; };
   return progress;
+}
+
+//------------------------------------------------------------------------------
+double vtkDevelopabilityAlgorithmInternals::ParameterDefault(
+  const char* algorithm, const char* name)
+{
+  return developability::findParameter(algorithm, name).defaultValue;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkDevelopabilityAlgorithm::GetEnergyTypeName(int energyType)
+{
+  return developability::energyTypeName(static_cast<developability::EnergyType>(energyType));
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityAlgorithm::GetEnergyTypeFromName(const char* name)
+{
+  developability::EnergyType type;
+  if (!name || !developability::parseEnergyType(name, type) ||
+    !developability::isEnergyTypeImplemented(type))
+  {
+    return -1;
+  }
+  return static_cast<int>(type);
 }

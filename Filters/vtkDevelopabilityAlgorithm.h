@@ -41,6 +41,28 @@ public:
   vtkTypeMacro(vtkDevelopabilityAlgorithm, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Values of the EnergyType property of Developability Flow and Seam Cut (the plugin entry
+  /// values; developability::EnergyType of the Core).
+  enum EnergyTypes
+  {
+    COVARIANCE = 0,           ///< E^λ: λ_min of A_i = Σ θ N Nᵀ (eq. 3–4)
+    COVARIANCE_MAX = 1,       ///< λ^max = min_|u|=1 max_f ⟨u, N_f⟩² (eq. 6, App. B.4)
+    COMBINATORIAL = 2,        ///< E^P: min over two contiguous arcs of π(P) (eq. 1–2)
+    COMBINATORIAL_MAX = 3,    ///< min over the same arcs of π^max(P) (eq. 5)
+    INTRINSIC_COVARIANCE = 4, ///< λ_min of Ã_i = Σ θ Ñ Ñᵀ, Ñ log-mapped normals (App. B.5)
+    INTRINSIC_MAX_WIDTH = 5   ///< squared minimum width of the hull of {Ñ} (App. B.5.1)
+  };
+
+  /**
+   * The enumeration text of an EnergyType value ("Covariance", ...), as in the plugin XML and the
+   * CLI; "Unknown" outside the enumeration.
+   */
+  static const char* GetEnergyTypeName(int energyType);
+  /**
+   * The EnergyType value of an enumeration text available in this version, or -1.
+   */
+  static int GetEnergyTypeFromName(const char* name);
+
 protected:
   vtkDevelopabilityAlgorithm();
   ~vtkDevelopabilityAlgorithm() override;

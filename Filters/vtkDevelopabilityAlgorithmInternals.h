@@ -43,6 +43,13 @@ public:
    */
   static developability::Progress MakeProgress(
     vtkDevelopabilityAlgorithm* self, double start = 0.0, double end = 1.0);
+
+  /**
+   * The default of the property @p name of the filter @p algorithm ("DevelopabilityFlow", …)
+   * from the Core's parameter table (developability/Parameters.h): the one source the filters'
+   * constructors, the plugin XML and the command line agree with.
+   */
+  static double ParameterDefault(const char* algorithm, const char* name);
 };
 
 #endif

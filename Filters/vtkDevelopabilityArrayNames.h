@@ -1,6 +1,6 @@
 /**
  * @file vtkDevelopabilityArrayNames.h
- * The fixed public names of the arrays the Developability filters produce (SPEC §4). Every filter,
+ * The fixed public names of the arrays the Developability filters produce (fixed: other tools depend on them). Every filter,
  * the CLI and the tests use these constants; other tools depend on the strings.
  */
 #ifndef vtkDevelopabilityArrayNames_h

@@ -139,8 +139,7 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
   conversion::setFieldArray(
     mesh, names::OverlappingPieces, static_cast<int>(result.overlappingPieces));
   conversion::setFieldArray(mesh, names::OverlapSplits, static_cast<int>(result.overlapSplits));
-  conversion::setFieldArray(
-    mesh, names::GluedCrackEdges, static_cast<int>(result.gluedCrackEdges));
+  conversion::setFieldArray(mesh, names::GluedCrackEdges, static_cast<int>(result.gluedCrackEdges));
   conversion::setFieldArray(
     mesh, names::GluedCrackLength, std::vector<double>{ result.gluedCrackLength });
   return mesh;
@@ -193,6 +192,14 @@ vtkSmartPointer<vtkPolyData> buildLayout(
 //------------------------------------------------------------------------------
 vtkDevelopabilityFlattenFilter::vtkDevelopabilityFlattenFilter()
 {
+  // Every property starts at the default of the Core's parameter table.
+  auto parameterDefault = [](const char* name)
+  { return vtkDevelopabilityAlgorithmInternals::ParameterDefault("DevelopabilityFlatten", name); };
+  this->PieceMargin = parameterDefault("PieceMargin");
+  this->ResolveOverlaps = parameterDefault("ResolveOverlaps") != 0.0;
+  this->GlueCracks = parameterDefault("GlueCracks") != 0.0;
+  this->CrackTolerance = parameterDefault("CrackTolerance");
+  this->BoundaryMode = static_cast<int>(parameterDefault("BoundaryMode"));
   this->SetNumberOfOutputPorts(2);
   this->FilterLabel = "Developability Flatten";
   this->InvalidMeshMessage = "Cannot flatten this mesh";
@@ -202,28 +209,18 @@ vtkDevelopabilityFlattenFilter::vtkDevelopabilityFlattenFilter()
 //------------------------------------------------------------------------------
 const char* vtkDevelopabilityFlattenFilter::GetBoundaryModeName(int mode)
 {
-  switch (mode)
-  {
-    case BOUNDARY_LENGTHS:
-      return "BoundaryLengths";
-    case BOUNDARY_ANGLES:
-      return "BoundaryAngles";
-    default:
-      return "Unknown";
-  }
+  return developability::boundaryModeName(static_cast<developability::BoundaryMode>(mode));
 }
 
 //------------------------------------------------------------------------------
 int vtkDevelopabilityFlattenFilter::GetBoundaryModeFromName(const char* name)
 {
-  for (const int mode : { BOUNDARY_LENGTHS, BOUNDARY_ANGLES })
+  developability::BoundaryMode mode;
+  if (!name || !developability::parseBoundaryMode(name, mode))
   {
-    if (name && std::strcmp(name, GetBoundaryModeName(mode)) == 0)
-    {
-      return mode;
-    }
+    return -1;
   }
-  return -1;
+  return static_cast<int>(mode);
 }
 
 //------------------------------------------------------------------------------
@@ -243,7 +240,7 @@ int vtkDevelopabilityFlattenFilter::RequestSurfaceData(vtkPolyData* input,
   vtkInformationVector** vtkNotUsed(inputVector), vtkInformationVector* outputVector)
 {
   this->UpdateProgress(0.0);
-  // Never merge: the duplicated seam points of a cut mesh are the cut (SPEC §3).
+  // Never merge: the duplicated seam points of a cut mesh are the cut.
   const conversion::TriangleMeshInput source =
     vtkDevelopabilityAlgorithmInternals::ExtractSurface(this, input, false);
   if (source.mesh.empty())

@@ -142,6 +142,7 @@ protected:
   int RequestSurfaceData(vtkPolyData* surface, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  // The parameter table of the Core holds these defaults; the constructor sets them from it.
   double PieceMargin = 0.05;
   bool ResolveOverlaps = true;
   int BoundaryMode = BOUNDARY_LENGTHS;

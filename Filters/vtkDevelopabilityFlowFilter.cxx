@@ -62,7 +62,7 @@ std::vector<double> plannedSnapshotTimes(int interval, int maximumIterations, in
   return times;
 }
 
-/// The flow's output arrays on @p output (SPEC §4), GaussianCurvature as the active scalars.
+/// The flow's output arrays on @p output, GaussianCurvature as the active scalars.
 void addFlowArrays(vtkPolyData* output, const Eigen::VectorXd& vertexEnergy,
   const Eigen::VectorXd& gaussianCurvature, const Eigen::MatrixX3d& rulingDirection,
   double totalEnergy, const std::vector<double>& energyHistory, int iterations)
@@ -81,6 +81,21 @@ void addFlowArrays(vtkPolyData* output, const Eigen::VectorXd& vertexEnergy,
 //------------------------------------------------------------------------------
 vtkDevelopabilityFlowFilter::vtkDevelopabilityFlowFilter()
 {
+  // Every property starts at the default of the Core's parameter table.
+  auto parameterDefault = [](const char* name)
+  { return vtkDevelopabilityAlgorithmInternals::ParameterDefault("DevelopabilityFlow", name); };
+  this->EnergyType = static_cast<int>(parameterDefault("EnergyType"));
+  this->Optimizer = static_cast<int>(parameterDefault("Optimizer"));
+  this->MaximumIterations = static_cast<int>(parameterDefault("MaximumIterations"));
+  this->GradientTolerance = parameterDefault("GradientTolerance");
+  this->StepSize = parameterDefault("StepSize");
+  this->SubdivisionLevels = static_cast<int>(parameterDefault("SubdivisionLevels"));
+  this->Remesh = parameterDefault("Remesh") != 0.0;
+  this->SmallAngleThreshold = parameterDefault("SmallAngleThreshold");
+  this->FidelityWeight = parameterDefault("FidelityWeight");
+  this->MaximumDisplacement = parameterDefault("MaximumDisplacement");
+  this->MergeCoincidentPoints = parameterDefault("MergeCoincidentPoints") != 0.0;
+  this->SnapshotInterval = static_cast<int>(parameterDefault("SnapshotInterval"));
   this->FilterLabel = "Developability Flow";
   this->InvalidMeshMessage = "Cannot run Developability Flow on this mesh";
   this->SurfacesOnlyMessage = "only surfaces flow";
@@ -104,24 +119,6 @@ int vtkDevelopabilityFlowFilter::GetSnapshotIteration(int k) const
     return -1;
   }
   return this->Cache->iterations[static_cast<size_t>(k)];
-}
-
-//------------------------------------------------------------------------------
-const char* vtkDevelopabilityFlowFilter::GetEnergyTypeName(int energyType)
-{
-  return developability::energyTypeName(static_cast<developability::EnergyType>(energyType));
-}
-
-//------------------------------------------------------------------------------
-int vtkDevelopabilityFlowFilter::GetEnergyTypeFromName(const char* name)
-{
-  developability::EnergyType type;
-  if (!name || !developability::parseEnergyType(name, type) ||
-    !developability::isEnergyTypeImplemented(type))
-  {
-    return -1;
-  }
-  return static_cast<int>(type);
 }
 
 //------------------------------------------------------------------------------

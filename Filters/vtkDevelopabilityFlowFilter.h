@@ -61,17 +61,6 @@ public:
   vtkTypeMacro(vtkDevelopabilityFlowFilter, vtkDevelopabilityAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /// Values of EnergyType (SPEC §3).
-  enum EnergyTypes
-  {
-    COVARIANCE = 0,           ///< E^λ: λ_min of A_i = Σ θ N Nᵀ (eq. 3–4)
-    COVARIANCE_MAX = 1,       ///< λ^max = min_|u|=1 max_f ⟨u, N_f⟩² (eq. 6, App. B.4)
-    COMBINATORIAL = 2,        ///< E^P: min over two contiguous arcs of π(P) (eq. 1–2)
-    COMBINATORIAL_MAX = 3,    ///< min over the same arcs of π^max(P) (eq. 5)
-    INTRINSIC_COVARIANCE = 4, ///< λ_min of Ã_i = Σ θ Ñ Ñᵀ, Ñ log-mapped normals (App. B.5)
-    INTRINSIC_MAX_WIDTH = 5   ///< squared minimum width of the hull of {Ñ} (App. B.5.1)
-  };
-
   ///@{
   /**
    * The energy to minimize (see EnergyTypes and the plugin documentation). The output array
@@ -79,7 +68,7 @@ public:
    * the eigenvector of λ_min(A_i) whatever the energy. Default COVARIANCE (0); range [0, 5].
    * The default was chosen by measurement: after 200 iterations on the bunny, spot and hand
    * meshes it leaves the largest share of vertices with |Ω| < 1e-3 rad of all six energies
-   * (bunny: 37.9 % against 18–33 %), at 0.9–1.2 µs per vertex and evaluation (README).
+   * (bunny: 37.9 % against 18–33 %), at 0.9–1.2 µs per vertex and evaluation (docs/benchmarks.md).
    */
   vtkSetClampMacro(EnergyType, int, COVARIANCE, INTRINSIC_MAX_WIDTH);
   vtkGetMacro(EnergyType, int);
@@ -90,16 +79,6 @@ public:
   void SetEnergyTypeToIntrinsicCovariance() { this->SetEnergyType(INTRINSIC_COVARIANCE); }
   void SetEnergyTypeToIntrinsicMaxWidth() { this->SetEnergyType(INTRINSIC_MAX_WIDTH); }
   ///@}
-
-  /**
-   * The enumeration text of an EnergyType value ("Covariance", ...), as in the plugin XML and the
-   * CLI; "Unknown" outside the enumeration.
-   */
-  static const char* GetEnergyTypeName(int energyType);
-  /**
-   * The EnergyType value of an enumeration text available in this version, or -1.
-   */
-  static int GetEnergyTypeFromName(const char* name);
 
   ///@{
   /**
@@ -119,7 +98,7 @@ public:
   vtkGetMacro(GradientTolerance, double);
   ///@}
 
-  /// Values of Optimizer (SPEC §3).
+  /// Values of Optimizer (the plugin entry values).
   enum Optimizers
   {
     LBFGS = 0,            ///< L-BFGS with the Lewis–Overton weak-Wolfe line search (§4.3)
@@ -153,7 +132,7 @@ public:
   /**
    * 0: no subdivision. L > 0: the coarse-to-fine schedule (paper §4.2, §5.2): optimize until
    * the gradient tolerance, stagnation or MaximumIterations, 4-1 subdivide, continue — L times.
-   * Default 2 (measured, see the README: two levels leave 83–94 % of the interior vertices of the
+   * Default 2 (measured, see docs/benchmarks.md: two levels leave 83–94 % of the interior vertices of the
    * test meshes flat and lower their energy 13–68×; one level 61–82 % and 6.6–43×, the torus below
    * tenfold, in about a fifth of the time); range [0, 4].
    */
@@ -271,6 +250,7 @@ protected:
   void RequestDataOnOtherRank(
     vtkInformationVector** inputVector, vtkInformationVector* outputVector) override;
 
+  // The parameter table of the Core holds these defaults; the constructor sets them from it.
   int EnergyType = COVARIANCE;
   int Optimizer = LBFGS;
   int MaximumIterations = 200;

@@ -29,7 +29,7 @@ static_assert(static_cast<int>(developability::EnergyType::Covariance) ==
       vtkDevelopabilitySeamCutFilter::COVARIANCE &&
     static_cast<int>(developability::EnergyType::IntrinsicMaxWidth) ==
       vtkDevelopabilitySeamCutFilter::INTRINSIC_MAX_WIDTH,
-  "EnergyTypes must keep the values of SPEC §3");
+  "EnergyTypes must keep the Core's values");
 
 namespace
 {
@@ -219,28 +219,19 @@ vtkSmartPointer<vtkPolyData> buildSeams(const conversion::TriangleMeshInput& sou
 //------------------------------------------------------------------------------
 vtkDevelopabilitySeamCutFilter::vtkDevelopabilitySeamCutFilter()
 {
+  // Every property starts at the default of the Core's parameter table.
+  auto parameterDefault = [](const char* name)
+  { return vtkDevelopabilityAlgorithmInternals::ParameterDefault("DevelopabilitySeamCut", name); };
+  this->EnergyThreshold = parameterDefault("EnergyThreshold");
+  this->AngleDefectThreshold = parameterDefault("AngleDefectThreshold");
+  this->EnergyType = static_cast<int>(parameterDefault("EnergyType"));
+  this->LengthWeight = parameterDefault("LengthWeight");
+  this->RulingWeight = parameterDefault("RulingWeight");
+  this->MergeCoincidentPoints = parameterDefault("MergeCoincidentPoints") != 0.0;
   this->SetNumberOfOutputPorts(2);
   this->FilterLabel = "Developability Seam Cut";
   this->InvalidMeshMessage = "Cannot cut this mesh";
   this->SurfacesOnlyMessage = "only surfaces are cut";
-}
-
-//------------------------------------------------------------------------------
-const char* vtkDevelopabilitySeamCutFilter::GetEnergyTypeName(int energyType)
-{
-  return developability::energyTypeName(static_cast<developability::EnergyType>(energyType));
-}
-
-//------------------------------------------------------------------------------
-int vtkDevelopabilitySeamCutFilter::GetEnergyTypeFromName(const char* name)
-{
-  developability::EnergyType type;
-  if (!name || !developability::parseEnergyType(name, type) ||
-    !developability::isEnergyTypeImplemented(type))
-  {
-    return -1;
-  }
-  return static_cast<int>(type);
 }
 
 //------------------------------------------------------------------------------

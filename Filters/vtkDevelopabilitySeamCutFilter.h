@@ -78,17 +78,6 @@ public:
   vtkGetMacro(AngleDefectThreshold, double);
   ///@}
 
-  /// Values of EnergyType (SPEC §3; the same as vtkDevelopabilityFlowFilter::EnergyTypes).
-  enum EnergyTypes
-  {
-    COVARIANCE = 0,           ///< E^λ: λ_min of A_i = Σ θ N Nᵀ (eq. 3–4)
-    COVARIANCE_MAX = 1,       ///< λ^max = min_|u|=1 max_f ⟨u, N_f⟩² (eq. 6, App. B.4)
-    COMBINATORIAL = 2,        ///< E^P: min over two contiguous arcs of π(P) (eq. 1–2)
-    COMBINATORIAL_MAX = 3,    ///< min over the same arcs of π^max(P) (eq. 5)
-    INTRINSIC_COVARIANCE = 4, ///< λ_min of Ã_i = Σ θ Ñ Ñᵀ, Ñ log-mapped normals (App. B.5)
-    INTRINSIC_MAX_WIDTH = 5   ///< squared minimum width of the hull of {Ñ} (App. B.5.1)
-  };
-
   ///@{
   /**
    * The energy computed when the input has no point array DevelopabilityEnergy (ignored
@@ -103,16 +92,6 @@ public:
   void SetEnergyTypeToIntrinsicCovariance() { this->SetEnergyType(INTRINSIC_COVARIANCE); }
   void SetEnergyTypeToIntrinsicMaxWidth() { this->SetEnergyType(INTRINSIC_MAX_WIDTH); }
   ///@}
-
-  /**
-   * The enumeration text of an EnergyType value ("Covariance", ...), as in the plugin XML and the
-   * CLI; "Unknown" outside the enumeration.
-   */
-  static const char* GetEnergyTypeName(int energyType);
-  /**
-   * The EnergyType value of an enumeration text available in this version, or -1.
-   */
-  static int GetEnergyTypeFromName(const char* name);
 
   ///@{
   /**
@@ -150,6 +129,7 @@ protected:
   int RequestSurfaceData(vtkPolyData* surface, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  // The parameter table of the Core holds these defaults; the constructor sets them from it.
   double EnergyThreshold = 1e-3;
   double AngleDefectThreshold = 0.05;
   int EnergyType = COVARIANCE;

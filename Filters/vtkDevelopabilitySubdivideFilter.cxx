@@ -67,6 +67,12 @@ vtkSmartPointer<vtkPolyData> carryAttributes(
 //------------------------------------------------------------------------------
 vtkDevelopabilitySubdivideFilter::vtkDevelopabilitySubdivideFilter()
 {
+  // Every property starts at the default of the Core's parameter table.
+  auto parameterDefault = [](const char* name) {
+    return vtkDevelopabilityAlgorithmInternals::ParameterDefault("DevelopabilitySubdivide", name);
+  };
+  this->NumberOfSubdivisions = static_cast<int>(parameterDefault("NumberOfSubdivisions"));
+  this->MergeCoincidentPoints = parameterDefault("MergeCoincidentPoints") != 0.0;
   this->FilterLabel = "Developability Subdivide";
   this->InvalidMeshMessage = "Cannot subdivide this mesh";
   this->SurfacesOnlyMessage = "only surfaces are subdivided";

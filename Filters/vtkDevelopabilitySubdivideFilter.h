@@ -67,6 +67,7 @@ protected:
   int RequestSurfaceData(vtkPolyData* surface, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  // The parameter table of the Core holds these defaults; the constructor sets them from it.
   int NumberOfSubdivisions = 1;
   bool MergeCoincidentPoints = true;
 

@@ -13,5 +13,6 @@ set_tests_properties(CLI.Determinism PROPERTIES TIMEOUT 300)
 add_test(NAME CLI.ReferenceOutputs
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestReferenceOutputs.sh" $<TARGET_FILE:developability>
     "${PROJECT_SOURCE_DIR}" "${PROJECT_SOURCE_DIR}/../shared/data"
-    "${CMAKE_CURRENT_BINARY_DIR}/work-reference")
+    "${CMAKE_CURRENT_BINARY_DIR}/work-reference"
+    "${CMAKE_CURRENT_SOURCE_DIR}/ReferenceOutputs-vtk${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION}.sha256")
 set_tests_properties(CLI.ReferenceOutputs PROPERTIES TIMEOUT 600)

@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
 # Reference outputs: every file `developability pipeline` writes with the default options, on
 # Data/bumpy_icosphere.obj and (when the test-mesh folder beside the checkout holds it) on the
-# Stanford bunny, is byte-identical to the recorded SHA-256 of ReferenceOutputs.sha256 — the
-# outputs of the engine before its code was reorganized. metrics.json is compared without the
-# entries that name the run rather than its result ("seconds", "input", "output_dir").
+# Stanford bunny, is byte-identical to the recorded SHA-256 of REFERENCE_FILE — the outputs of
+# the engine before its code was reorganized. One file per VTK version
+# (ReferenceOutputs-vtk<major>.<minor>.sha256): VTK 9.1's OBJ reader splits the icosphere's points
+# differently from 9.2's (496 against 462 coincident points to merge), so the merged meshes and
+# every result after them differ between the two. metrics.json is compared without the entries
+# that name the run rather than its result ("seconds", "input", "output_dir").
 # A change that is meant to change results must regenerate the file (--update) and say why.
-# usage: TestReferenceOutputs.sh DEVELOPABILITY_EXECUTABLE SOURCE_DIR MESH_DIR WORK_DIR [--update]
+# usage: TestReferenceOutputs.sh DEVELOPABILITY_EXECUTABLE SOURCE_DIR MESH_DIR WORK_DIR
+#          REFERENCE_FILE [--update]
 set -u
 cli="$1"
 source_dir="$2"
 mesh_dir="$3"
 work="$4"
-update="${5:-}"
-reference="$source_dir/Testing/CLI/ReferenceOutputs.sha256"
+reference="$5"
+update="${6:-}"
 rm -rf "$work"
 mkdir -p "$work"
 failures=0
@@ -56,6 +60,10 @@ else
   echo "skipped the bunny: $mesh_dir/bunny.obj not present (only the bumpy icosphere compared)"
 fi
 
+[ -f "$reference" ] || [ "$update" = --update ] || {
+  echo "FAIL: no reference file $reference"
+  exit 1
+}
 if [ "$update" = --update ]; then
   cp "$work/actual.sha256" "$reference"
   echo "wrote $reference"
@@ -65,7 +73,7 @@ compared=0
 while read -r sum path; do
   expected=$(awk -v p="$path" '$2 == p { print $1 }' "$reference")
   if [ -z "$expected" ]; then
-    fail "$path has no reference in ReferenceOutputs.sha256"
+    fail "$path has no reference in $reference"
   elif [ "$expected" != "$sum" ]; then
     fail "$path differs from its reference (sha256 $sum, expected $expected)"
   else

@@ -249,7 +249,10 @@ header = os.path.join(os.path.dirname(os.path.abspath(xml_file)), "..", "Filters
                       "vtkDevelopabilitySeamCutFilter.h")
 with open(header) as stream:
     header_text = stream.read()
-enum_values = dict(re.findall(r"^\s*([A-Z_]+) = (\d+),?", header_text, re.M))
+with open(os.path.join(os.path.dirname(header), "vtkDevelopabilityAlgorithm.h")) as stream:
+    base_header_text = stream.read()  # the filters' common base holds EnergyTypes
+enum_values = dict(re.findall(r"^\s*([A-Z_]+) = (\d+),?", base_header_text + "\n" + header_text,
+                              re.M))
 cxx_defaults = {}
 for kind, name, value in re.findall(r"^\s*(double|int|bool) (\w+) = ([^;]+);", header_text, re.M):
     if kind == "double":

@@ -75,7 +75,11 @@ def header_facts(path):
     """ivar defaults, clamp ranges and boolean setters of a filter header."""
     with open(path) as stream:
         text = stream.read()
-    enums = {name: int(value) for name, value in re.findall(r"^\s*([A-Z_]+) = (\d+),?", text, re.M)}
+    # Enumeration values of the header and of the filters' common base (EnergyTypes).
+    with open(os.path.join(os.path.dirname(path), "vtkDevelopabilityAlgorithm.h")) as stream:
+        base = stream.read()
+    enums = {name: int(value) for name, value in
+             re.findall(r"^\s*([A-Z_]+) = (\d+),?", base + "\n" + text, re.M)}
 
     def value_of(token, kind):
         token = token.strip()

@@ -7,6 +7,8 @@
 #include "developability/Errors.h"
 #include "developability/mesh/MeshGeometry.h"
 
+#include "NameTable.h"
+
 #include <array>
 #include <string>
 
@@ -20,22 +22,12 @@ constexpr std::array<const char*, 6> kEnergyTypeNames = { "Covariance", "Covaria
 
 const char* energyTypeName(EnergyType type)
 {
-  const int index = static_cast<int>(type);
-  return index >= 0 && index < static_cast<int>(kEnergyTypeNames.size()) ? kEnergyTypeNames[index]
-                                                                         : "Unknown";
+  return nameOf(kEnergyTypeNames, type);
 }
 
 bool parseEnergyType(const std::string& text, EnergyType& type)
 {
-  for (size_t k = 0; k < kEnergyTypeNames.size(); ++k)
-  {
-    if (text == kEnergyTypeNames[k])
-    {
-      type = static_cast<EnergyType>(k);
-      return true;
-    }
-  }
-  return false;
+  return parseName(kEnergyTypeNames, text, type);
 }
 
 bool isEnergyTypeImplemented(EnergyType type)

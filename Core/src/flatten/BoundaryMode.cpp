@@ -1,5 +1,7 @@
 #include "developability/flatten/Flatten.h"
 
+#include "NameTable.h"
+
 #include <array>
 
 namespace developability
@@ -12,23 +14,12 @@ constexpr std::array<const char*, 2> kBoundaryModeNames = { "BoundaryLengths", "
 
 const char* boundaryModeName(BoundaryMode mode)
 {
-  const int index = static_cast<int>(mode);
-  return index >= 0 && index < static_cast<int>(kBoundaryModeNames.size())
-    ? kBoundaryModeNames[index]
-    : "Unknown";
+  return nameOf(kBoundaryModeNames, mode);
 }
 
 bool parseBoundaryMode(const std::string& text, BoundaryMode& mode)
 {
-  for (size_t k = 0; k < kBoundaryModeNames.size(); ++k)
-  {
-    if (text == kBoundaryModeNames[k])
-    {
-      mode = static_cast<BoundaryMode>(k);
-      return true;
-    }
-  }
-  return false;
+  return parseName(kBoundaryModeNames, text, mode);
 }
 
 } // namespace developability

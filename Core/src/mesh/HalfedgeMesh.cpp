@@ -11,10 +11,13 @@
 namespace developability
 {
 
-HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices)
+namespace
+{
+
+/// Throws InvalidInputError for a face index outside [0, nV) or a face that repeats a vertex.
+void checkFaceIndices(const Eigen::MatrixX3i& faces, Index nV)
 {
   const Index nF = static_cast<Index>(faces.rows());
-  const Index nV = numberOfVertices;
   for (Index f = 0; f < nF; ++f)
   {
     for (int c = 0; c < 3; ++c)
@@ -30,16 +33,23 @@ HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices
       throw InvalidInputError("HalfedgeMesh: face " + std::to_string(f) + " repeats a vertex");
     }
   }
+}
 
+/// One corner's halfedge as the undirected edge (low, high) it lies on.
+struct Corner
+{
+  Index low, high, face;
+  int corner;
+};
+
+/// The 3F face halfedges of @p faces as corners sorted by (low, high, face, corner).
+std::vector<Corner> sortedEdgeCorners(const Eigen::MatrixX3i& faces, Index nV)
+{
+  const Index nF = static_cast<Index>(faces.rows());
   // Pair the 3F face halfedges into undirected edges in the order (low, high, face, corner): a
   // counting sort by low (corners enter in (face, corner) order), then a stable insertion sort by
   // high within each low vertex's few corners (measured: the plain std::sort was 18 % of a
   // flattening, which builds many small meshes).
-  struct Corner
-  {
-    Index low, high, face;
-    int corner;
-  };
   std::vector<Index> bucketStart(static_cast<size_t>(nV) + 1, 0);
   for (Index f = 0; f < nF; ++f)
   {
@@ -66,6 +76,41 @@ HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices
     }
   }
   sortBucketsByHigh(corners, bucketStart);
+  return corners;
+}
+
+/// Throws TopologyError unless rotating around every vertex of @p mesh visits all its faces.
+void checkOneFanPerVertex(const HalfedgeMesh& mesh, const Eigen::MatrixX3i& faces, Index nV)
+{
+  const Index nF = static_cast<Index>(faces.rows());
+  // Every vertex must be one fan: rotating around it must visit all its faces.
+  std::vector<Index> facesAtVertex(static_cast<size_t>(nV), 0);
+  for (Index f = 0; f < nF; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      ++facesAtVertex[faces(f, c)];
+    }
+  }
+  for (Index v = 0; v < nV; ++v)
+  {
+    if (facesAtVertex[v] > 0 && mesh.faceDegree(v) != facesAtVertex[v])
+    {
+      throw TopologyError("HalfedgeMesh: non-manifold vertex " + std::to_string(v) + " (" +
+        std::to_string(facesAtVertex[v]) + " faces in more than one fan)");
+    }
+  }
+}
+
+} // namespace
+
+HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices)
+{
+  const Index nF = static_cast<Index>(faces.rows());
+  const Index nV = numberOfVertices;
+  checkFaceIndices(faces, nV);
+
+  const std::vector<Corner> corners = sortedEdgeCorners(faces, nV);
 
   std::vector<Index> faceCornerHalfedge(static_cast<size_t>(3 * nF), -1);
   halfedgeTail_.reserve(corners.size() + corners.size() / 2 + 2);
@@ -165,23 +210,7 @@ HalfedgeMesh::HalfedgeMesh(const Eigen::MatrixX3i& faces, Index numberOfVertices
     }
   }
 
-  // Every vertex must be one fan: rotating around it must visit all its faces.
-  std::vector<Index> facesAtVertex(static_cast<size_t>(nV), 0);
-  for (Index f = 0; f < nF; ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      ++facesAtVertex[faces(f, c)];
-    }
-  }
-  for (Index v = 0; v < nV; ++v)
-  {
-    if (facesAtVertex[v] > 0 && faceDegree(v) != facesAtVertex[v])
-    {
-      throw TopologyError("HalfedgeMesh: non-manifold vertex " + std::to_string(v) + " (" +
-        std::to_string(facesAtVertex[v]) + " faces in more than one fan)");
-    }
-  }
+  checkOneFanPerVertex(*this, faces, nV);
 }
 
 Index HalfedgeMesh::previous(Index h) const

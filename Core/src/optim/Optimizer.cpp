@@ -3,6 +3,8 @@
 #include "developability/Errors.h"
 #include "optim/DescentRun.h"
 
+#include "NameTable.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -190,23 +192,12 @@ OptimizerResult runMinimization(const Objective& objective, const Eigen::VectorX
 
 const char* optimizerTypeName(OptimizerType type)
 {
-  const int index = static_cast<int>(type);
-  return index >= 0 && index < static_cast<int>(kOptimizerTypeNames.size())
-    ? kOptimizerTypeNames[index]
-    : "Unknown";
+  return nameOf(kOptimizerTypeNames, type);
 }
 
 bool parseOptimizerType(const std::string& text, OptimizerType& type)
 {
-  for (size_t k = 0; k < kOptimizerTypeNames.size(); ++k)
-  {
-    if (text == kOptimizerTypeNames[k])
-    {
-      type = static_cast<OptimizerType>(k);
-      return true;
-    }
-  }
-  return false;
+  return parseName(kOptimizerTypeNames, text, type);
 }
 
 const char* stopReasonName(StopReason reason)
