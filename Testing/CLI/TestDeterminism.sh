@@ -32,19 +32,8 @@ for run in "${runs[@]}"; do
   OMP_NUM_THREADS=$threads "$cli" flatten "$dir/single-cut.vtp" -q -o "$dir/single-flat.vtp" \
     >>"$work/$name.out" 2>&1 || fail "flatten ($threads threads) failed"
   # metrics.json without its timings.
-  /usr/bin/python3 - "$dir/metrics.json" "$dir/metrics-untimed.json" <<'PY' || fail "metrics.json of run $name"
-import json, sys
-def strip(value):
-    if isinstance(value, dict):
-        return {k: strip(v) for k, v in value.items() if k not in ("seconds", "output_dir")}
-    if isinstance(value, list):
-        return [strip(v) for v in value]
-    return value
-with open(sys.argv[1]) as source:
-    data = strip(json.load(source))
-with open(sys.argv[2], "w") as out:
-    json.dump(data, out, sort_keys=True, indent=1)
-PY
+  /usr/bin/python3 "$source_dir/Testing/CLI/strip_metrics.py" "$dir/metrics.json" "$dir/metrics-untimed.json" seconds output_dir \
+    || fail "metrics.json of run $name"
 done
 
 files="flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg metrics-untimed.json

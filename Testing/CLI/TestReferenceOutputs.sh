@@ -33,19 +33,8 @@ run_case() { # run_case NAME INPUT
     fail "pipeline on $name failed: $(head -c 400 "$work/$name.out")"
     return
   fi
-  /usr/bin/python3 - "$dir/metrics.json" "$dir/metrics-result.json" <<'PY' || fail "metrics.json of $name"
-import json, sys
-def strip(value):
-    if isinstance(value, dict):
-        return {k: strip(v) for k, v in value.items() if k not in ("seconds", "input", "output_dir")}
-    if isinstance(value, list):
-        return [strip(v) for v in value]
-    return value
-with open(sys.argv[1]) as source:
-    data = strip(json.load(source))
-with open(sys.argv[2], "w") as out:
-    json.dump(data, out, sort_keys=True, indent=1)
-PY
+  /usr/bin/python3 "$source_dir/Testing/CLI/strip_metrics.py" "$dir/metrics.json" "$dir/metrics-result.json" seconds input output_dir \
+    || fail "metrics.json of $name"
   local file
   for file in $files; do
     [ -s "$dir/$file" ] || { fail "$name: no $file"; continue; }
