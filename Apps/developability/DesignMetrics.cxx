@@ -153,8 +153,9 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
   const VertexStars stars = buildVertexStars(connectivity);
   const FaceGeometry geometry = computeFaceGeometry(V, F);
   // Ω_i and the covariance energy's λ_i (paper eq. 3–4) in one evaluation.
-  const DevelopabilityEvaluation evaluation =
-    evaluateDevelopability(merged.mesh, EnergyType::Covariance);
+  const std::unique_ptr<DevelopabilityEnergy> covariance =
+    createEnergy(EnergyType::Covariance, F, stars);
+  const DevelopabilityEvaluation evaluation = evaluateDevelopability(V, F, stars, *covariance);
 
   // Ω_i = 2π − Σ θ_i^jk at the interior vertices: max, mean, median of |Ω_i|, share below 1e-3.
   const Eigen::VectorXd& omega = evaluation.gaussianCurvature;

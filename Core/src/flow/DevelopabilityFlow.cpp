@@ -1,10 +1,8 @@
 #include "developability/flow/DevelopabilityFlow.h"
 
 #include "developability/Errors.h"
-#include "developability/energy/CovarianceEnergy.h"
 #include "developability/flow/Remeshing.h"
 #include "developability/mesh/HalfedgeMesh.h"
-#include "developability/mesh/MeshGeometry.h"
 #include "flow/FlowObjective.h"
 #include "flow/FlowState.h"
 

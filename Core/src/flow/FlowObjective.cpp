@@ -51,7 +51,6 @@ FlowObjective::FlowObjective(const TopologyState& topology, const Eigen::MatrixX
 
 double FlowObjective::operator()(const Eigen::VectorXd& x, Eigen::VectorXd* gradient)
 {
-  ++evaluationCount;
   const Index nV = vertexCount;
   positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
   double value =

@@ -34,7 +34,7 @@ struct TopologyState
 };
 
 /// E(f) + displacement limit + w Σ a_i |f_i − f_i⁰|², an Objective for minimize() (wrap it with
-/// std::ref: it keeps the energy alone of the last evaluated point and counts its calls).
+/// std::ref: it keeps the energy alone of the last evaluated point).
 class FlowObjective
 {
 public:
@@ -51,8 +51,6 @@ public:
   bool penalized() const { return weight > 0.0 || maximumDisplacement > 0.0; }
   /// E alone at the last evaluated point, for the history.
   double lastEnergy() const { return energyAtLastPoint; }
-  /// Calls of operator() so far.
-  int evaluations() const { return evaluationCount; }
 
 private:
   const TopologyState& topology;
@@ -64,7 +62,6 @@ private:
   Eigen::MatrixX3d positions;      ///< x as #V×3
   Eigen::MatrixX3d gradientMatrix; ///< the gradient as #V×3
   double energyAtLastPoint = 0.0;
-  int evaluationCount = 0;
 };
 
 } // namespace developability
