@@ -48,6 +48,8 @@ EXPECTED = {
     "degenerate_faces": dict.fromkeys(
         ("flow", "cut", "flatten"), (REFUSED, ["1 degenerate (zero-area) triangle"])),
     "duplicate_faces": dict.fromkeys(("flow", "cut", "flatten"), (REFUSED, ["non-manifold edges"])),
+    "doubled_triangle": dict.fromkeys(
+        ("flow", "cut", "flatten"), (REFUSED, ["1 pair of triangles on the same three vertices"])),
     "isolated_vertices": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},
     "single_triangle": dict.fromkeys(("flow", "cut", "flatten"), (OK, [])),
     "unscaled": {"flow": (OK, []), "cut": (OK, []), "flatten": (REFUSED, [DISK])},

@@ -26,6 +26,7 @@ CASES = {
     "mobius_strip": "a Moebius strip of 12 triangles (non-orientable)",
     "degenerate_faces": "an octahedron plus a collinear (zero-area) and a repeated-vertex face",
     "duplicate_faces": "an octahedron with one face listed twice",
+    "doubled_triangle": "a triangle and its reverse (a closed two-triangle pillow)",
     "isolated_vertices": "an octahedron plus three vertices no face uses",
     "single_triangle": "one triangle",
     "scaled_1e6": "Data/bumpy_icosphere.obj times 2^20 (about 1e6)",
@@ -163,6 +164,8 @@ def write_corpus(source_dir, output_dir):
         OCTAHEDRON_FACES + [(1, 7, 8), (3, 3, 5)], CASES["degenerate_faces"])
     texts["duplicate_faces"] = obj_text(
         octahedron, OCTAHEDRON_FACES + [OCTAHEDRON_FACES[0]], CASES["duplicate_faces"])
+    texts["doubled_triangle"] = obj_text(
+        [(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(1, 2, 3), (1, 3, 2)], CASES["doubled_triangle"])
     texts["isolated_vertices"] = obj_text(
         octahedron + [(3, 3, 3), (-3, 2, 1), (0, 0, 4)], OCTAHEDRON_FACES,
         CASES["isolated_vertices"])

@@ -243,3 +243,31 @@ TEST(Regressions, FlattenOfNearlyDegenerateDisksIsFiniteOrReported)
   EXPECT_GE(solved, 2);  // the thin but valid ones reach the solves
   EXPECT_GE(refused, 3); // 1e-30 and thinner: zero area to validation
 }
+
+// Fuzz target: a triangle and its reverse passed validation (each edge has two consistently
+// oriented faces), and the flow with a subdivision level then failed inside with "HalfedgeMesh:
+// non-manifold edge ... has 4 faces" (the midpoint edges of the two faces coincide). Validation
+// now refuses doubly covered triangles, so every entry point says so up front.
+TEST(Regressions, DoublyCoveredTriangleIsRefusedBeforeSubdivision)
+{
+  TriangleMesh mesh;
+  mesh.vertices.resize(3, 3);
+  mesh.vertices << 0, 0.4375, 2.625, 1, 1.25, -1, 0, 0, 0.1875;
+  mesh.faces.resize(2, 3);
+  mesh.faces << 0, 1, 2, 0, 2, 1;
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 3;
+  options.subdivisionLevels = 1;
+  try
+  {
+    runDevelopabilityFlow(mesh, options);
+    FAIL() << "no TopologyError";
+  }
+  catch (const TopologyError& error)
+  {
+    EXPECT_EQ(std::string(error.what()),
+      "invalid triangle mesh: 1 pair of triangles on the same three vertices (a doubly covered "
+      "triangle)");
+  }
+  EXPECT_THROW(flattenPieces(mesh, FlattenOptions()), TopologyError);
+}

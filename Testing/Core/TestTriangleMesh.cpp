@@ -107,6 +107,35 @@ TEST(TriangleMeshValidation, CountsNonManifoldVertices)
   EXPECT_THROW(requireValidTriangleMesh(mesh), TopologyError);
 }
 
+TEST(TriangleMeshValidation, CountsDoublyCoveredTriangles)
+{
+  // A triangle and its reverse: every edge has two consistently oriented faces, but the two faces
+  // cover each other (their subdivision would give edges with four faces).
+  TriangleMesh mesh;
+  mesh.vertices.resize(3, 3);
+  mesh.vertices << 0, 0, 0, 1, 0, 0, 0, 1, 0;
+  mesh.faces.resize(2, 3);
+  mesh.faces << 0, 1, 2, 2, 1, 0;
+  const MeshValidationReport report = validateTriangleMesh(mesh);
+  EXPECT_EQ(report.duplicateFacePairs, 1);
+  EXPECT_EQ(report.nonManifoldEdges, 0);
+  EXPECT_EQ(report.inconsistentEdges, 0);
+  EXPECT_EQ(report.describe(),
+    "1 pair of triangles on the same three vertices (a doubly covered triangle)");
+  EXPECT_THROW(requireValidTriangleMesh(mesh), TopologyError);
+
+  // Two such pillows, the second listed with its vertices rotated: counted once per pair.
+  mesh.vertices.conservativeResize(6, 3);
+  mesh.vertices.bottomRows(3) = mesh.vertices.topRows(3).array() + 5.0;
+  mesh.faces.conservativeResize(4, 3);
+  mesh.faces.bottomRows(2) << 4, 5, 3, 3, 5, 4;
+  EXPECT_EQ(validateTriangleMesh(mesh).duplicateFacePairs, 2);
+
+  // Closed meshes share edges but no vertex triple: valid.
+  EXPECT_TRUE(validateTriangleMesh(makeIcosphere(0)).isValid());
+  EXPECT_TRUE(validateTriangleMesh(makeCube(1)).isValid());
+}
+
 TEST(TriangleMeshValidation, UnreferencedVerticesAreAllowed)
 {
   TriangleMesh mesh = twoTriangles();

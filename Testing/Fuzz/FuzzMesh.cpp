@@ -25,6 +25,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 
 using namespace developability;
 
@@ -43,6 +44,16 @@ void require(bool condition, const char* what)
   if (!condition)
   {
     contractViolated(what);
+  }
+}
+
+/// A refusal by the flow is right only for an invalid mesh; otherwise the message is printed.
+void requireRefusal(const MeshValidationReport& report, const std::exception& error)
+{
+  if (report.isValid())
+  {
+    std::fprintf(stderr, "developability fuzz: the flow refused a valid mesh: %s\n", error.what());
+    contractViolated("the flow refuses only invalid meshes");
   }
 }
 
@@ -142,14 +153,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   {
     flow = runDevelopabilityFlow(mesh, options);
   }
-  catch (const InvalidInputError&)
+  catch (const InvalidInputError& error)
   {
-    require(!report.isValid(), "the flow refuses only invalid meshes");
+    requireRefusal(report, error);
     return 0;
   }
-  catch (const TopologyError&)
+  catch (const TopologyError& error)
   {
-    require(!report.isValid(), "the flow refuses only invalid meshes");
+    requireRefusal(report, error);
     return 0;
   }
   if (mesh.empty())

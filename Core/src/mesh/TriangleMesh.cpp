@@ -38,13 +38,27 @@ struct DirectedEdge
   Index face;
 };
 
+/// The vertex of face @p f that is neither @p a nor @p b (f contains both).
+Index thirdVertex(const TriangleMesh& mesh, Index f, Index a, Index b)
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    const Index v = mesh.faces(f, c);
+    if (v != a && v != b)
+    {
+      return v;
+    }
+  }
+  return -1;
+}
+
 } // namespace
 
 bool MeshValidationReport::isValid() const
 {
   return outOfRangeIndices == 0 && nonFiniteVertices == 0 && repeatedIndexFaces == 0 &&
     zeroAreaFaces == 0 && outOfScaleFaces == 0 && nonManifoldEdges == 0 && inconsistentEdges == 0 &&
-    nonManifoldVertices == 0;
+    nonManifoldVertices == 0 && duplicateFacePairs == 0;
 }
 
 std::string MeshValidationReport::describe() const
@@ -67,6 +81,9 @@ std::string MeshValidationReport::describe() const
   appendCount(out, first, inconsistentEdges, "edge with inconsistent face orientation",
     "edges with inconsistent face orientation");
   appendCount(out, first, nonManifoldVertices, "non-manifold vertex", "non-manifold vertices");
+  appendCount(out, first, duplicateFacePairs,
+    "pair of triangles on the same three vertices (a doubly covered triangle)",
+    "pairs of triangles on the same three vertices (doubly covered triangles)");
   return out.str();
 }
 
@@ -211,9 +228,22 @@ MeshValidationReport validateTriangleMesh(const TriangleMesh& mesh)
       ++report.nonManifoldEdges;
       edgesManifold = false;
     }
-    else if (count == 2 && edges[begin].forward == edges[begin + 1].forward)
+    else if (count == 2)
     {
-      ++report.inconsistentEdges;
+      if (edges[begin].forward == edges[begin + 1].forward)
+      {
+        ++report.inconsistentEdges;
+      }
+      // Two faces on the same three vertices share all three edges (a closed two-triangle
+      // "pillow"; its subdivision is not manifold). Counted once per pair, on the edge joining its
+      // two smallest vertices, i.e. when both third vertices are the same and above the edge.
+      const Index apexA = thirdVertex(mesh, edges[begin].face, edges[begin].low, edges[begin].high);
+      const Index apexB =
+        thirdVertex(mesh, edges[begin + 1].face, edges[begin].low, edges[begin].high);
+      if (apexA == apexB && apexA > edges[begin].high)
+      {
+        ++report.duplicateFacePairs;
+      }
     }
     begin = end;
   }

@@ -37,6 +37,7 @@ struct MeshValidationReport
   Index nonManifoldEdges = 0;     ///< undirected edges shared by more than two faces
   Index inconsistentEdges = 0;    ///< interior edges traversed twice in the same direction
   Index nonManifoldVertices = 0;  ///< vertices whose faces form more than one edge-connected fan
+  Index duplicateFacePairs = 0;   ///< two faces on the same three vertices (a doubly covered triangle)
   Index unreferencedVertices = 0; ///< isolated vertices (informational, not an error)
 
   /// True when no error count is non-zero (unreferenced vertices are allowed).
@@ -46,7 +47,8 @@ struct MeshValidationReport
   std::string describe() const;
 };
 
-/// Checks indices, coordinates, degeneracy, edge- and vertex-manifoldness and orientation.
+/// Checks indices, coordinates, degeneracy, edge- and vertex-manifoldness, orientation and doubly
+/// covered triangles (two faces on the same three vertices: a closed two-face component).
 /// A face is zero-area when |(f_j − f_i) × (f_k − f_i)| ≤ 1e-14 · (longest edge)², out of scale
 /// when its longest edge is outside [1e-75, 1e75] (then not tested for zero area).
 /// Never throws; runs in O(#F) (edges grouped by a counting sort).
