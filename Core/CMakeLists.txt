@@ -22,9 +22,11 @@ add_library(DevelopabilityCore STATIC
   src/flow/Remeshing.cpp
   src/flow/Subdivision.cpp
   src/cut/CutGraph.cpp
+  src/cut/CutMode.cpp
   src/cut/CutPieces.cpp
   src/cut/MeshCut.cpp
   src/cut/Punctures.cpp
+  src/cut/SeamCurves.cpp
   src/cut/SeamCut.cpp
   src/cut/SeamPolylines.cpp
   src/cut/VertexAdjacency.cpp

@@ -25,6 +25,7 @@ constexpr const char* Length = "Length";
 constexpr const char* NumberOfPieces = "NumberOfPieces";
 constexpr const char* SeamLength = "SeamLength";
 constexpr const char* NumberOfPunctures = "NumberOfPunctures";
+constexpr const char* PieceCurvature = "PieceCurvature";
 // Flatten output: active texture coordinates and point data (both ports), cell data (PatchId as
 // above), field data (NumberOfPieces as above).
 constexpr const char* TextureCoordinates = "Texture Coordinates";

@@ -30,6 +30,10 @@ static_assert(static_cast<int>(developability::EnergyType::Covariance) ==
     static_cast<int>(developability::EnergyType::IntrinsicMaxWidth) ==
       vtkDevelopabilitySeamCutFilter::INTRINSIC_MAX_WIDTH,
   "EnergyTypes must keep the Core's values");
+static_assert(static_cast<int>(developability::CutMode::Seams) ==
+      vtkDevelopabilitySeamCutFilter::SEAMS &&
+    static_cast<int>(developability::CutMode::Punctures) == vtkDevelopabilitySeamCutFilter::PUNCTURES,
+  "CutModes must number the modes as developability::CutMode does");
 
 namespace
 {
@@ -159,6 +163,8 @@ void addSummary(vtkPolyData* output, const developability::SeamCutResult& result
     output, vtkDevelopabilityArrayNames::SeamLength, std::vector<double>{ result.seamLength });
   conversion::setFieldArray(output, vtkDevelopabilityArrayNames::NumberOfPunctures,
     static_cast<int>(result.punctures.size()));
+  conversion::setFieldArray(
+    output, vtkDevelopabilityArrayNames::PieceCurvature, result.pieceCurvature);
 }
 
 /// Port 1: one polyline per seam, over the input points it passes through (each once, in order of
@@ -222,6 +228,7 @@ vtkDevelopabilitySeamCutFilter::vtkDevelopabilitySeamCutFilter()
   // Every property starts at the default of the Core's parameter table.
   auto parameterDefault = [](const char* name)
   { return vtkDevelopabilityAlgorithmInternals::ParameterDefault("DevelopabilitySeamCut", name); };
+  this->CutMode = static_cast<int>(parameterDefault("CutMode"));
   this->EnergyThreshold = parameterDefault("EnergyThreshold");
   this->AngleDefectThreshold = parameterDefault("AngleDefectThreshold");
   this->EnergyType = static_cast<int>(parameterDefault("EnergyType"));
@@ -235,9 +242,27 @@ vtkDevelopabilitySeamCutFilter::vtkDevelopabilitySeamCutFilter()
 }
 
 //------------------------------------------------------------------------------
+const char* vtkDevelopabilitySeamCutFilter::GetCutModeName(int mode)
+{
+  return developability::cutModeName(static_cast<developability::CutMode>(mode));
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilitySeamCutFilter::GetCutModeFromName(const char* name)
+{
+  developability::CutMode mode;
+  if (!name || !developability::parseCutMode(name, mode))
+  {
+    return -1;
+  }
+  return static_cast<int>(mode);
+}
+
+//------------------------------------------------------------------------------
 void vtkDevelopabilitySeamCutFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "CutMode: " << this->CutMode << " (" << GetCutModeName(this->CutMode) << ")\n";
   os << indent << "EnergyThreshold: " << this->EnergyThreshold << "\n";
   os << indent << "AngleDefectThreshold: " << this->AngleDefectThreshold << "\n";
   os << indent << "EnergyType: " << this->EnergyType << " (" << GetEnergyTypeName(this->EnergyType)
@@ -312,6 +337,7 @@ int vtkDevelopabilitySeamCutFilter::RequestSurfaceData(vtkPolyData* input,
   }
 
   developability::SeamCutOptions options;
+  options.cutMode = static_cast<developability::CutMode>(this->CutMode);
   options.energyThreshold = this->EnergyThreshold;
   options.angleDefectThreshold = this->AngleDefectThreshold;
   options.lengthWeight = this->LengthWeight;

@@ -3,8 +3,12 @@
  * @brief   Cuts a piecewise developable surface open along its seams into disk-like pieces.
  *
  * Stein, Grinspun and Crane, "Developability of Triangle Meshes" (SIGGRAPH 2018), §4.4: every
- * interior vertex whose developability energy exceeds EnergyThreshold (the paper's ε) becomes a
- * puncture, and a cut graph through all punctures, all boundary loops and, on surfaces of genus
+ * interior vertex whose developability energy exceeds EnergyThreshold (the paper's ε) or whose
+ * angle defect exceeds AngleDefectThreshold becomes a puncture. With CutMode Seams (the default)
+ * the closed seam curves through those curved vertices, where the flow has gathered the
+ * curvature, are cut first and in full (thinned to one edge wide; regions under 1 % of their
+ * component's area are merged into their largest neighbour), so that each piece is one
+ * developable patch; CutMode Punctures skips that step. Then a cut graph through all punctures, all boundary loops and, on surfaces of genus
  * g > 0, a system of 2g loops makes every piece a topological disk, ready for flattening. Cut
  * paths are shortest paths for the edge weight |e| · (LengthWeight + RulingWeight · (1 − a_e)),
  * a_e ∈ [0, 1] the alignment of the edge with the ruling directions at its ends, so that seams
@@ -29,8 +33,10 @@
  * computed DevelopabilityEnergy, GaussianCurvature and RulingDirection when the input lacks them
  * and they were computed. Cell data: the input's cell arrays and PatchId (int, the piece
  * 0 … NumberOfPieces − 1, pieces numbered by their smallest triangle). Field data: the input's,
- * NumberOfPieces (int), SeamLength (double, total length of the cut edges) and NumberOfPunctures
- * (int).
+ * NumberOfPieces (int), SeamLength (double, total length of the cut edges), NumberOfPunctures
+ * (int) and PieceCurvature (double, one tuple per piece: Σ|Ω| of the input points inside it, on
+ * neither the cut nor the boundary — the curvature its flattening must absorb; 0 means the piece
+ * flattens isometrically).
  *
  * Output port 1, the seams: one polyline per maximal cut path between branch points, end points
  * and boundary points (a closed loop repeats its first point last); every cut edge lies in
@@ -55,6 +61,29 @@ public:
   vtkTypeMacro(vtkDevelopabilitySeamCutFilter, vtkDevelopabilityAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// Values of CutMode.
+  enum CutModes
+  {
+    SEAMS = 0,
+    PUNCTURES = 1
+  };
+
+  ///@{
+  /**
+   * SEAMS (default): cut the closed seam curves through the curved points in full, then join the
+   * remaining punctures, boundaries and handles; PUNCTURES: one cut graph through the punctures
+   * alone (a Steiner tree on a sphere), as before seam extraction. Range [0, 1].
+   */
+  vtkSetClampMacro(CutMode, int, SEAMS, PUNCTURES);
+  vtkGetMacro(CutMode, int);
+  void SetCutModeToSeams() { this->SetCutMode(SEAMS); }
+  void SetCutModeToPunctures() { this->SetCutMode(PUNCTURES); }
+  /// The entry text of a CutMode value ("Seams", "Punctures"; "Unknown" otherwise).
+  static const char* GetCutModeName(int mode);
+  /// The CutMode value of a name above, or -1.
+  static int GetCutModeFromName(const char* name);
+  ///@}
+
   ///@{
   /**
    * ε of §4.4: interior points whose DevelopabilityEnergy exceeds it are punctures, which the
@@ -68,11 +97,12 @@ public:
   ///@{
   /**
    * Interior points whose angle defect |Ω| (GaussianCurvature, radians) exceeds it are punctures
-   * too: cone points cannot be flattened without distortion, and the covariance energy misses
-   * SPIKE-like vertices (small λ, large Ω; paper §4.1, Fig. 9). Measured on the flowed test
-   * meshes: 0.05 removes every flipped triangle of the flattening and brings the mean
-   * |log scale| of the bunny from 0.0046 to 0.0040 for ~3 % more seam. Default 0.05; range
-   * [0, 1e9] (a large value disables the test).
+   * too (in Seams mode: the curved points the seam curves run through): a point with Ω ≠ 0 left
+   * inside a piece forces scale distortion into its flattening, and the covariance energy misses
+   * SPIKE-like vertices (small λ, large Ω; paper §4.1, Fig. 9). Measured on the flowed bunny,
+   * spot and fish meshes: 0.003 brings the mean |log scale| of the flattening to 0.0043, 0.0025
+   * and 0.0032 (from 0.021, 0.0061, 0.027 at 0.05) and the max to 0.025 or less, for 10–50 % more
+   * seam. Default 0.003; range [0, 1e9] (a large value disables the test).
    */
   vtkSetClampMacro(AngleDefectThreshold, double, 0.0, 1e9);
   vtkGetMacro(AngleDefectThreshold, double);
@@ -130,8 +160,9 @@ protected:
     vtkInformationVector* outputVector) override;
 
   // The parameter table of the Core holds these defaults; the constructor sets them from it.
+  int CutMode = SEAMS;
   double EnergyThreshold = 1e-3;
-  double AngleDefectThreshold = 0.05;
+  double AngleDefectThreshold = 0.003;
   int EnergyType = COVARIANCE;
   double LengthWeight = 1.0;
   double RulingWeight = 1.0;

@@ -96,7 +96,9 @@ const char* const kUsageTail = R"(Options of `pipeline` (developability pipeline
   The options of `flow` above (--energy-type, --optimizer, --maximum-iterations,
   --gradient-tolerance, --subdivision-levels, --remesh, --no-remesh, --small-angle-threshold,
   --fidelity-weight, --fixed-points-array, --step-size) and --[no-]merge-coincident-points
-  apply to the flow (and the merge flags to the cut); -q prints nothing.
+  apply to the flow (and the merge flags to the cut); the options of `cut` but --energy-type
+  (--cut-mode, --energy-threshold, --angle-defect-threshold, --length-weight, --ruling-weight)
+  apply to the cut, which uses the flow's energy; -q prints nothing.
   metrics.json is one JSON object: "input", "output_dir", "energy" (the flow's EnergyType), the
   metrics of flat.vtp against INPUT (the keys of `metrics` below), "stages" with one object per
   stage, each with its wall time "seconds" — "flow" (also "vertices", "triangles",

@@ -277,6 +277,41 @@ double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, co
 /// Writes @p text to @p path; a file that cannot be written is a RunError.
 void writeTextFile(const std::string& path, const std::string& text);
 
+/// Applies the Seam Cut option @p a (value() fetches its value) to @p cut, except --energy-type
+/// (the cut's energy is the flow's in a pipeline); false for an option that is not one of these.
+template <class Value>
+bool parseCutOption(vtkDevelopabilitySeamCutFilter* cut, const std::string& a, const Value& value)
+{
+  auto parameter = [](const char* name) -> const developability::Parameter&
+  { return parameterOf("DevelopabilitySeamCut", name); };
+  auto is = [&a, &parameter](const char* name) { return a == parameter(name).option(); };
+  if (is("CutMode"))
+  {
+    cut->SetCutMode(parseEnumerationParameter(parameter("CutMode"), value()));
+  }
+  else if (is("EnergyThreshold"))
+  {
+    cut->SetEnergyThreshold(parseNumberParameter(parameter("EnergyThreshold"), value()));
+  }
+  else if (is("AngleDefectThreshold"))
+  {
+    cut->SetAngleDefectThreshold(parseNumberParameter(parameter("AngleDefectThreshold"), value()));
+  }
+  else if (is("LengthWeight"))
+  {
+    cut->SetLengthWeight(parseNumberParameter(parameter("LengthWeight"), value()));
+  }
+  else if (is("RulingWeight"))
+  {
+    cut->SetRulingWeight(parseNumberParameter(parameter("RulingWeight"), value()));
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
 /// Applies the flow option @p a (value() fetches its value) to @p flow; false for an option that
 /// is not one of the flow's.
 template <class Value>

@@ -26,36 +26,13 @@ int runCut(const std::vector<std::string>& arguments)
   const CommonArguments common = parseArguments("cut", arguments, cut.Get(),
     [&cut](const std::string& a, const auto& value)
     {
-      if (a == parameterOf("DevelopabilitySeamCut", "EnergyThreshold").option())
-      {
-        cut->SetEnergyThreshold(
-          parseNumberParameter(parameterOf("DevelopabilitySeamCut", "EnergyThreshold"), value()));
-      }
-      else if (a == parameterOf("DevelopabilitySeamCut", "AngleDefectThreshold").option())
-      {
-        cut->SetAngleDefectThreshold(
-          parseNumberParameter(parameterOf("DevelopabilitySeamCut", "AngleDefectThreshold"), value()));
-      }
-      else if (a == parameterOf("DevelopabilitySeamCut", "EnergyType").option())
+      if (a == parameterOf("DevelopabilitySeamCut", "EnergyType").option())
       {
         cut->SetEnergyType(
           parseEnumerationParameter(parameterOf("DevelopabilitySeamCut", "EnergyType"), value()));
+        return true;
       }
-      else if (a == parameterOf("DevelopabilitySeamCut", "LengthWeight").option())
-      {
-        cut->SetLengthWeight(
-          parseNumberParameter(parameterOf("DevelopabilitySeamCut", "LengthWeight"), value()));
-      }
-      else if (a == parameterOf("DevelopabilitySeamCut", "RulingWeight").option())
-      {
-        cut->SetRulingWeight(
-          parseNumberParameter(parameterOf("DevelopabilitySeamCut", "RulingWeight"), value()));
-      }
-      else
-      {
-        return false;
-      }
-      return true;
+      return parseCutOption(cut.Get(), a, value);
     });
   if (common.help)
   {

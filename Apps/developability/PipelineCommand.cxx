@@ -32,6 +32,7 @@ int runPipeline(const std::vector<std::string>& arguments)
   using developability::MetricEntry;
   const auto start = Clock::now();
   vtkNew<vtkDevelopabilityFlowFilter> flow;
+  vtkNew<vtkDevelopabilitySeamCutFilter> cut;
   std::string outputDir;
   const CommonArguments common = parseArguments("pipeline", arguments, flow.Get(),
     [&](const std::string& a, const auto& value)
@@ -41,7 +42,7 @@ int runPipeline(const std::vector<std::string>& arguments)
         outputDir = value();
         return true;
       }
-      return parseFlowOption(flow.Get(), a, value);
+      return parseFlowOption(flow.Get(), a, value) || parseCutOption(cut.Get(), a, value);
     });
   if (common.help)
   {
@@ -92,7 +93,6 @@ int runPipeline(const std::vector<std::string>& arguments)
   print(flowSummary(flow, flowSeconds, flowFile));
 
   // Seam Cut of the flowed mesh (its DevelopabilityEnergy), with the flow's merge setting.
-  vtkNew<vtkDevelopabilitySeamCutFilter> cut;
   cut->SetMergeCoincidentPoints(flow->GetMergeCoincidentPoints());
   const double cutSeconds = updateFilter(cut, flowed, "cut", common.quiet);
   writeSurface(cut->GetOutput(0), cutFile);

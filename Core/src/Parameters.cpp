@@ -141,11 +141,17 @@ std::vector<Parameter> buildParameterTable()
     "Levels of regular 4-1 midpoint subdivision (no smoothing)."));
   table.push_back(mergeCoincidentPoints(S));
   // Developability Seam Cut (§4.4).
+  table.push_back(enumeration(C, "CutMode", cut.cutMode, static_cast<int>(CutMode::Punctures) + 1,
+    &cutModeName,
+    "Seams: cut every closed seam curve between curved vertices in full (one piece per "
+    "developable patch), then join the rest; Punctures: one tree through the punctures."));
   table.push_back(number(C, "EnergyThreshold", R, cut.energyThreshold, 0.0, 1e9, "E", "",
     "Interior vertices whose DevelopabilityEnergy exceeds this (the paper's ε) are punctures the "
     "cut passes through."));
   table.push_back(number(C, "AngleDefectThreshold", R, cut.angleDefectThreshold, 0.0, 1e9, "A",
-    "radians", "Interior vertices whose |GaussianCurvature| exceeds this are punctures too."));
+    "radians",
+    "Interior vertices whose |GaussianCurvature| exceeds this are punctures too (in Seams mode "
+    "the curved vertices the seam curves run through)."));
   table.push_back(enumeration(C, "EnergyType", EnergyType::Covariance, energies, &energyTypeName,
     "The energy computed when the input has no DevelopabilityEnergy array."));
   table.push_back(number(C, "LengthWeight", R, cut.lengthWeight, 0.0, 1e9, "W", "",

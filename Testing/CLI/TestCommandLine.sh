@@ -111,7 +111,9 @@ for option in --energy-threshold --angle-defect-threshold --energy-type --length
   grep -q -- "$option" "$work/stdout" || fail "--help does not document cut's $option"
 done
 rm -f "$work/torus-cut.vtp" "$work/torus-cut.seams.vtp"
-expect_status 0 "cut torus" "$cli" cut "$source_dir/Data/torus.obj" -o "$work/torus-cut.vtp"
+# Punctures mode: one cut graph, so the torus stays one piece (Seams, the default, may cut the
+# patches between its seam curves apart; checked below).
+expect_status 0 "cut torus" "$cli" cut "$source_dir/Data/torus.obj" --cut-mode Punctures -o "$work/torus-cut.vtp"
 [ -s "$work/torus-cut.vtp" ] || fail "cut did not write torus-cut.vtp"
 [ -s "$work/torus-cut.seams.vtp" ] || fail "cut did not write torus-cut.seams.vtp"
 grep -q "^cut: [0-9]* vertices, 1024 triangles, [0-9]* punctures, 1 pieces, seam length [0-9.e+-]* ([0-9]* cut edges), .*, wrote $work/torus-cut.vtp and $work/torus-cut.seams.vtp" "$work/stdout" ||
@@ -124,6 +126,12 @@ for name in Length vtkOriginalPointIds SeamLength; do
 done
 grep -q "<Lines" "$work/torus-cut.seams.vtp" || fail "torus-cut.seams.vtp has no polylines"
 # Written files read back: the cut mesh keeps its triangles (and, split along the seams, more points).
+expect_status 0 "cut torus, Seams mode" "$cli" cut "$source_dir/Data/torus.obj" -o "$work/torus-seams.vtp"
+grep -q "^cut: [0-9]* vertices, 1024 triangles, 512 punctures, [0-9]* pieces" "$work/stdout" ||
+  fail "cut summary on the torus in Seams mode: $(cat "$work/stdout")"
+expect_status 2 "unknown cut mode" "$cli" cut "$source_dir/Data/torus.obj" --cut-mode Steiner
+grep -q "unknown --cut-mode 'Steiner' (available: Seams, Punctures)" "$work/stderr" ||
+  fail "unknown --cut-mode message: $(cat "$work/stderr")"
 expect_status 0 "flow reads the cut back" "$cli" flow "$work/torus-cut.vtp" --maximum-iterations 0 --no-merge-coincident-points
 grep -q "flow: [0-9]* vertices, 1024 triangles" "$work/stdout" || fail "torus-cut.vtp did not read back: $(cat "$work/stdout" "$work/stderr" | head -c 300)"
 # .obj and .ply outputs: the seams still go to OUT.seams.vtp.

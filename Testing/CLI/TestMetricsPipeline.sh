@@ -153,7 +153,7 @@ else
 fi
 
 # --- metrics of a cut mesh: pieces, seam edges and length as Seam Cut reports them --------------
-expect_status 0 "cut the torus" "$cli" cut "$source_dir/Data/torus.obj" -o "$work/torus-cut.vtp"
+expect_status 0 "cut the torus" "$cli" cut "$source_dir/Data/torus.obj" --cut-mode Punctures -o "$work/torus-cut.vtp"
 cut_edges=$(sed -n 's/^cut: .*(\([0-9]*\) cut edges).*/\1/p' "$work/stdout")
 expect_status 0 "metrics of the cut torus" "$cli" metrics "$work/torus-cut.vtp" "$source_dir/Data/torus.obj" --metrics-json "$work/torus-cut.json"
 expect_status 0 "metrics of the torus" "$cli" metrics "$source_dir/Data/torus.obj" --metrics-json "$work/torus.json"

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # Reference outputs: every file `developability pipeline` writes with the default options, on
 # Data/bumpy_icosphere.obj and (when the test-mesh folder beside the checkout holds it) on the
-# Stanford bunny, is byte-identical to the recorded SHA-256 of REFERENCE_FILE — the outputs of
-# the engine before its code was reorganized. One file per VTK version
+# Stanford bunny, is byte-identical to the recorded SHA-256 of REFERENCE_FILE. First recorded
+# from the engine before its code was reorganized (which it then reproduced byte for byte);
+# re-recorded when Seam Cut gained CutMode Seams, its default, with the angle defect threshold
+# 0.003 and the PieceCurvature field array (which change the cut and everything after it). One file per VTK version
 # (ReferenceOutputs-vtk<major>.<minor>.sha256): VTK 9.1's OBJ reader splits the icosphere's points
 # differently from 9.2's (496 against 462 coincident points to merge), so the merged meshes and
 # every result after them differ between the two. metrics.json is compared without the entries

@@ -224,7 +224,12 @@ TEST(Flatten, CutSphereFlattensWithoutFlips)
   {
     energy[v] = 1.0;
   }
-  const SeamCutResult cut = cutAlongSeams(sphere, energy, Eigen::MatrixX3d());
+  // One tree through the punctures (every vertex of the sphere is curved beyond the default
+  // threshold, which would cut it into many patches).
+  SeamCutOptions cutOptions;
+  cutOptions.cutMode = CutMode::Punctures;
+  cutOptions.angleDefectThreshold = 0.05;
+  const SeamCutResult cut = cutAlongSeams(sphere, energy, Eigen::MatrixX3d(), cutOptions);
   const FlattenResult r = flattenPieces(cut.mesh);
   EXPECT_EQ(r.numberOfPieces, cut.numberOfPieces);
   EXPECT_EQ(r.flippedTriangles, 0);

@@ -45,9 +45,9 @@ TEST(Parameters, EveryFilterPropertyIsListedOnceWithADefaultInItsRange)
   }
   EXPECT_EQ(count["DevelopabilityFlow"], 13);
   EXPECT_EQ(count["DevelopabilitySubdivide"], 2);
-  EXPECT_EQ(count["DevelopabilitySeamCut"], 6);
+  EXPECT_EQ(count["DevelopabilitySeamCut"], 7);
   EXPECT_EQ(count["DevelopabilityFlatten"], 5);
-  EXPECT_EQ(parameterTable().size(), 26u);
+  EXPECT_EQ(parameterTable().size(), 27u);
 }
 
 TEST(Parameters, DefaultsAreThoseOfTheOptionStructs)
@@ -72,6 +72,7 @@ TEST(Parameters, DefaultsAreThoseOfTheOptionStructs)
   EXPECT_EQ(findParameter(F, "SnapshotInterval").defaultValue, flow.snapshotInterval);
   const char* C = "DevelopabilitySeamCut";
   EXPECT_EQ(findParameter(C, "EnergyThreshold").defaultValue, cut.energyThreshold);
+  EXPECT_EQ(findParameter(C, "CutMode").defaultValue, static_cast<int>(cut.cutMode));
   EXPECT_EQ(findParameter(C, "AngleDefectThreshold").defaultValue, cut.angleDefectThreshold);
   EXPECT_EQ(findParameter(C, "LengthWeight").defaultValue, cut.lengthWeight);
   EXPECT_EQ(findParameter(C, "RulingWeight").defaultValue, cut.rulingWeight);

@@ -271,3 +271,72 @@ TEST(Regressions, DoublyCoveredTriangleIsRefusedBeforeSubdivision)
   }
   EXPECT_THROW(flattenPieces(mesh, FlattenOptions()), TopologyError);
 }
+
+// Fuzz target: an optimizer step (IntrinsicMaxWidth, three iterations, remeshing on) squashed a
+// triangle flat, and the remeshing that followed refused its input ("invalid triangle mesh: 1
+// degenerate (zero-area) triangle"), so the flow failed on a valid mesh. Remeshing now takes
+// zero-area triangles (repairing those it can) and the flow ends normally with finite results.
+TEST(Regressions, RemeshingTakesATriangleTheOptimizerSquashedFlat)
+{
+  TriangleMesh mesh;
+  mesh.vertices.resize(36, 3);
+  mesh.vertices <<
+    -0x1.fc494209f4ecfp-1, -0x1.6561d31d8e57bp-6, 0x1.11a45100bcb91p-2,
+    -0x1.360710158a17ap-1, -0x1.42e9bd2a38ac4p-8, 0x1.054b35287791ap-3,
+    -0x1.744e1d9f5067cp-3, -0x1.d1b9daf794491p-9, 0x1.8b1b6218b7d3fp-5,
+    0x1.7976658141152p-3, 0x1.93a891afa823fp-9, -0x1.239765ec1eca4p-7,
+    0x1.2ea8991559c38p-1, -0x1.0ed4f24f234fep-5, 0x1.c34e6fc5f2ce5p-5,
+    0x1.e7a115b1e044cp-1, -0x1.2f82fba277312p-6, 0x1.a61bcbe1a01c4p-3,
+    -0x1.eaefc2af024bcp-1, 0x1.9bdfdeb02b3c1p-2, 0x1.0964b818b4797p-2,
+    -0x1.1f81af7ccfbb4p-1, 0x1.b27b7828e5aebp-2, 0x1.3673f05539b9p-4,
+    -0x1.ac6d9c9217e26p-3, 0x1.90d470002030ap-2, -0x1.953b7eb9a2312p-6,
+    0x1.3673f05539b9p-4, -0x1.ac6c9d9217e26p-3, 0x1.90d470002030ap-2,
+    -0x1.953b7eb9a2312p-6, 0x1.b57adf6bba8a4p-3, 0x1.883eb0f3eea52p-2,
+    0x1.85902dfcabcep+42, 0x1.3f63bf9c4bc65p-1, 0x1.a97ebcb743086p-2,
+    0x1.0ff73128466f8p-4, 0x1.e49f700724f13p-1, 0x1.95ad910bfc14p-2,
+    0x1.1dedda5262943p-2, -0x1.d9450169a8f2fp-1, 0x1.8fe01c4648321p-1,
+    0x1.a794d11d26b4p-3, -0x1.24576949a15dcp-1, 0x1.9db7ee8ea7f56p-1,
+    -0x1.9449f1e1eda31p-226, -0x1.4f2b20113d13fp-3, 0x1.a7fd30d2604f2p-1,
+    -0x1.7b9679156c8cp-7, 0x1.6333b4e79188dp-3, 0x1.9b960dbaa5d38p-1,
+    0x1.10681231d6ba2p-5, 0x1.3f5edef60e50dp-1, 0x0.0000f9e8ca3edp-1022,
+    0x1.eb5c633e6cc7ep-5, 0x1.e8d5ed901eea4p-1, 0x1.9a8f19431fadep-1,
+    0x1.e285dd68e6c3cp-3, -0x1.e0acca6c3fb6ep-1, 0x1.3047f5b4bfa42p+0,
+    0x1.088e77f9fb514p-2, -0x1.3b2c3f98eb65dp-1, 0x1.328a21d1f5198p+0,
+    0x1.d5eeff7938a22p-5, -0x1.c94000c753749p-67, 0x1.32d82ad98f012p+0,
+    0x1.2f334af77bae9p-7, 0x1.ab8bfe6ee3ce9p-3, 0x1.309620d430962p+0,
+    0x1.7994f59dc505cp-5, 0x1.2dafe20af2646p-1, 0x1.301a3f728205cp+0,
+    0x1.41f03dc9c016ap-4, 0x1.e1c71d7e7e41dp-1, 0x1.3a1ed4cd1b668p+0,
+    0x1.284caceeb3759p-7, -0x1.dfed8e1c1601ep-1, 0x1.a2fa6300a2fa7p+0,
+    0x1.400000013a8c7p-1022, -0x1.30000001ap-1, 0x1.9b165dad67e33p+0,
+    0x1.f19dfdb6c4f4fp-5, -0x1.bd9c1bb55c452p-3, 0x1.9111fba19b4f7p+0,
+    0x1.97933f5ed460ep-8, 0x1.a0a81c016846ep-3, 0x1.9696c88044ab5p+0,
+    -0x1.543c71ebc5836p-8, -0x1.750f4d55db0b7p-264, 0x1.93ce93f82f334p+0,
+    0x1.43666e791db5cp-4, 0x1.fc2cf734ad229p-1, 0x1.98c3211f13a47p+0,
+    -0x1.1ab26e0ab67b8p-1, 0x1.04296a09323dep+1, 0x1.ce149b8b93e92p-4,
+    -0x1.cd45c149e6dp-3, 0x1.fcca77aa58f37p+0, 0x1.dfbe2b49d2c8bp-6,
+    0x1.783489eb7d43ep-3, 0x1.fe69043364cf7p+0, 0x1.51c67386fa6aep-7,
+    0x1.2b99a8ab6b2f7p-1, 0x1.01431b953995p+1, 0x1.99eac5864106fp-4,
+    0x1.f15c809f8399cp-1, -0x1.103c0c172e508p+1, 0x1.c20a972689f59p-3;
+  mesh.faces.resize(50, 3);
+  mesh.faces <<
+    0, 1, 7, 0, 7, 6, 1, 2, 7, 2, 8, 7, 2, 3, 9, 2, 9, 8,
+    3, 4, 9, 4, 10, 9, 4, 5, 11, 4, 11, 10, 6, 7, 12, 7, 13, 12,
+    7, 8, 14, 7, 14, 13, 8, 9, 14, 9, 15, 14, 9, 10, 16, 9, 16, 15,
+    10, 11, 16, 11, 17, 16, 12, 13, 19, 12, 19, 18, 13, 14, 19, 14, 20, 19,
+    14, 15, 21, 14, 21, 20, 15, 16, 21, 16, 22, 21, 16, 17, 23, 16, 23, 22,
+    18, 19, 24, 19, 25, 24, 19, 20, 26, 19, 26, 25, 20, 21, 26, 21, 27, 26,
+    21, 22, 28, 21, 28, 27, 22, 23, 28, 23, 29, 28, 24, 25, 31, 24, 31, 30,
+    25, 26, 31, 26, 32, 31, 26, 27, 33, 26, 33, 32, 27, 28, 33, 28, 34, 33,
+    28, 29, 35, 28, 35, 34;
+  ASSERT_TRUE(validateTriangleMesh(mesh).isValid());
+  DevelopabilityFlowOptions options;
+  options.energyType = EnergyType::IntrinsicMaxWidth;
+  options.maximumIterations = 3;
+  options.subdivisionLevels = 0;
+  options.remesh = true;
+  DevelopabilityFlowResult flow;
+  ASSERT_NO_THROW(flow = runDevelopabilityFlow(mesh, options));
+  EXPECT_TRUE(flow.mesh.vertices.allFinite());
+  EXPECT_TRUE(std::isfinite(flow.totalEnergy));
+  EXPECT_TRUE(flow.vertexEnergy.allFinite());
+}

@@ -568,7 +568,17 @@ TEST(Remeshing, DocumentedErrors)
   EXPECT_THROW(remeshSmallAngles(notFinite, RemeshingOptions()), InvalidInputError);
   TriangleMesh zeroArea = sphere;
   zeroArea.vertices.row(zeroArea.faces(0, 0)) = zeroArea.vertices.row(zeroArea.faces(0, 1));
-  EXPECT_THROW(remeshSmallAngles(zeroArea, RemeshingOptions()), InvalidInputError);
+  // A triangle squashed flat (an optimizer step can do it) is repaired like a small corner where
+  // an edit can, not refused; the edits never add one.
+  RemeshingResult repaired;
+  ASSERT_NO_THROW(repaired = remeshSmallAngles(zeroArea, RemeshingOptions()));
+  MeshValidationReport after = validateTriangleMesh(repaired.mesh);
+  EXPECT_LE(after.zeroAreaFaces, validateTriangleMesh(zeroArea).zeroAreaFaces);
+  after.zeroAreaFaces = 0;
+  EXPECT_TRUE(after.isValid()) << after.describe();
+  TriangleMesh repeated = sphere;
+  repeated.faces(0, 1) = repeated.faces(0, 0);
+  EXPECT_THROW(remeshSmallAngles(repeated, RemeshingOptions()), InvalidInputError);
 
   // A non-manifold edge (a third face on a needle's edge): the full path validates.
   TriangleMesh nonManifold = makeTetrahedronWithShortEdge();

@@ -1,5 +1,6 @@
 #include "developability/Errors.h"
 #include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
 #include "developability/mesh/ProceduralMeshes.h"
 #include "developability/cut/SeamCut.h"
 
@@ -227,6 +228,45 @@ std::set<Edge> expectValidCut(const TriangleMesh& mesh, const Eigen::VectorXd& e
     }
   }
   EXPECT_LE(looseEnds, 2 * r.numberOfPieces);
+  // Piece curvature: Σ|Ω| of the input vertices on neither the cut nor the boundary, per piece.
+  std::vector<double> pieceCurvature(static_cast<size_t>(r.numberOfPieces), 0.0);
+  std::vector<Index> someFace(static_cast<size_t>(mesh.numberOfVertices()), -1);
+  for (Index f = 0; f < nF; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      someFace[mesh.faces(f, c)] = f;
+    }
+  }
+  for (Index v = 0; v < mesh.numberOfVertices(); ++v)
+  {
+    if (someFace[v] >= 0 && !input.isBoundaryVertex(v) && degree.count(v) == 0)
+    {
+      pieceCurvature[r.patchId[someFace[v]]] += std::abs(2.0 * 3.14159265358979323846 - angleSum[v]);
+    }
+  }
+  EXPECT_EQ(r.pieceCurvature.size(), pieceCurvature.size());
+  for (size_t p = 0; p < pieceCurvature.size() && p < r.pieceCurvature.size(); ++p)
+  {
+    EXPECT_NEAR(r.pieceCurvature[p], pieceCurvature[p], 1e-9) << "piece " << p;
+  }
+  // Seam curves (Seams mode): a subset of the cut, each interior vertex on them on at least two.
+  std::map<Index, int> curveDegree;
+  for (const auto& [a, b] : r.seamCurveEdges)
+  {
+    EXPECT_LT(a, b);
+    EXPECT_TRUE(cut.count(makeEdge(a, b))) << "seam curve edge " << a << "-" << b << " not cut";
+    ++curveDegree[a];
+    ++curveDegree[b];
+  }
+  for (const auto& [v, d] : curveDegree)
+  {
+    EXPECT_TRUE(d >= 2 || input.isBoundaryVertex(v)) << "seam curve ends inside at " << v;
+  }
+  if (options.cutMode == CutMode::Punctures)
+  {
+    EXPECT_TRUE(r.seamCurveEdges.empty());
+  }
   return cut;
 }
 
@@ -461,7 +501,8 @@ TEST(SeamCut, ConePointsArePuncturesByTheirAngleDefect)
   // Every vertex of icosphere(2) has Ω ≈ 4π/162 ≈ 0.078 (0.06 … 0.09), and zero energy here.
   const TriangleMesh sphere = makeIcosphere(2);
   SeamCutOptions options;
-  EXPECT_EQ(options.angleDefectThreshold, 0.05); // the documented default
+  EXPECT_EQ(options.angleDefectThreshold, 0.003); // the documented default
+  options.angleDefectThreshold = 0.05;
   const SeamCutResult all = cutAlongSeams(sphere, zeroEnergy(sphere), noRulings, options);
   expectValidCut(sphere, zeroEnergy(sphere), options, all);
   EXPECT_EQ(static_cast<Index>(all.punctures.size()), sphere.numberOfVertices());
@@ -533,4 +574,133 @@ TEST(SeamCut, NonOrientableInputIsRefused)
   }
   EXPECT_FALSE(validateTriangleMesh(strip).isValid());
   EXPECT_THROW(cutAlongSeams(strip, Eigen::VectorXd::Zero(2 * n), noRulings), TopologyError);
+}
+
+TEST(SeamCut, CutModeNames)
+{
+  EXPECT_STREQ(cutModeName(CutMode::Seams), "Seams");
+  EXPECT_STREQ(cutModeName(CutMode::Punctures), "Punctures");
+  CutMode mode = CutMode::Seams;
+  EXPECT_TRUE(parseCutMode("Punctures", mode));
+  EXPECT_EQ(mode, CutMode::Punctures);
+  EXPECT_FALSE(parseCutMode("seams", mode));
+  EXPECT_EQ(mode, CutMode::Punctures);
+  EXPECT_EQ(SeamCutOptions().cutMode, CutMode::Seams); // the documented default
+}
+
+TEST(SeamCut, SeamsModeRecoversTheCreaseOfACylinderConeAssembly)
+{
+  // A cylinder and a cone frustum meeting at a crease: only the crease circle's vertices are
+  // curved, so the seam curve is exactly that circle, and both pieces are flat inside.
+  const int segments = 24, cylinderRings = 6, coneRings = 5;
+  const TriangleMesh mesh = makeCylinderConeAssembly(segments, cylinderRings, coneRings);
+  std::set<Edge> crease;
+  for (int i = 0; i < segments; ++i)
+  {
+    const Index first = segments * cylinderRings;
+    crease.insert(makeEdge(first + i, first + (i + 1) % segments));
+  }
+  SeamCutOptions options;
+  const SeamCutResult r = cutAlongSeams(mesh, zeroEnergy(mesh), noRulings, options);
+  const std::set<Edge> cut = expectValidCut(mesh, zeroEnergy(mesh), options, r);
+  EXPECT_EQ(std::set<Edge>(r.seamCurveEdges.begin(), r.seamCurveEdges.end()), crease);
+  EXPECT_EQ(r.seamCurveEdges.size(), crease.size());
+  EXPECT_EQ(static_cast<Index>(r.punctures.size()), segments);
+  EXPECT_EQ(r.numberOfPieces, 2);
+  ASSERT_EQ(r.pieceCurvature.size(), 2u);
+  EXPECT_LT(r.pieceCurvature[0], 1e-12);
+  EXPECT_LT(r.pieceCurvature[1], 1e-12);
+  // Each annulus also needs one slit from the crease to its open end: rings + rings edges.
+  EXPECT_EQ(cut.size(), crease.size() + cylinderRings + coneRings);
+  // Cylinder faces are the first 2·segments·cylinderRings: one piece each side of the crease.
+  const Index cylinderFaces = 2 * segments * cylinderRings;
+  for (Index f = 0; f < mesh.numberOfFaces(); ++f)
+  {
+    EXPECT_EQ(r.patchId[f], f < cylinderFaces ? 0 : 1);
+  }
+
+  // Punctures mode joins the crease vertices by a tree: the circle stays closed somewhere.
+  options.cutMode = CutMode::Punctures;
+  const SeamCutResult tree = cutAlongSeams(mesh, zeroEnergy(mesh), noRulings, options);
+  expectValidCut(mesh, zeroEnergy(mesh), options, tree);
+  EXPECT_EQ(tree.numberOfPieces, 1);
+  EXPECT_EQ(tree.punctures, r.punctures);
+}
+
+TEST(SeamCut, SeamsModeThinsABandOfCurvedVerticesToOneCurve)
+{
+  // The crease smeared over three rows: cylinder, one short ring of a flatter frustum, then the
+  // cone. Rows j = 6, 7 and 8 are curved, so every edge of the band between them is a candidate
+  // and the band's triangles are regions far below 1 % of the area: they merge until one closed
+  // curve of edges separates the cylinder side from the cone side.
+  const int segments = 24;
+  TriangleMesh mesh = makeCylinderConeAssembly(segments, 7, 5, 1.0, 1.75, 0.4, 1.0);
+  for (int i = 0; i < segments; ++i)
+  {
+    const Index v = segments * 7 + i; // row 7 pulled in: a second crease right above the first
+    mesh.vertices.row(v).head<2>() *= 0.9;
+  }
+  SeamCutOptions options;
+  const SeamCutResult r = cutAlongSeams(mesh, zeroEnergy(mesh), noRulings, options);
+  expectValidCut(mesh, zeroEnergy(mesh), options, r);
+  EXPECT_EQ(static_cast<Index>(r.punctures.size()), 3 * segments);
+  // One closed curve: every vertex on it on exactly two of its edges, as many edges as vertices.
+  std::map<Index, int> curveDegree;
+  for (const auto& [a, b] : r.seamCurveEdges)
+  {
+    ++curveDegree[a];
+    ++curveDegree[b];
+    EXPECT_TRUE(a / segments >= 6 && a / segments <= 8) << a;
+    EXPECT_TRUE(b / segments >= 6 && b / segments <= 8) << b;
+  }
+  EXPECT_GE(r.seamCurveEdges.size(), static_cast<size_t>(segments));
+  EXPECT_EQ(curveDegree.size(), r.seamCurveEdges.size());
+  for (const auto& [v, d] : curveDegree)
+  {
+    EXPECT_EQ(d, 2) << "vertex " << v;
+  }
+  // The two sides are the two pieces; no sliver of the band is a piece of its own.
+  EXPECT_EQ(r.numberOfPieces, 2);
+}
+
+TEST(SeamCut, SeamsModeLeavesAFoldedSheetWhole)
+{
+  // A fold is developable (Ω = 0 everywhere): nothing is curved, the sheet is a disk, no cut.
+  const TriangleMesh sheet = makeFoldedSheet(8, 1.2);
+  const SeamCutResult r = cutAlongSeams(sheet, zeroEnergy(sheet), noRulings);
+  expectValidCut(sheet, zeroEnergy(sheet), SeamCutOptions(), r);
+  EXPECT_TRUE(r.seamCurveEdges.empty());
+  EXPECT_EQ(r.cutEdges, 0);
+  EXPECT_EQ(r.numberOfPieces, 1);
+  EXPECT_LT(r.pieceCurvature.at(0), 1e-12);
+}
+
+TEST(SeamCut, SeamsModeOnCurvedMeshesGivesDisksWithoutSlivers)
+{
+  // Everything curved (an icosphere: Ω ≈ 0.078 at every vertex) or random patches of curved
+  // vertices on a torus and a double torus: valid disks, every region at least 1 % of the area.
+  const std::vector<TriangleMesh> meshes = { makeIcosphere(3), makeTorus(40, 16),
+    makeSlabWithHoles(2, 4), makeSheetWithHoles(24, 3) };
+  for (size_t m = 0; m < meshes.size(); ++m)
+  {
+    const TriangleMesh& mesh = meshes[m];
+    SeamCutOptions options;
+    options.angleDefectThreshold = m == 0 ? 0.05 : 1e-3;
+    const SeamCutResult r = cutAlongSeams(mesh, zeroEnergy(mesh), noRulings, options);
+    expectValidCut(mesh, zeroEnergy(mesh), options, r);
+    // Regions between seam curves: pieces of the cut without its other edges.
+    const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
+    std::map<Index, double> pieceArea;
+    for (Index f = 0; f < mesh.numberOfFaces(); ++f)
+    {
+      pieceArea[r.patchId[f]] += geometry.areas[f];
+    }
+    if (!r.seamCurveEdges.empty())
+    {
+      for (const auto& [piece, area] : pieceArea)
+      {
+        EXPECT_GE(area, 0.01 * geometry.areas.sum() * 0.999) << "mesh " << m << " piece " << piece;
+      }
+    }
+  }
 }

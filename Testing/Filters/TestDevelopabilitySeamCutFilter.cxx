@@ -411,7 +411,8 @@ TEST(DevelopabilitySeamCutFilter, DefaultsAreTheDocumentedOnes)
   vtkNew<vtkDevelopabilitySeamCutFilter> filter;
   EXPECT_EQ(filter->GetNumberOfOutputPorts(), 2);
   EXPECT_DOUBLE_EQ(filter->GetEnergyThreshold(), 1e-3);
-  EXPECT_DOUBLE_EQ(filter->GetAngleDefectThreshold(), 0.05);
+  EXPECT_DOUBLE_EQ(filter->GetAngleDefectThreshold(), 0.003);
+  EXPECT_EQ(filter->GetCutMode(), vtkDevelopabilitySeamCutFilter::SEAMS);
   EXPECT_EQ(filter->GetEnergyType(), vtkDevelopabilitySeamCutFilter::COVARIANCE);
   EXPECT_DOUBLE_EQ(filter->GetLengthWeight(), 1.0);
   EXPECT_DOUBLE_EQ(filter->GetRulingWeight(), 1.0);
@@ -572,8 +573,13 @@ TEST(DevelopabilitySeamCutFilter, SphereWithoutEnergyIsCutIntoDisks)
     vtkDoubleArray::SafeDownCast(cut->GetFieldData()->GetArray(names::SeamLength)), nullptr);
   EXPECT_NE(
     vtkIntArray::SafeDownCast(run.Seams->GetFieldData()->GetArray(names::NumberOfPieces)), nullptr);
-  // The sphere is one closed component: one piece.
-  EXPECT_EQ(FieldValue(cut, names::NumberOfPieces), 1);
+  // The sphere is one closed component: in Punctures mode one piece (in Seams mode, the default,
+  // the seam curves through its curved points may enclose patches of their own).
+  EXPECT_GE(FieldValue(cut, names::NumberOfPieces), 1);
+  CutRun punctures;
+  RunCut(punctures, sphere, [](vtkDevelopabilitySeamCutFilter* f) { f->SetCutModeToPunctures(); });
+  ExpectFullContract(punctures, sphere);
+  EXPECT_EQ(FieldValue(punctures.Cut, names::NumberOfPieces), 1);
 
   // The same energies computed by the cut for every energy type give disks too.
   for (int type = 1; type <= 5; ++type)
@@ -591,7 +597,62 @@ TEST(DevelopabilitySeamCutFilter, TorusPiecesAreDisks)
   CutRun run;
   RunCut(run, torus);
   ExpectFullContract(run, torus);
-  EXPECT_EQ(FieldValue(run.Cut, names::NumberOfPieces), 1);
+  CutRun punctures; // one piece in Punctures mode (Seams mode may cut patches apart)
+  RunCut(punctures, torus, [](vtkDevelopabilitySeamCutFilter* f) { f->SetCutModeToPunctures(); });
+  ExpectFullContract(punctures, torus);
+  EXPECT_EQ(FieldValue(punctures.Cut, names::NumberOfPieces), 1);
+}
+
+TEST(DevelopabilitySeamCutFilter, SeamsModeCutsTheCreaseOfACylinderConeAssembly)
+{
+  // A cylinder and a cone frustum meeting at a crease: Seams cuts the crease circle in full, two
+  // pieces, both flat inside (PieceCurvature 0); Punctures leaves them joined.
+  // 24 segments; rows 0 … 6 on the cylinder (radius 1, z up to 1.5), rows 7 … 11 on the cone
+  // (radius to 0.4 over z 1.5 … 2.5); quads split into two triangles, open at both ends.
+  const int segments = 24, rows = 11, creaseRow = 6;
+  std::vector<std::array<double, 3>> points;
+  for (int j = 0; j <= rows; ++j)
+  {
+    const double s = j <= creaseRow ? 0.0 : static_cast<double>(j - creaseRow) / (rows - creaseRow);
+    const double r = 1.0 - 0.6 * s;
+    const double z = j <= creaseRow ? 1.5 * j / creaseRow : 1.5 + s;
+    for (int i = 0; i < segments; ++i)
+    {
+      const double phi = 2.0 * M_PI * i / segments;
+      points.push_back({ r * std::cos(phi), r * std::sin(phi), z });
+    }
+  }
+  auto id = [segments](int i, int j)
+  { return static_cast<vtkIdType>(j * segments + (i + segments) % segments); };
+  std::vector<std::vector<vtkIdType>> triangles;
+  for (int j = 0; j < rows; ++j)
+  {
+    for (int i = 0; i < segments; ++i)
+    {
+      triangles.push_back({ id(i, j), id(i + 1, j), id(i + 1, j + 1) });
+      triangles.push_back({ id(i, j), id(i + 1, j + 1), id(i, j + 1) });
+    }
+  }
+  vtkSmartPointer<vtkPolyData> mesh = MakePolyData(points, triangles);
+  CutRun run;
+  RunCut(run, mesh);
+  ExpectFullContract(run, mesh);
+  EXPECT_EQ(run.Filter->GetCutMode(), vtkDevelopabilitySeamCutFilter::SEAMS);
+  EXPECT_EQ(FieldValue(run.Cut, names::NumberOfPieces), 2);
+  vtkDoubleArray* curvature =
+    vtkDoubleArray::SafeDownCast(run.Cut->GetFieldData()->GetArray(names::PieceCurvature));
+  ASSERT_NE(curvature, nullptr);
+  ASSERT_EQ(curvature->GetNumberOfTuples(), 2);
+  // (Points in single precision: the flat vertices' angle sums are 2π to about 1e-6.)
+  EXPECT_LT(curvature->GetValue(0), 1e-4);
+  EXPECT_LT(curvature->GetValue(1), 1e-4);
+  CutRun punctures;
+  RunCut(punctures, mesh, [](vtkDevelopabilitySeamCutFilter* f) { f->SetCutModeToPunctures(); });
+  ExpectFullContract(punctures, mesh);
+  EXPECT_EQ(FieldValue(punctures.Cut, names::NumberOfPieces), 1);
+  EXPECT_STREQ(vtkDevelopabilitySeamCutFilter::GetCutModeName(1), "Punctures");
+  EXPECT_EQ(vtkDevelopabilitySeamCutFilter::GetCutModeFromName("Seams"), 0);
+  EXPECT_EQ(vtkDevelopabilitySeamCutFilter::GetCutModeFromName("seams"), -1);
 }
 
 TEST(DevelopabilitySeamCutFilter, GivenEnergyPuncturesLieOnTheCut)
@@ -722,8 +783,8 @@ TEST(DevelopabilitySeamCutFilter, TwoComponentsAreCutSeparately)
   append->AddInputData(Translated(MakeTorus(), 3.0));
   append->Update();
   vtkPolyData* both = append->GetOutput();
-  CutRun run;
-  RunCut(run, both);
+  CutRun run; // Punctures mode: one piece per component (Seams mode may cut patches apart)
+  RunCut(run, both, [](vtkDevelopabilitySeamCutFilter* f) { f->SetCutModeToPunctures(); });
   ExpectFullContract(run, both);
   EXPECT_EQ(FieldValue(run.Cut, names::NumberOfPieces), 2);
   // No piece spans both components (the sphere's points come first).

@@ -90,6 +90,7 @@ std::map<std::string, Accessor> filterProperties()
     DEVELOPABILITY_PROPERTY(Flow, F, SnapshotInterval),
     DEVELOPABILITY_PROPERTY(Subdivide, S, NumberOfSubdivisions),
     DEVELOPABILITY_PROPERTY(Subdivide, S, MergeCoincidentPoints),
+    DEVELOPABILITY_PROPERTY(Cut, C, CutMode),
     DEVELOPABILITY_PROPERTY(Cut, C, EnergyThreshold),
     DEVELOPABILITY_PROPERTY(Cut, C, AngleDefectThreshold),
     DEVELOPABILITY_PROPERTY(Cut, C, EnergyType),

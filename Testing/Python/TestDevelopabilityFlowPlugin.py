@@ -261,9 +261,9 @@ for kind, name, value in re.findall(r"^\s*(double|int|bool) (\w+) = ([^;]+);", h
         cxx_defaults[name] = 1 if value == "true" else 0
     else:
         cxx_defaults[name] = int(enum_values.get(value, value))
-check(sorted(cxx_defaults) == ["AngleDefectThreshold", "EnergyThreshold", "EnergyType", "LengthWeight", "MergeCoincidentPoints", "RulingWeight"],
+check(sorted(cxx_defaults) == ["AngleDefectThreshold", "CutMode", "EnergyThreshold", "EnergyType", "LengthWeight", "MergeCoincidentPoints", "RulingWeight"],
       "unexpected ivars in the Seam Cut header: %r" % sorted(cxx_defaults))
-expected_cut = {"EnergyThreshold": 1e-3, "AngleDefectThreshold": 0.05, "EnergyType": 0, "LengthWeight": 1.0, "RulingWeight": 1.0,
+expected_cut = {"CutMode": 0, "EnergyThreshold": 1e-3, "AngleDefectThreshold": 0.003, "EnergyType": 0, "LengthWeight": 1.0, "RulingWeight": 1.0,
                 "MergeCoincidentPoints": 1}
 check(cxx_defaults == expected_cut, "C++ defaults of Seam Cut %r, documented %r" % (cxx_defaults, expected_cut))
 flow_on_sphere = DevelopabilityFlow(Input=sphere, MaximumIterations=30, SubdivisionLevels=0)
@@ -272,6 +272,8 @@ for name, value in expected_cut.items():
     actual = seam_cut.GetPropertyValue(name)
     if name == "EnergyType":  # the proxy gives the entry text
         actual = int(dict((text, value) for value, text in entries).get(seam_cut.GetProperty(name).GetData(), -1))
+    if name == "CutMode":
+        actual = {"Seams": 0, "Punctures": 1}.get(seam_cut.GetProperty(name).GetData(), -1)
     check(actual == value, "Seam Cut default of %s is %r, expected %r" % (name, actual, value))
     xml_default = cut_xml.find(".//*[@name='%s']" % name).get("default_values")
     check(float(xml_default) == float(value), "Seam Cut XML default of %s is %s, expected %r" % (name, xml_default, value))
@@ -388,11 +390,13 @@ if shared_data and os.path.exists(hand_path) and os.path.exists(torus_path):
     moved_torus.Transform.Translate = [3.0, 0.0, 0.0]
     both = AppendGeometry(Input=[hand, moved_torus])
     real_flow = DevelopabilityFlow(Input=both, MaximumIterations=50, SubdivisionLevels=1)
-    real_cut = DevelopabilitySeamCut(Input=real_flow)
+    real_cut = DevelopabilitySeamCut(Input=real_flow, CutMode="Punctures")  # one graph per component
     check_seam_cut(real_cut, real_flow, "flow -> cut, hand_lowres + torus")
+    seams_cut = DevelopabilitySeamCut(Input=real_flow)  # Seams: patches may be pieces of their own
+    check_seam_cut(seams_cut, real_flow, "flow -> cut (Seams), hand_lowres + torus")
     check(servermanager.Fetch(real_cut, idx=0).GetFieldData().GetArray("NumberOfPieces").GetValue(0) == 2,
           "hand_lowres + torus: expected one piece per component")
-    for proxy in (real_cut, real_flow, both, moved_torus, torus, hand):
+    for proxy in (seams_cut, real_cut, real_flow, both, moved_torus, torus, hand):
         Delete(proxy)
 else:
     print("skipped the real-mesh seam cut check: %s or %s not present" % (hand_path, torus_path))

@@ -45,7 +45,7 @@ EXPECTED = {
     },
     "DevelopabilitySeamCut": {
         "label": "Developability Seam Cut", "header": "vtkDevelopabilitySeamCutFilter.h",
-        "groups": [("Punctures", ["EnergyThreshold", "AngleDefectThreshold", "EnergyType"]),
+        "groups": [("Cut", ["CutMode", "EnergyThreshold", "AngleDefectThreshold", "EnergyType"]),
                    ("Cut weights", ["LengthWeight", "RulingWeight"]),
                    ("Input", ["MergeCoincidentPoints"])],
         "advanced": {"EnergyType", "LengthWeight", "MergeCoincidentPoints"},

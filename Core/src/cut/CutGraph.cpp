@@ -100,7 +100,7 @@ ShortestPathForest shortestPathForest(const HalfedgeMesh& connectivity,
 }
 
 std::vector<char> treeCotreeCut(const HalfedgeMesh& connectivity, const ShortestPathForest& forest,
-  const std::vector<double>& weight)
+  const std::vector<double>& weight, const std::vector<char>& seamCurves)
 {
   const Index nF = connectivity.numberOfFaces();
   const Index nE = connectivity.numberOfEdges();
@@ -109,7 +109,7 @@ std::vector<char> treeCotreeCut(const HalfedgeMesh& connectivity, const Shortest
   std::vector<Index> candidates;
   for (Index e = 0; e < nE; ++e)
   {
-    if (!forest.inTree[e] && !connectivity.isBoundaryEdge(e))
+    if (!forest.inTree[e] && !connectivity.isBoundaryEdge(e) && !seamCurves[e])
     {
       candidates.push_back(e);
     }
@@ -123,7 +123,7 @@ std::vector<char> treeCotreeCut(const HalfedgeMesh& connectivity, const Shortest
       return sa != sb ? sa > sb : a < b;
     });
   DisjointSets dualSets(nF);
-  std::vector<char> onCut(static_cast<size_t>(nE), 0);
+  std::vector<char> onCut = seamCurves;
   const auto markPathToSource = [&](Index v)
   {
     while (parentEdge[v] >= 0 && !onCut[parentEdge[v]])

@@ -42,9 +42,10 @@ ShortestPathForest shortestPathForest(const HalfedgeMesh& connectivity,
   const std::vector<char>& isSource);
 
 /// Step 3: tree–cotree; the edges not in T nor in the maximum spanning dual tree by σ(e), with
-/// their paths through T to the sources, are the cut (per edge: on the cut) (§4.4).
+/// their paths through T to the sources, are the cut (per edge: on the cut) (§4.4). The edges
+/// marked in @p seamCurves (step 0; both ends sources) are cut from the start and take no part.
 std::vector<char> treeCotreeCut(const HalfedgeMesh& connectivity, const ShortestPathForest& forest,
-  const std::vector<double>& weight);
+  const std::vector<double>& weight, const std::vector<char>& seamCurves);
 
 /// Step 4: cuts every closed component whose cut has fewer than two edges along its cheapest
 /// path of two edges instead (§4.4).

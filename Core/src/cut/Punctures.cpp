@@ -1,8 +1,6 @@
 #include "cut/Punctures.h"
 #include "mesh/DisjointSets.h"
 
-#include "developability/mesh/MeshGeometry.h"
-
 #include <cmath>
 #include <utility>
 
@@ -44,8 +42,8 @@ MeshComponents findComponents(const HalfedgeMesh& connectivity)
   return { std::move(vertexComponent), std::move(isBoundary), std::move(componentHasBoundary) };
 }
 
-CutSources selectSources(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
-  const MeshComponents& components, const Eigen::VectorXd& vertexEnergy,
+CutSources selectSources(const HalfedgeMesh& connectivity, const MeshComponents& components,
+  const Eigen::VectorXd& vertexEnergy, const Eigen::VectorXd& angleDefect,
   const SeamCutOptions& options)
 {
   const Index nV = connectivity.numberOfVertices();
@@ -53,8 +51,6 @@ CutSources selectSources(const TriangleMesh& mesh, const HalfedgeMesh& connectiv
   const std::vector<Index>& vertexComponent = components.vertexComponent;
   const std::vector<char>& isBoundary = components.isBoundary;
   CutSources sources;
-  const Eigen::VectorXd angleDefect = computeAngleDefects(
-    computeFaceGeometry(mesh.vertices, mesh.faces), buildVertexStars(connectivity));
   std::vector<char>& isSource = sources.isSource;
   isSource.assign(static_cast<size_t>(nV), 0);
   std::vector<char> componentHasSource(static_cast<size_t>(nF), 0);

@@ -34,9 +34,9 @@ struct CutSources
 MeshComponents findComponents(const HalfedgeMesh& connectivity);
 
 /// The punctures (E_i > ε or |Ω_i| above the angle defect threshold, interior vertices only) and
-/// the sources of the shortest-path forest (§4.4).
-CutSources selectSources(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
-  const MeshComponents& components, const Eigen::VectorXd& vertexEnergy,
+/// the sources of the shortest-path forest (§4.4); @p angleDefect: Ω per vertex.
+CutSources selectSources(const HalfedgeMesh& connectivity, const MeshComponents& components,
+  const Eigen::VectorXd& vertexEnergy, const Eigen::VectorXd& angleDefect,
   const SeamCutOptions& options);
 
 } // namespace cut

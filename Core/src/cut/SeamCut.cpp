@@ -2,13 +2,16 @@
 #include "cut/CutGraph.h"
 #include "cut/CutPieces.h"
 #include "cut/Punctures.h"
+#include "cut/SeamCurves.h"
 #include "cut/SeamPolylines.h"
 #include "cut/VertexAdjacency.h"
 
 #include "developability/Errors.h"
 #include "developability/cut/MeshCut.h"
 #include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -61,6 +64,14 @@ void validateInput(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy
   {
     throw InvalidInputError("angleDefectThreshold must be non-negative");
   }
+  if (options.cutMode != CutMode::Seams && options.cutMode != CutMode::Punctures)
+  {
+    throw InvalidInputError("cutMode must be Seams or Punctures");
+  }
+  if (!(options.minimumPieceAreaFraction >= 0.0 && options.minimumPieceAreaFraction <= 1.0))
+  {
+    throw InvalidInputError("minimumPieceAreaFraction must lie in [0, 1]");
+  }
   if (!std::isfinite(options.lengthWeight) || !std::isfinite(options.rulingWeight) ||
     options.lengthWeight < 0.0 || options.rulingWeight < 0.0 ||
     options.lengthWeight + options.rulingWeight <= 0.0)
@@ -68,6 +79,32 @@ void validateInput(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy
     throw InvalidInputError(
       "lengthWeight and rulingWeight must be finite, non-negative and not both zero");
   }
+}
+
+/// Σ|Ω_v| per piece over the input vertices on neither the cut nor the boundary.
+std::vector<double> computePieceCurvature(const HalfedgeMesh& connectivity,
+  const std::vector<char>& onCut, const Eigen::VectorXd& angleDefect, const SeamCutResult& result)
+{
+  const Index nV = connectivity.numberOfVertices();
+  std::vector<char> onCutOrBoundary(static_cast<size_t>(nV), 0);
+  for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+  {
+    if (onCut[e] || connectivity.isBoundaryEdge(e))
+    {
+      onCutOrBoundary[connectivity.tail(2 * e)] = 1;
+      onCutOrBoundary[connectivity.head(2 * e)] = 1;
+    }
+  }
+  std::vector<double> curvature(static_cast<size_t>(result.numberOfPieces), 0.0);
+  for (Index v = 0; v < nV; ++v)
+  {
+    const Index h = connectivity.vertexHalfedge(v);
+    if (h >= 0 && !onCutOrBoundary[v])
+    {
+      curvature[result.patchId[connectivity.face(h)]] += std::abs(angleDefect[v]);
+    }
+  }
+  return curvature;
 }
 
 } // namespace
@@ -89,16 +126,36 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
   const HalfedgeMesh connectivity(mesh.faces, nV);
   const cut::VertexAdjacency adjacency = cut::buildVertexAdjacency(connectivity);
 
-  // Steps 1–4 (SeamCut.h): the cut graph through the punctures, the boundaries and the handles.
+  const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
+  const Eigen::VectorXd angleDefect = computeAngleDefects(geometry, buildVertexStars(connectivity));
+  const cut::MeshComponents components = cut::findComponents(connectivity);
+
+  // Step 0 (Seams mode): the seam curves, cut in full.
+  std::vector<char> seamCurves(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+  if (options.cutMode == CutMode::Seams)
+  {
+    seamCurves =
+      cut::extractSeamCurves(connectivity, geometry.areas, angleDefect, components, options);
+    for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+    {
+      if (seamCurves[e])
+      {
+        const Index a = connectivity.tail(2 * e), b = connectivity.head(2 * e);
+        result.seamCurveEdges.emplace_back(std::min(a, b), std::max(a, b));
+      }
+    }
+  }
+
+  // Steps 1–4 (SeamCut.h): the cut graph through the punctures, the seam curves, the boundaries
+  // and the handles. Every vertex of a seam curve is curved or on the boundary, so a source.
   const cut::EdgeWeights weights =
     cut::computeEdgeWeights(mesh, connectivity, rulingDirection, options);
-  const cut::MeshComponents components = cut::findComponents(connectivity);
   cut::CutSources sources =
-    cut::selectSources(mesh, connectivity, components, vertexEnergy, options);
+    cut::selectSources(connectivity, components, vertexEnergy, angleDefect, options);
   result.punctures = std::move(sources.punctures);
   const cut::ShortestPathForest forest =
     cut::shortestPathForest(connectivity, adjacency, weights.weight, sources.isSource);
-  std::vector<char> onCut = cut::treeCotreeCut(connectivity, forest, weights.weight);
+  std::vector<char> onCut = cut::treeCotreeCut(connectivity, forest, weights.weight, seamCurves);
   cut::completeSmallCuts(
     connectivity, adjacency, weights.weight, components, sources.isSource, onCut);
 
@@ -108,6 +165,7 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
   result.originalVertex = std::move(edgeCut.originalVertex);
   cut::numberPieces(connectivity, onCut, result);
   cut::checkPiecesAreDisks(result);
+  result.pieceCurvature = computePieceCurvature(connectivity, onCut, angleDefect, result);
 
   // The cut as polylines.
   cut::extractSeamPolylines(

@@ -567,9 +567,11 @@ private:
 };
 
 /// Guards the edits: the mesh after a pass must be a valid manifold with the input's Euler
-/// characteristic and boundary-loop count. Throws TopologyError otherwise (an internal error).
-void verifyPass(
-  const TriangleMesh& current, Index eulerCharacteristic, Index boundaryLoops, int pass)
+/// characteristic and boundary-loop count and no more zero-area triangles than the input's
+/// @p inputZeroAreaFaces (edits never make one; one the optimizer made may be beyond repair).
+/// Throws TopologyError otherwise (an internal error).
+void verifyPass(const TriangleMesh& current, Index eulerCharacteristic, Index boundaryLoops,
+  Index inputZeroAreaFaces, int pass)
 {
   const std::string where = "remeshSmallAngles: internal error after pass " + std::to_string(pass);
   try
@@ -587,7 +589,11 @@ void verifyPass(
     throw TopologyError(where + ": " + error.what());
   }
   // The combinatorial checks are the HalfedgeMesh's above; the geometric ones remain.
-  const MeshValidationReport report = validateTriangleGeometry(current);
+  MeshValidationReport report = validateTriangleGeometry(current);
+  if (report.zeroAreaFaces <= inputZeroAreaFaces)
+  {
+    report.zeroAreaFaces = 0;
+  }
   if (!report.isValid())
   {
     throw TopologyError(where + ": " + report.describe());
@@ -628,8 +634,15 @@ RemeshingResult remeshSmallAngles(const TriangleMesh& mesh, const RemeshingOptio
     return result;
   }
 
-  // Full path: validate, then remember the invariants the edits must keep.
-  requireValidTriangleMesh(mesh);
+  // Full path: validate, then remember the invariants the edits must keep. A zero-area triangle
+  // (an optimizer step can squash one flat) is what remeshing repairs, not an input error.
+  MeshValidationReport inputReport = validateTriangleMesh(mesh);
+  const Index inputZeroAreaFaces = inputReport.zeroAreaFaces;
+  inputReport.zeroAreaFaces = 0;
+  if (!inputReport.isValid())
+  {
+    requireValidTriangleMesh(mesh); // throws the typed error with the full description
+  }
   const HalfedgeMesh input(mesh.faces, nV);
   const Index eulerCharacteristic = input.eulerCharacteristic();
   const Index boundaryLoops = input.numberOfBoundaryLoops();
@@ -642,7 +655,7 @@ RemeshingResult remeshSmallAngles(const TriangleMesh& mesh, const RemeshingOptio
     {
       break;
     }
-    verifyPass(editor.currentMesh(), eulerCharacteristic, boundaryLoops, pass);
+    verifyPass(editor.currentMesh(), eulerCharacteristic, boundaryLoops, inputZeroAreaFaces, pass);
   }
 
   // Compact: drop the collapsed-away vertices, renumber the faces.

@@ -150,6 +150,28 @@ TriangleMesh makeOpenCone(
     });
 }
 
+TriangleMesh makeCylinderConeAssembly(int segments, int cylinderRings, int coneRings,
+  double radius, double cylinderHeight, double topRadius, double coneHeight)
+{
+  requirePositive(segments - 2, "segments - 2");
+  requirePositive(cylinderRings, "cylinderRings");
+  requirePositive(coneRings, "coneRings");
+  return makeGrid(segments, cylinderRings + coneRings, true, false,
+    [&](int i, int j)
+    {
+      const double phi = 2.0 * M_PI * i / segments;
+      double r = radius;
+      double z = cylinderHeight * j / cylinderRings;
+      if (j > cylinderRings)
+      {
+        const double s = static_cast<double>(j - cylinderRings) / coneRings;
+        r = (1.0 - s) * radius + s * topRadius;
+        z = cylinderHeight + s * coneHeight;
+      }
+      return Eigen::Vector3d(r * std::cos(phi), r * std::sin(phi), z);
+    });
+}
+
 TriangleMesh makeFoldedSheet(int n, double foldAngle)
 {
   requirePositive(n, "n");

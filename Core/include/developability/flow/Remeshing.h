@@ -73,10 +73,12 @@ struct RemeshingResult
 /// returns @p mesh unchanged with the identity vertexSource; only then is full validation skipped.
 /// Otherwise O(#F log #F) per pass.
 ///
-/// Preconditions: a valid manifold mesh (validateTriangleMesh) whenever some corner is small;
-/// options.minimumAngle finite in [0, π/3), options.maximumPasses ≥ 0, options.fixedVertices
-/// empty or of size #V. Throws InvalidInputError for bad options, indices, coordinates or
-/// degenerate faces, TopologyError for a non-manifold or inconsistently oriented mesh (and, as an
+/// Preconditions: a valid manifold mesh (validateTriangleMesh, except that zero-area triangles
+/// are allowed: an optimizer step can squash one, and they are repaired like any small corner
+/// where an edit can; those left are not counted against the edits) whenever some corner is
+/// small; options.minimumAngle finite in [0, π/3), options.maximumPasses ≥ 0,
+/// options.fixedVertices empty or of size #V. Throws InvalidInputError for bad options, indices,
+/// coordinates or repeated-vertex faces, TopologyError for a non-manifold or inconsistently oriented mesh (and, as an
 /// internal-consistency guard that must never fire, when an edit broke an invariant).
 RemeshingResult remeshSmallAngles(const TriangleMesh& mesh, const RemeshingOptions& options);
 

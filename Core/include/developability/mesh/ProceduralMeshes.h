@@ -24,6 +24,16 @@ TriangleMesh makeOpenCylinder(int segments, int rings, double radius = 1.0, doub
 TriangleMesh makeOpenCone(
   int segments, int rings, double bottomRadius = 1.0, double topRadius = 0.4, double height = 1.5);
 
+/// A cylinder (radius @p radius, height @p cylinderHeight, @p cylinderRings rows) with a cone
+/// frustum on top (to radius @p topRadius over @p coneHeight, @p coneRings rows), meeting at a
+/// sharp crease along the circle z = cylinderHeight (its vertices are the rows j = cylinderRings:
+/// indices segments·cylinderRings … segments·(cylinderRings+1) − 1); open at both ends;
+/// combinatorics as makeOpenCylinder() with cylinderRings + coneRings rows. Piecewise developable:
+/// every interior vertex off the crease is flat (Ω = 0), the crease vertices carry the curvature.
+TriangleMesh makeCylinderConeAssembly(int segments, int cylinderRings, int coneRings,
+  double radius = 1.0, double cylinderHeight = 1.5, double topRadius = 0.4,
+  double coneHeight = 1.0);
+
 /// A unit square sheet of (n × n) quads in the xy-plane folded along the line x = 0.5 by
 /// @p foldAngle radians (the part x > 0.5 rotates about that line). Developable (a hinge).
 /// Triangulated so that the fold line is a row of edges.
