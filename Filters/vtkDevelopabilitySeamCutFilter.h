@@ -101,7 +101,7 @@ public:
    * inside a piece forces scale distortion into its flattening, and the covariance energy misses
    * SPIKE-like vertices (small λ, large Ω; paper §4.1, Fig. 9). Measured on the flowed bunny,
    * spot and fish meshes: 0.003 brings the mean |log scale| of the flattening to 0.0043, 0.0025
-   * and 0.0032 (from 0.021, 0.0061, 0.027 at 0.05) and the max to 0.025 or less, for 10–50 % more
+   * and 0.0032 (from 0.021, 0.0061, 0.027 at 0.05) and the max to 0.025 or less, for 2–50 % more
    * seam. Default 0.003; range [0, 1e9] (a large value disables the test).
    */
   vtkSetClampMacro(AngleDefectThreshold, double, 0.0, 1e9);

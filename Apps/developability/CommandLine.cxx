@@ -133,7 +133,11 @@ Options of `metrics` (developability metrics INPUT [REFERENCE] [options]):
   With REFERENCE:
   max_distance_pct                largest distance of INPUT's points to the REFERENCE surface
                                   (point to triangle), % of REFERENCE's bounding-box diagonal
-  mean_distance_pct               mean of these distances, % of that diagonal
+  mean_distance_pct               mean of these distances over INPUT's unique points (seam
+                                  copies merged), % of that diagonal
+  max_distance_sym_pct            symmetric (Hausdorff) distance at the points: the larger of
+                                  max_distance_pct and the largest distance of REFERENCE's points
+                                  to INPUT's surface, % of that diagonal
   reference_diagonal              REFERENCE's bounding-box diagonal (length units)
   When INPUT is cut (cell data PatchId and field data NumberOfPieces) or has seams:
   pieces                          NumberOfPieces (after `flatten`: its pieces, overlap splits
@@ -141,6 +145,9 @@ Options of `metrics` (developability metrics INPUT [REFERENCE] [options]):
   seam_edges                      cut edges: edges of the merged mesh whose two sides are boundary
                                   edges of INPUT
   seam_length                     their total length (length units)
+  folds_inside_pieces             edges inside a piece (not cut) whose two triangles face nearly
+                                  opposite ways (unit normals N·N < −0.9): folds no sheet can make
+  tiny_pieces                     pieces with less than 1 % of the largest piece's area
   When INPUT carries Flatten's field data (each when present):
   mean_abs_log_conformal_factor   MeanAbsLogConformalFactor: mean |log σ| of the flattening
   max_abs_log_conformal_factor    MaxAbsLogConformalFactor: max |log σ|
@@ -150,7 +157,8 @@ Options of `metrics` (developability metrics INPUT [REFERENCE] [options]):
 
 The flow output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and
 field data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). The cut mesh carries
-point data vtkOriginalPointIds, cell data PatchId and field data NumberOfPieces, SeamLength; the
+point data vtkOriginalPointIds, cell data PatchId and field data NumberOfPieces, SeamLength,
+NumberOfPunctures, PieceCurvature (per piece, Σ|Ω| of the points inside it); the
 seams carry cell data Length. The flattened mesh and the layout carry the texture coordinates
 "Texture Coordinates" (true scale), point data LogConformalFactor, cell data
 QuasiConformalDistortion, AreaDistortion, PatchId and field data MeanAbsLogConformalFactor,

@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace developability
@@ -207,27 +208,47 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
     {
       throw std::runtime_error("the reference has a zero bounding-box diagonal");
     }
-    vtkNew<vtkCellLocator> locator;
-    locator->SetDataSet(surface);
-    locator->BuildLocator();
-    double maxDistance = 0.0;
-    double sumDistance = 0.0;
-    for (Index p = 0; p < asRead.numberOfVertices(); ++p)
+    // Design -> reference: every point as read for the max, the unique points for the mean.
+    vtkNew<vtkCellLocator> referenceLocator;
+    referenceLocator->SetDataSet(surface);
+    referenceLocator->BuildLocator();
+    const auto distanceTo = [](vtkCellLocator* locator, const Eigen::RowVector3d& point)
     {
-      double x[3] = { asRead.vertices(p, 0), asRead.vertices(p, 1), asRead.vertices(p, 2) };
+      double x[3] = { point[0], point[1], point[2] };
       double closest[3];
       vtkIdType cell = -1;
       int subId = 0;
       double distance2 = 0.0;
       locator->FindClosestPoint(x, closest, cell, subId, distance2);
-      const double distance = std::sqrt(distance2);
-      maxDistance = std::max(maxDistance, distance);
-      sumDistance += distance;
+      return std::sqrt(distance2);
+    };
+    std::vector<double> pointDistance(static_cast<size_t>(asRead.numberOfVertices()));
+    double maxDistance = 0.0;
+    for (Index p = 0; p < asRead.numberOfVertices(); ++p)
+    {
+      pointDistance[p] = distanceTo(referenceLocator, asRead.vertices.row(p));
+      maxDistance = std::max(maxDistance, pointDistance[p]);
+    }
+    double sumDistance = 0.0;
+    for (Index u = 0; u < nV; ++u)
+    {
+      sumDistance += pointDistance[merged.outputToInput[u]];
+    }
+    // Reference -> design: the reference's points to the design's triangles.
+    vtkNew<vtkCellLocator> designLocator;
+    designLocator->SetDataSet(triangulated);
+    designLocator->BuildLocator();
+    double maxBack = 0.0;
+    for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      surface->GetPoint(p, x);
+      maxBack = std::max(maxBack, distanceTo(designLocator, Eigen::RowVector3d(x[0], x[1], x[2])));
     }
     metrics.referenceDiagonal = diagonal;
     metrics.maxDistancePct = 100.0 * maxDistance / diagonal;
-    metrics.meanDistancePct =
-      100.0 * sumDistance / static_cast<double>(asRead.numberOfVertices()) / diagonal;
+    metrics.meanDistancePct = 100.0 * sumDistance / static_cast<double>(nV) / diagonal;
+    metrics.maxDistanceSymPct = 100.0 * std::max(maxDistance, maxBack) / diagonal;
   }
 
   // Pieces (Seam Cut / Flatten) and the seams: a boundary edge of the design as read whose
@@ -259,6 +280,54 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
   {
     metrics.seamEdges = seamSides / 2;
     metrics.seamLength = 0.5 * seamSideLength;
+  }
+
+  // Folds inside pieces and tiny pieces (with pieces): over the design as read, whose uncut
+  // edges are exactly the edges two of its triangles share.
+  vtkDataArray* patchIds =
+    triangulated->GetCellData()->GetArray(vtkDevelopabilityArrayNames::PatchId);
+  if (metrics.pieces && patchIds && patchIds->GetNumberOfTuples() == asRead.numberOfFaces())
+  {
+    const FaceGeometry readGeometry = computeFaceGeometry(asRead.vertices, asRead.faces);
+    try
+    {
+      const HalfedgeMesh readConnectivity(asRead.faces, nRead);
+      long long folds = 0;
+      for (Index e = 0; e < readConnectivity.numberOfEdges(); ++e)
+      {
+        if (readConnectivity.isBoundaryEdge(e))
+        {
+          continue;
+        }
+        const Index f = readConnectivity.face(2 * e), g = readConnectivity.face(2 * e + 1);
+        if (readGeometry.areas[f] > 0.0 && readGeometry.areas[g] > 0.0 &&
+          readGeometry.normals.row(f).dot(readGeometry.normals.row(g)) < -0.9)
+        {
+          ++folds;
+        }
+      }
+      metrics.foldsInsidePieces = folds;
+    }
+    catch (const std::exception&)
+    {
+      // Not a manifold as read (only the merged surface is checked): no fold count.
+    }
+    std::unordered_map<long long, double> pieceArea;
+    for (Index f = 0; f < asRead.numberOfFaces(); ++f)
+    {
+      pieceArea[std::llround(patchIds->GetComponent(f, 0))] += readGeometry.areas[f];
+    }
+    double largest = 0.0;
+    for (const auto& entry : pieceArea)
+    {
+      largest = std::max(largest, entry.second);
+    }
+    long long tiny = 0;
+    for (const auto& entry : pieceArea)
+    {
+      tiny += entry.second < 0.01 * largest ? 1 : 0;
+    }
+    metrics.tinyPieces = tiny;
   }
 
   // Flatten's figures, as it wrote them.
@@ -312,10 +381,14 @@ std::vector<MetricEntry> listDesignMetrics(const DesignMetrics& m)
   addNumber(
     "max_distance_pct", "max distance to REFERENCE (of its diagonal)", m.maxDistancePct, " %");
   addNumber("mean_distance_pct", "mean distance to REFERENCE", m.meanDistancePct, " %");
+  addNumber("max_distance_sym_pct", "symmetric distance to REFERENCE (Hausdorff)",
+    m.maxDistanceSymPct, " %");
   addNumber("reference_diagonal", "REFERENCE bounding-box diagonal", m.referenceDiagonal);
   addCount("pieces", "pieces", m.pieces);
   addCount("seam_edges", "seam edges (cut edges)", m.seamEdges);
   addNumber("seam_length", "seam length", m.seamLength);
+  addCount("folds_inside_pieces", "folds inside pieces (N·N < −0.9)", m.foldsInsidePieces);
+  addCount("tiny_pieces", "pieces under 1 % of the largest", m.tinyPieces);
   addNumber("mean_abs_log_conformal_factor", "mean |log σ| (flattening scale)",
     m.meanAbsLogConformalFactor);
   addNumber("max_abs_log_conformal_factor", "max |log σ|", m.maxAbsLogConformalFactor);

@@ -37,10 +37,15 @@ struct DesignMetrics
   double covarianceEnergy = 0.0; ///< Σλ_i over those (paper eq. 3–4)
   double minAngleDeg = 0.0;      ///< smallest corner angle of all triangles, degrees
 
-  /// Distance of the design's points to the reference surface, % of the reference's
-  /// bounding-box diagonal (only with a reference).
+  /// Distance of the design's points to the reference surface (point to triangle), % of the
+  /// reference's bounding-box diagonal (only with a reference): the max over the points as read,
+  /// the mean over the unique points (seam copies merged, so each surface point counts once).
   std::optional<double> maxDistancePct;
   std::optional<double> meanDistancePct;
+  /// The symmetric Hausdorff distance at the vertices: the larger of the design's points to the
+  /// reference surface and the reference's points to the design surface (so features of the
+  /// reference the design lost, such as tips, count too), % of the reference's diagonal.
+  std::optional<double> maxDistanceSymPct;
   std::optional<double> referenceDiagonal;
 
   /// Pieces: the field data NumberOfPieces of a design with cell data PatchId.
@@ -49,6 +54,12 @@ struct DesignMetrics
   /// (cut edges), and their total length. Present when the design has pieces or seam edges.
   std::optional<long long> seamEdges;
   std::optional<double> seamLength;
+  /// Folds inside pieces: uncut edges of the design as read whose two triangles face nearly
+  /// opposite ways (unit normals with N·N < −0.9, a fold of more than about 154°), which cannot
+  /// be cut from one sheet. Present with pieces (PatchId).
+  std::optional<long long> foldsInsidePieces;
+  /// Pieces with less than 1 % of the largest piece's area (3D). Present with pieces.
+  std::optional<long long> tinyPieces;
 
   /// Flatten's field data, each when the design carries it.
   std::optional<double> meanAbsLogConformalFactor;

@@ -36,7 +36,8 @@ cube="$source_dir/Data/cube.obj"
 sphere="$source_dir/Data/bumpy_icosphere.obj"
 metrics_keys="vertices triangles coincident_points_merged interior_vertices max_abs_angle_defect
   mean_abs_angle_defect median_abs_angle_defect flat_fraction energy_vertices covariance_energy
-  min_angle_deg max_distance_pct mean_distance_pct reference_diagonal pieces seam_edges seam_length
+  min_angle_deg max_distance_pct mean_distance_pct max_distance_sym_pct reference_diagonal pieces
+  seam_edges seam_length folds_inside_pieces tiny_pieces
   mean_abs_log_conformal_factor max_abs_log_conformal_factor max_quasi_conformal_distortion
   flipped_triangles overlapping_pieces"
 
@@ -101,6 +102,46 @@ assert abs(m["mean_distance_pct"] - 100 * sum(d) / len(d) / math.sqrt(2)) < 1e-6
 assert abs(m["reference_diagonal"] - math.sqrt(2)) < 1e-7, m
 assert m["interior_vertices"] == 0 and m["flat_fraction"] == 1.0 and m["max_abs_angle_defect"] == 0.0, m
 assert m["energy_vertices"] == 0 and m["covariance_energy"] == 0.0, m
+assert abs(m["max_distance_sym_pct"] - m["max_distance_pct"]) < 1e-6, m  # the square is inside
+PY
+# The other way round: the square's points lie 0.1 from the lifted mesh, but the lifted mesh's
+# far point (2, 0.5, 0.1) lies hypot(1, 0.1) from the square; only the symmetric distance sees it.
+expect_status 0 "metrics of a square against the lifted mesh" "$cli" metrics "$work/square.obj" "$work/lifted.obj" --metrics-json "$work/square.json"
+check "symmetric distance" "$work/square.json" <<'PY'
+import json, math, sys
+m = json.load(open(sys.argv[1]))
+assert abs(m["max_distance_pct"] - 100 * 0.1 / math.sqrt(5)) < 1e-6, m
+assert abs(m["mean_distance_pct"] - 100 * 0.1 / math.sqrt(5)) < 1e-6, m
+assert abs(m["max_distance_sym_pct"] - 100 * math.hypot(1.0, 0.1) / math.sqrt(5)) < 1e-6, m
+PY
+# A sheet folded by 170° along x = 0.5 (n = 4: four edges on the fold line): developable, so the
+# cut leaves it one piece, and the four fold edges inside it are folds (N·N = cos 170° < −0.9).
+"$py" - "$work/folded.obj" <<'PY'
+import math, sys
+n, angle = 4, math.radians(170)
+lines = []
+for j in range(n + 1):
+    for i in range(n + 1):
+        x, y = i / n, j / n
+        if x > 0.5:
+            d = x - 0.5
+            lines.append("v %.17g %.17g %.17g" % (0.5 + d * math.cos(angle), y, d * math.sin(angle)))
+        else:
+            lines.append("v %.17g %.17g 0" % (x, y))
+for j in range(n):
+    for i in range(n):
+        a = j * (n + 1) + i + 1
+        b, c, d = a + 1, a + n + 2, a + n + 1
+        lines += ["f %d %d %d" % (a, b, c), "f %d %d %d" % (a, c, d)]
+open(sys.argv[1], "w").write("\n".join(lines) + "\n")
+PY
+expect_status 0 "cut the folded sheet" "$cli" cut "$work/folded.obj" -o "$work/folded-cut.vtp"
+expect_status 0 "metrics of the folded sheet" "$cli" metrics "$work/folded-cut.vtp" --metrics-json "$work/folded.json"
+check "folds inside pieces" "$work/folded.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["pieces"] == 1 and m["seam_edges"] == 0, m
+assert m["folds_inside_pieces"] == 4 and m["tiny_pieces"] == 0, m
 PY
 
 # --- metrics against Examples/flow_metrics.py and the flow's TotalEnergy -------------------------
@@ -230,6 +271,28 @@ for stage in ("flow", "cut", "flatten", "pattern", "metrics"):
 assert m["seconds"] >= sum(s["seconds"] for s in m["stages"].values()), m
 assert m["flipped_triangles"] == 0 and m["overlapping_pieces"] == 0, m
 assert m["stages"]["pattern"]["outlines"] == m["pieces"] and m["stages"]["pattern"]["glue_tabs"] > 0, m["stages"]
+assert m["max_distance_sym_pct"] >= m["max_distance_pct"], m
+# Folds inside pieces and tiny pieces, computed here from flat.vtp on their own.
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+flat_reader = vtkXMLPolyDataReader()
+flat_reader.SetFileName(out + "/flat.vtp")
+flat_reader.Update()
+design = flat_reader.GetOutput()
+P = vtk_to_numpy(design.GetPoints().GetData()).astype(float)
+T = vtk_to_numpy(design.GetPolys().GetConnectivityArray()).reshape(-1, 3)
+patch = vtk_to_numpy(design.GetCellData().GetArray("PatchId"))
+cross = np.cross(P[T[:, 1]] - P[T[:, 0]], P[T[:, 2]] - P[T[:, 0]])
+area = 0.5 * np.linalg.norm(cross, axis=1)
+normal = cross / np.linalg.norm(cross, axis=1)[:, None]
+sides = {}
+for f, t in enumerate(T):
+    for c in range(3):
+        sides.setdefault(tuple(sorted((t[c], t[(c + 1) % 3]))), []).append(f)
+folds = sum(1 for fs in sides.values() if len(fs) == 2 and normal[fs[0]] @ normal[fs[1]] < -0.9)
+piece_area = np.bincount(patch, weights=area)
+tiny = int(np.sum(piece_area[piece_area > 0] < 0.01 * piece_area.max()))
+assert m["folds_inside_pieces"] == folds and m["tiny_pieces"] == tiny, (m["folds_inside_pieces"], folds, m["tiny_pieces"], tiny)
 # metrics.json holds the metrics of the written flat.vtp against INPUT.
 for key, value in flat.items():
     if key not in ("input", "reference"):
