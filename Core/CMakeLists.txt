@@ -33,6 +33,7 @@ add_library(DevelopabilityCore STATIC
   src/flatten/Bff.cpp
   src/flatten/CrackGluing.cpp
   src/flatten/Distortion.cpp
+  src/flatten/DistortionSlits.cpp
   src/flatten/Flatten.cpp
   src/flatten/LayoutChecks.cpp
   src/flatten/OverlapSplitting.cpp

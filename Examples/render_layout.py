@@ -1,5 +1,6 @@
 """Renders a Developability Flatten layout: the flat pieces coloured by LogConformalFactor (the
-local scale change of the flattening, 0 = true scale), their outlines in black.
+local scale change of the flattening, 0 = true scale; colour range ±0.01, or up to ±0.05 when
+the largest |log scale| is beyond 0.01), their outlines in black.
 
 usage: pvpython render_layout.py LAYOUT.vtp OUTPUT.png   (e.g. the layout.vtp of `developability
 pipeline`, or OUT.layout.vtp of `developability flatten -o OUT.vtp`)
@@ -36,7 +37,8 @@ surface = Show(layout, view)
 ColorBy(surface, ("POINTS", "LogConformalFactor"))
 lut = GetColorTransferFunction("LogConformalFactor")
 lut.ApplyPreset("Cool to Warm", True)
-scale = max(1e-3, min(0.05, max_u))
+# A fixed range of ±0.01 (±1 % scale) so that renderings compare; wider when the layout needs it.
+scale = max(0.01, min(0.05, max_u))
 lut.RescaleTransferFunction(-scale, scale)
 surface.SetScalarBarVisibility(view, True)
 bar = GetScalarBar(lut, view)

@@ -38,6 +38,7 @@ constexpr const char* MaxQuasiConformalDistortion = "MaxQuasiConformalDistortion
 constexpr const char* FlippedTriangles = "FlippedTriangles";
 constexpr const char* OverlappingPieces = "OverlappingPieces";
 constexpr const char* OverlapSplits = "OverlapSplits";
+constexpr const char* DistortionSlits = "DistortionSlits";
 constexpr const char* GluedCrackEdges = "GluedCrackEdges";
 constexpr const char* GluedCrackLength = "GluedCrackLength";
 } // namespace vtkDevelopabilityArrayNames

@@ -139,6 +139,8 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
   conversion::setFieldArray(
     mesh, names::OverlappingPieces, static_cast<int>(result.overlappingPieces));
   conversion::setFieldArray(mesh, names::OverlapSplits, static_cast<int>(result.overlapSplits));
+  conversion::setFieldArray(
+    mesh, names::DistortionSlits, static_cast<int>(result.distortionSlits));
   conversion::setFieldArray(mesh, names::GluedCrackEdges, static_cast<int>(result.gluedCrackEdges));
   conversion::setFieldArray(
     mesh, names::GluedCrackLength, std::vector<double>{ result.gluedCrackLength });
@@ -199,6 +201,7 @@ vtkDevelopabilityFlattenFilter::vtkDevelopabilityFlattenFilter()
   this->ResolveOverlaps = parameterDefault("ResolveOverlaps") != 0.0;
   this->GlueCracks = parameterDefault("GlueCracks") != 0.0;
   this->CrackTolerance = parameterDefault("CrackTolerance");
+  this->DistortionTolerance = parameterDefault("DistortionTolerance");
   this->BoundaryMode = static_cast<int>(parameterDefault("BoundaryMode"));
   this->SetNumberOfOutputPorts(2);
   this->FilterLabel = "Developability Flatten";
@@ -233,6 +236,7 @@ void vtkDevelopabilityFlattenFilter::PrintSelf(ostream& os, vtkIndent indent)
      << GetBoundaryModeName(this->BoundaryMode) << ")\n";
   os << indent << "GlueCracks: " << (this->GlueCracks ? "On" : "Off") << "\n";
   os << indent << "CrackTolerance: " << this->CrackTolerance << "\n";
+  os << indent << "DistortionTolerance: " << this->DistortionTolerance << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -260,6 +264,7 @@ int vtkDevelopabilityFlattenFilter::RequestSurfaceData(vtkPolyData* input,
   options.boundaryMode = static_cast<developability::BoundaryMode>(this->BoundaryMode);
   options.glueCracks = this->GlueCracks;
   options.crackTolerance = this->CrackTolerance;
+  options.distortionTolerance = this->DistortionTolerance;
   const developability::FlattenResult result =
     developability::flattenPieces(source.mesh, options, crackPointIdentity(source, input));
   const Eigen::Index nV = result.mesh.vertices.rows();

@@ -43,9 +43,9 @@
  *   numbered by their smallest triangle);
  * - field data: MeanAbsLogConformalFactor, MaxAbsLogConformalFactor, MaxQuasiConformalDistortion
  *   (double), FlippedTriangles, NumberOfPieces, OverlappingPieces (pieces still overlapping
- *   themselves; a warning when not 0), OverlapSplits (paths cut to remove overlaps) and
- *   GluedCrackEdges (seam edges closed by crack gluing) (int), GluedCrackLength (their total 3D
- *   length, double).
+ *   themselves; a warning when not 0), OverlapSplits (paths cut to remove overlaps),
+ *   DistortionSlits (slits cut to bring pieces within DistortionTolerance) and GluedCrackEdges
+ *   (seam edges closed by crack gluing) (int), GluedCrackLength (their total 3D length, double).
  *
  * Output port 1, the layout: the same points, triangles and arrays as port 0, with every point at
  * (u, v, 0), its texture coordinates; point and cell normals are dropped (they no longer apply).
@@ -135,6 +135,18 @@ public:
   vtkGetMacro(CrackTolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * While a piece flattens with a mean |log scale| (over its points) above this, slit it from its
+   * interior point of largest |log scale| to its boundary along the most curved path (the
+   * curvature below Seam Cut's threshold left inside it) and flatten it again, at most 20 slits
+   * per piece; a slit that does not lower the mean is undone. 0 turns slitting off. Default
+   * 0.001; range [0, 1].
+   */
+  vtkSetClampMacro(DistortionTolerance, double, 0.0, 1.0);
+  vtkGetMacro(DistortionTolerance, double);
+  ///@}
+
 protected:
   vtkDevelopabilityFlattenFilter();
   ~vtkDevelopabilityFlattenFilter() override = default;
@@ -148,6 +160,7 @@ protected:
   int BoundaryMode = BOUNDARY_LENGTHS;
   bool GlueCracks = true;
   double CrackTolerance = 0.02;
+  double DistortionTolerance = 0.001;
 
 private:
   vtkDevelopabilityFlattenFilter(const vtkDevelopabilityFlattenFilter&) = delete;

@@ -466,6 +466,16 @@
           Default 0.02; range [0, 1].
         </Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="DistortionTolerance" command="SetDistortionTolerance" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>
+          While a piece flattens with a mean |log scale| (over its points) above this, it is slit
+          from its interior point of largest |log scale| to its boundary along the most curved
+          path (the curvature below Seam Cut's threshold left inside it) and flattened again, at
+          most 20 slits per piece; a slit that does not lower the mean is undone. 0 turns
+          slitting off. Default 0.001; range [0, 1].
+        </Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="BoundaryMode" command="SetBoundaryMode" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="BoundaryLengths"/>
@@ -488,6 +498,7 @@
         <Property name="ResolveOverlaps"/>
         <Property name="GlueCracks"/>
         <Property name="CrackTolerance"/>
+        <Property name="DistortionTolerance"/>
       </PropertyGroup>
       <PropertyGroup label="Layout">
         <Property name="PieceMargin"/>

@@ -162,6 +162,11 @@ int runFlatten(const std::vector<std::string>& arguments)
         flatten->SetCrackTolerance(
           parseNumberParameter(parameterOf("DevelopabilityFlatten", "CrackTolerance"), value()));
       }
+      else if (a == parameterOf("DevelopabilityFlatten", "DistortionTolerance").option())
+      {
+        flatten->SetDistortionTolerance(parseNumberParameter(
+          parameterOf("DevelopabilityFlatten", "DistortionTolerance"), value()));
+      }
       else if (a == parameterOf("DevelopabilityFlatten", "BoundaryMode").option())
       {
         flatten->SetBoundaryMode(
@@ -300,7 +305,9 @@ std::string flattenSummary(
           << " crack edges glued, "
           << static_cast<long>(
                fieldValue(result, vtkDevelopabilityArrayNames::OverlappingPieces, 0))
-          << " overlapping";
+          << " overlapping, "
+          << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::DistortionSlits, 0))
+          << " distortion slits";
   summary.precision(3);
   summary << ", " << seconds << " s";
   for (size_t k = 0; k < written.size(); ++k)

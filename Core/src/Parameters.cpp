@@ -169,6 +169,10 @@ std::vector<Parameter> buildParameterTable()
     "layout, and flatten again."));
   table.push_back(number(L, "CrackTolerance", R, flatten.crackTolerance, 0.0, 1.0, "T",
     "fraction of the edge length", "How close the two sides of a crack must lie to be glued."));
+  table.push_back(number(L, "DistortionTolerance", R, flatten.distortionTolerance, 0.0, 1.0, "T",
+    "mean |log σ|",
+    "Slit a piece whose flattening's mean |log σ| exceeds this from its worst point to its "
+    "boundary along the most curved path and flatten it again (0: off)."));
   table.push_back(enumeration(L, "BoundaryMode", flatten.boundaryMode, boundaryModes,
     &boundaryModeName,
     "What each piece's boundary keeps: its 3D edge lengths or its 3D corner angles."));

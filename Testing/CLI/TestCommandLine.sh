@@ -197,7 +197,7 @@ echo "flow -> cut -> flatten on bumpy_icosphere: $(grep '^flatten:' "$work/stdou
 [ -s "$work/flat.layout.vtp" ] || fail "flatten did not write flat.layout.vtp"
 [ -s "$work/pattern.svg" ] || fail "flatten did not write pattern.svg"
 number='[0-9.e+-]*'
-grep -q "^flatten: [0-9]* vertices, 1280 triangles, [0-9]* pieces, flipped 0, mean |log σ| $number, max |log σ| $number, max QC $number, [0-9]* overlap splits, [0-9]* crack edges glued, 0 overlapping, $number s, wrote $work/flat.vtp, $work/flat.layout.vtp and $work/pattern.svg$" "$work/stdout" ||
+grep -q "^flatten: [0-9]* vertices, 1280 triangles, [0-9]* pieces, flipped 0, mean |log σ| $number, max |log σ| $number, max QC $number, [0-9]* overlap splits, [0-9]* crack edges glued, 0 overlapping, [0-9]* distortion slits, $number s, wrote $work/flat.vtp, $work/flat.layout.vtp and $work/pattern.svg$" "$work/stdout" ||
   fail "flatten summary: $(cat "$work/stdout")"
 flat_pieces=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) pieces.*/\1/p' "$work/stdout")
 glued_default=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) crack edges glued.*/\1/p' "$work/stdout")
@@ -251,11 +251,13 @@ if [ "${overlapping:-0}" -gt 0 ]; then
 fi
 [ "${splits:-0}" -eq 0 ] || [ "${overlapping:-0}" -gt 0 ] ||
   fail "flatten split pieces that --no-resolve-overlaps does not find overlapping"
-# Crack gluing: off keeps every seam (the points of the cut); on, the glued points are gone.
-expect_status 0 "flatten --no-glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --no-glue-cracks --no-resolve-overlaps
+# Crack gluing: off keeps every seam (the points of the cut); on, the glued points are gone
+# (distortion slits off: they add points of their own).
+expect_status 0 "flatten --no-glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --no-glue-cracks --no-resolve-overlaps --distortion-tolerance 0
 grep -q "^flatten: $cut_points vertices, .* 0 crack edges glued," "$work/stdout" ||
   fail "flatten --no-glue-cracks changed the points ($cut_points in the cut): $(cat "$work/stdout")"
-expect_status 0 "flatten --glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --glue-cracks --no-resolve-overlaps
+expect_status 0 "flatten --glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --glue-cracks --no-resolve-overlaps --distortion-tolerance 0
+grep -q ", 0 distortion slits, " "$work/stdout" || fail "--distortion-tolerance 0 slit: $(cat "$work/stdout")"
 kept=$(sed -n 's/^flatten: \([0-9][0-9]*\) vertices, .* \([0-9][0-9]*\) crack edges glued.*/\1 \2/p' "$work/stdout")
 [ -n "$kept" ] && [ "$(echo "$kept" | awk '{ print $1 + $2 }')" -eq "$cut_points" ] && [ "${kept#* }" -gt 0 ] ||
   fail "flatten --glue-cracks: every glued crack edge should remove one of the cut's $cut_points points: $(cat "$work/stdout")"

@@ -76,6 +76,14 @@ double worstEdgeLengthError(const TriangleMesh& mesh, const FlattenResult& r)
 
 /// A cap of angular radius @p alpha on the unit sphere around +z: the pole (vertex 0), then
 /// @p rings rings of @p segments vertices (ring r at polar angle α r / rings).
+/// Plain BFF (step 5a off): the tests of the conformal map itself.
+FlattenOptions withoutSlits()
+{
+  FlattenOptions options;
+  options.distortionTolerance = 0.0;
+  return options;
+}
+
 TriangleMesh makeSphericalCap(double alpha, int rings, int segments)
 {
   TriangleMesh cap;  cap.vertices.resize(1 + rings * segments, 3);
@@ -166,7 +174,7 @@ TEST(Flatten, SphericalCapMatchesTheScaledStereographicMap)
   const double alpha = 1.0;
   const int rings = 24, segments = 64;
   const TriangleMesh cap = makeSphericalCap(alpha, rings, segments);
-  const FlattenResult r = flattenPieces(cap);
+  const FlattenResult r = flattenPieces(cap, withoutSlits());
   EXPECT_EQ(r.flippedTriangles, 0);
   EXPECT_LT(r.closingCorrection[0], 1e-3); // a conformal flattening closes by itself
   const Eigen::RowVector2d centre = r.layout.row(0);
@@ -200,7 +208,7 @@ TEST(Flatten, SeveralPiecesAreLaidOutApart)
   both.vertices << a.vertices, b.vertices; // coincident positions do not matter: no merging
   both.faces.resize(a.numberOfFaces() + b.numberOfFaces(), 3);
   both.faces << a.faces, (b.faces.array() + a.numberOfVertices()).matrix();
-  const FlattenResult r = flattenPieces(both);
+  const FlattenResult r = flattenPieces(both, withoutSlits());
   ASSERT_EQ(r.numberOfPieces, 2);
   EXPECT_EQ(r.flippedTriangles, 0);
   for (Index f = 0; f < both.numberOfFaces(); ++f)
@@ -504,7 +512,7 @@ TEST(Flatten, CrackEndingAtAConePointStaysOpen)
   };
   const SlitSheet cone = makeSlitSheet(0.1);
   EXPECT_GT(defectAtTip(cone), 0.3);
-  const FlattenResult open = flattenPieces(cone.cut);
+  const FlattenResult open = flattenPieces(cone.cut, withoutSlits());
   EXPECT_EQ(open.gluedCrackEdges, 0);
   EXPECT_EQ(open.mesh.numberOfVertices(), cone.cut.numberOfVertices());
   EXPECT_EQ(open.flippedTriangles, 0);
@@ -586,7 +594,7 @@ TEST(Flatten, BoundaryModesKeepTheirBoundaryQuantity)
     }
     return std::make_pair(worstLength, worstTurn);
   };
-  FlattenOptions lengths, angles;
+  FlattenOptions lengths = withoutSlits(), angles = withoutSlits();
   angles.boundaryMode = BoundaryMode::BoundaryAngles;
   const FlattenResult byLengths = flattenPieces(saddle, lengths);
   const FlattenResult byAngles = flattenPieces(saddle, angles);
@@ -655,4 +663,60 @@ TEST(Flatten, ResultIsTheSameForAnyNumberOfThreads)
   EXPECT_EQ(one.gluedCrackEdges, two.gluedCrackEdges);
   std::printf("cut icosphere: %d pieces in, %d out, %d crack edges glued\n", cut.numberOfPieces,
     one.numberOfPieces, one.gluedCrackEdges);
+}
+
+TEST(Flatten, DistortionSlitsRelieveACurvedPiece)
+{
+  // A spherical cap of angular radius 0.6 (Ω > 0 at every interior vertex) flattens with a mean
+  // |log σ| of several percent as one disk; slits from its worst point to the boundary let BFF
+  // open the angle the curvature lacks there: every slit lowers the mean, the piece stays one
+  // disk (or is split where a slit makes it overlap), no triangle flips.
+  const TriangleMesh cap = makeSphericalCap(0.6, 16, 48);
+  FlattenOptions off;
+  off.distortionTolerance = 0.0;
+  const FlattenResult plain = flattenPieces(cap, off);
+  EXPECT_EQ(plain.distortionSlits, 0);
+  EXPECT_EQ(plain.numberOfPieces, 1);
+  FlattenOptions slit;
+  EXPECT_EQ(slit.distortionTolerance, 0.001); // the documented default
+  const FlattenResult slitResult = flattenPieces(cap, slit);
+  EXPECT_GT(slitResult.distortionSlits, 0);
+  EXPECT_LE(slitResult.distortionSlits, slit.maximumDistortionSlits);
+  EXPECT_LT(slitResult.meanAbsLogConformalFactor, 0.5 * plain.meanAbsLogConformalFactor);
+  EXPECT_LT(slitResult.maxAbsLogConformalFactor, plain.maxAbsLogConformalFactor);
+  EXPECT_EQ(slitResult.flippedTriangles, 0);
+  EXPECT_EQ(slitResult.overlappingPieces, 0);
+  EXPECT_EQ(slitResult.numberOfPieces, 1 + slitResult.overlapSplits);
+  // The slits are seams: more vertices (copies along them), every face kept, copies in place.
+  EXPECT_GT(slitResult.mesh.numberOfVertices(), cap.numberOfVertices());
+  EXPECT_EQ(slitResult.mesh.numberOfFaces(), cap.numberOfFaces());
+  for (Index v = 0; v < slitResult.mesh.numberOfVertices(); ++v)
+  {
+    EXPECT_EQ(slitResult.mesh.vertices.row(v), cap.vertices.row(slitResult.originalVertex[v]));
+  }
+  // A budget of one slit stops after one.
+  slit.maximumDistortionSlits = 1;
+  EXPECT_EQ(flattenPieces(cap, slit).distortionSlits, 1);
+  // Bad options are refused.
+  FlattenOptions bad;
+  bad.distortionTolerance = -1.0;
+  EXPECT_THROW(flattenPieces(cap, bad), InvalidInputError);
+  bad = FlattenOptions();
+  bad.maximumDistortionSlits = -1;
+  EXPECT_THROW(flattenPieces(cap, bad), InvalidInputError);
+}
+
+TEST(Flatten, DevelopablePiecesGetNoDistortionSlit)
+{
+  // The cylinder with a cone, cut along its crease by Seam Cut: both pieces are flat inside and
+  // unroll isometrically, so there is nothing to slit.
+  const TriangleMesh assembly = makeCylinderConeAssembly(32, 6, 5);
+  const SeamCutResult cut =
+    cutAlongSeams(assembly, Eigen::VectorXd::Zero(assembly.numberOfVertices()), Eigen::MatrixX3d());
+  ASSERT_EQ(cut.numberOfPieces, 2);
+  const FlattenResult r = flattenPieces(cut.mesh, FlattenOptions(), cut.originalVertex);
+  EXPECT_EQ(r.distortionSlits, 0);
+  EXPECT_EQ(r.flippedTriangles, 0);
+  EXPECT_LT(r.meanAbsLogConformalFactor, 1e-9);
+  EXPECT_LT(r.maxAbsLogConformalFactor, 1e-9);
 }

@@ -349,6 +349,11 @@ TEST(DevelopabilityFlattenFilter, DefaultsAreTheDocumentedOnes)
   EXPECT_EQ(filter->GetCrackTolerance(), 0.0);
   filter->SetCrackTolerance(5.0);
   EXPECT_EQ(filter->GetCrackTolerance(), 1.0);
+  EXPECT_DOUBLE_EQ(filter->GetDistortionTolerance(), 0.001);
+  filter->SetDistortionTolerance(-1.0);
+  EXPECT_EQ(filter->GetDistortionTolerance(), 0.0);
+  filter->SetDistortionTolerance(5.0);
+  EXPECT_EQ(filter->GetDistortionTolerance(), 1.0);
   EXPECT_EQ(filter->GetBoundaryMode(), vtkDevelopabilityFlattenFilter::BOUNDARY_LENGTHS);
   filter->SetBoundaryMode(9);
   EXPECT_EQ(filter->GetBoundaryMode(), vtkDevelopabilityFlattenFilter::BOUNDARY_ANGLES);

@@ -101,6 +101,7 @@ std::map<std::string, Accessor> filterProperties()
     DEVELOPABILITY_PROPERTY(Flatten, L, ResolveOverlaps),
     DEVELOPABILITY_PROPERTY(Flatten, L, GlueCracks),
     DEVELOPABILITY_PROPERTY(Flatten, L, CrackTolerance),
+    DEVELOPABILITY_PROPERTY(Flatten, L, DistortionTolerance),
     DEVELOPABILITY_PROPERTY(Flatten, L, BoundaryMode),
   };
 }

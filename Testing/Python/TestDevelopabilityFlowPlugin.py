@@ -424,7 +424,7 @@ for kind, name, value in re.findall(r"^\s*(double|int|bool) (\w+) = ([^;]+);", h
     else:
         flatten_defaults[name] = int(flatten_enum_values.get(value, value))
 expected_flatten = {"PieceMargin": 0.05, "ResolveOverlaps": 1, "BoundaryMode": 0, "GlueCracks": 1,
-                    "CrackTolerance": 0.02}
+                    "CrackTolerance": 0.02, "DistortionTolerance": 0.001}
 check(flatten_defaults == expected_flatten,
       "C++ defaults of Flatten %r, documented %r" % (flatten_defaults, expected_flatten))
 fine_sheet = globals()["DevelopabilitySubdivide"](Input=producer)

@@ -53,7 +53,7 @@ EXPECTED = {
     "DevelopabilityFlatten": {
         "label": "Developability Flatten", "header": "vtkDevelopabilityFlattenFilter.h",
         "groups": [("Flattening", ["BoundaryMode"]),
-                   ("Pieces", ["ResolveOverlaps", "GlueCracks", "CrackTolerance"]),
+                   ("Pieces", ["ResolveOverlaps", "GlueCracks", "CrackTolerance", "DistortionTolerance"]),
                    ("Layout", ["PieceMargin"])],
         "advanced": {"CrackTolerance", "BoundaryMode"},
     },

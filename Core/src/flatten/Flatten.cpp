@@ -39,6 +39,14 @@ void checkInput(
   {
     throw InvalidInputError("crackTolerance must be finite and non-negative");
   }
+  if (!std::isfinite(options.distortionTolerance) || options.distortionTolerance < 0.0)
+  {
+    throw InvalidInputError("distortionTolerance must be finite and non-negative");
+  }
+  if (options.maximumDistortionSlits < 0)
+  {
+    throw InvalidInputError("maximumDistortionSlits must be non-negative");
+  }
   if (options.boundaryMode != BoundaryMode::BoundaryLengths &&
     options.boundaryMode != BoundaryMode::BoundaryAngles)
   {
@@ -177,6 +185,7 @@ std::vector<std::vector<Index>> assembleParts(const PieceSet& inputSet,
     }
     result.overlapSplits += outcome.overlapSplits;
     result.regluedSplits += outcome.regluedSplits;
+    result.distortionSlits += outcome.distortionSlits;
   }
   std::sort(partKeys.begin(), partKeys.end(),
     [](const PartKey& a, const PartKey& b) { return a.smallestFace < b.smallestFace; });

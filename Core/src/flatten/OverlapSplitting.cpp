@@ -1,5 +1,6 @@
 #include "flatten/OverlapSplitting.h"
 #include "flatten/Bff.h"
+#include "flatten/DistortionSlits.h"
 #include "flatten/LayoutChecks.h"
 #include "flatten/TrialLayout.h"
 #include "mesh/DisjointSets.h"
@@ -186,6 +187,11 @@ struct PieceSplitter
   /// (changedFace) since the last call keeps its layout, kept per face corner (the vertex numbers
   /// change with every cut).
   void flattenAll();
+  /// While the piece (one part, before any split) flattens with a mean |log scale| above
+  /// options.distortionTolerance, slit it from its interior vertex of largest |log scale| to the
+  /// boundary along the most curved path and flatten it again; a slit that does not lower the
+  /// mean, or flips a triangle, is undone and ends the slitting.
+  void relieveDistortion();
   /// While a piece overlaps itself, split it between two crossing boundary segments.
   void splitOverlaps();
   /// Re-glue: undo each split, smallest pieces first, whose merged piece flattens without a
@@ -298,6 +304,65 @@ void PieceSplitter::flattenAll()
       closingOfFace[f] = result.closingCorrection[p];
       changedFace[f] = 0;
     }
+  }
+}
+
+void PieceSplitter::relieveDistortion()
+{
+  if (!(options.distortionTolerance > 0.0))
+  {
+    return;
+  }
+  while (result.distortionSlits < options.maximumDistortionSlits && result.set.pieces.size() == 1)
+  {
+    const TriangleMesh& current = result.mesh;
+    const HalfedgeMesh& connectivity = currentConnectivity();
+    const Piece& piece = result.set.pieces.front();
+    const FaceGeometry geometry = computeFaceGeometry(current.vertices, current.faces);
+    const PieceScale before = measurePieceScale(current, geometry, piece, result.layout);
+    if (before.meanAbs <= options.distortionTolerance)
+    {
+      return;
+    }
+    const Eigen::VectorXd angleDefect =
+      computeAngleDefects(geometry, buildVertexStars(connectivity));
+    std::vector<Index> path;
+    if (!findDistortionSlit(current, connectivity, piece, before, angleDefect, path))
+    {
+      return;
+    }
+    // The state to return to when the slit does not help.
+    const PieceOutcome savedResult = result;
+    const std::optional<HalfedgeMesh> savedConnectivity = cutConnectivity;
+    const std::vector<char> savedSplitEdges = splitEdges;
+    const Eigen::MatrixX2d savedCornerLayout = cornerLayout;
+    const std::vector<double> savedClosing = closingOfFace;
+    for (const Index h : path)
+    {
+      splitEdges[inputEdgeOf(connectivity, h)] = 1;
+    }
+    std::fill(changedFace.begin(), changedFace.end(), 1);
+    recut();
+    flattenAll();
+    bool better = result.set.pieces.size() == 1;
+    if (better)
+    {
+      const FaceGeometry slitGeometry = computeFaceGeometry(result.mesh.vertices, result.mesh.faces);
+      const PieceScale after =
+        measurePieceScale(result.mesh, slitGeometry, result.set.pieces.front(), result.layout);
+      better = after.meanAbs < before.meanAbs && countFlippedTriangles(result.mesh, result.layout) == 0;
+    }
+    if (!better)
+    {
+      result = savedResult;
+      cutConnectivity = savedConnectivity;
+      splitEdges = savedSplitEdges;
+      cornerLayout = savedCornerLayout;
+      closingOfFace = savedClosing;
+      std::fill(changedFace.begin(), changedFace.end(), 0);
+      return;
+    }
+    ++result.distortionSlits;
   }
 }
 
@@ -447,6 +512,7 @@ PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& opt
 {
   PieceSplitter splitter(mesh, options, initialCornerLayout, initialClosingCorrection);
   splitter.flattenAll();
+  splitter.relieveDistortion();
   splitter.splitOverlaps();
   splitter.reglueSplits();
   return std::move(splitter.result);

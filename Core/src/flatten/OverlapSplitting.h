@@ -27,6 +27,7 @@ struct PieceOutcome
   std::vector<std::vector<std::pair<Index, Index>>> crossings; ///< per part
   Index overlapSplits = 0;
   Index regluedSplits = 0;
+  Index distortionSlits = 0;
 };
 
 /// Flattens one disk (a piece, as a mesh of its own) and, while a part of it overlaps itself,

@@ -15,6 +15,10 @@
 /// 3. the boundary curve: tangents turned by k̃, edge lengths e^{(u_i+u_j)/2} ℓ_ij, closed by the
 ///    smallest change of the lengths in the norm Σ (ℓ* − ℓ̃)²/ℓ̃ (BFF §4.3);
 /// 4. the interior by harmonic extension of both coordinates (A_II x_I = −A_IB x_B).
+/// 5a. while a piece's mean |log σ| exceeds FlattenOptions::distortionTolerance, slit it from its
+///    interior vertex of largest |log σ| to the boundary along the most curved path (edge cost
+///    length / |Ω|) and flatten it again, as long as each slit lowers the mean (a slit keeps the
+///    piece one disk: its tip vertex joins the boundary, where BFF can open the angle it lacks);
 /// 5. while a piece's layout overlaps itself (two boundary segments cross), split it along the
 ///    shortest interior path from the middle of the shorter boundary arc between the crossing
 ///    segments to the other arc, and flatten the parts again (the paper split such layouts by
@@ -81,6 +85,14 @@ struct FlattenOptions
   bool glueCracks = true;
   /// See glueCracks; ≥ 0 (0 glues only copies that coincide exactly in the layout).
   double crackTolerance = 0.02;
+  /// Distortion slits (step 5a): while a piece flattens with a mean |log σ| over its vertices
+  /// above this, it is slit from its interior vertex of largest |log σ| to its boundary along the
+  /// most curved path (the curvature below Seam Cut's threshold that the flattening has to
+  /// absorb) and flattened again; a slit that does not lower the mean is undone and ends it.
+  /// 0 turns slitting off; ≥ 0.
+  double distortionTolerance = 0.001;
+  /// Upper bound on the distortion slits per piece (the piece budget); ≥ 0.
+  int maximumDistortionSlits = 20;
 };
 
 struct FlattenResult
@@ -119,6 +131,7 @@ struct FlattenResult
   Index overlappingPieces = 0; ///< pieces with boundary crossings (after the splitting)
   Index overlapSplits = 0; ///< paths cut to remove overlaps and kept: pieces = input pieces + this
   Index regluedSplits = 0; ///< further paths cut and then glued back (the merged piece fits)
+  Index distortionSlits = 0; ///< slits cut to bring pieces within distortionTolerance (step 5a)
   Index gluedCrackEdges = 0;    ///< seam edges closed by crack gluing (= input vertices merged)
   double gluedCrackLength = 0.0; ///< their total 3D length
 };
