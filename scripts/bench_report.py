@@ -111,6 +111,30 @@ def report(records):
                     f["mean_abs_log_conformal_factor"], f["max_abs_log_conformal_factor"],
                     f["max_quasi_conformal_distortion"], f["overlapping_pieces"], f["seconds"]) if f else "–"))
         lines.append("")
+    patterns = by(records, benchmark="pattern")
+    if patterns:
+        lines.append("The cutting pattern after the default flow, cut and flatten (`developability "
+                     "metrics` of the flattened mesh against the input):")
+        lines.append("")
+        lines.append("| mesh | pieces | seam length | pieces < 1 % of the largest | folds inside pieces "
+                     "| mean / max \\|log σ\\| | max distance / symmetric (% of the diagonal) |")
+        lines.append("|---|---|---|---|---|---|---|")
+        for r in patterns:
+            lines.append("| %s | %d | %.3g | %d | %d | %.4f / %.3f | %.2f / %.2f |" % (
+                r["mesh"], r["pieces"], r["seam_length"], r["tiny_pieces"], r["folds_inside_pieces"],
+                r["mean_abs_log_conformal_factor"], r["max_abs_log_conformal_factor"],
+                r["max_distance_pct"], r["max_distance_sym_pct"]))
+        lines.append("")
+        for r in patterns:
+            targets.append(("%s pattern: mean \\|log σ\\| ≤ 0.005, max ≤ 0.05" % r["mesh"],
+                            "%.4f, %.3f" % (r["mean_abs_log_conformal_factor"], r["max_abs_log_conformal_factor"]),
+                            r["mean_abs_log_conformal_factor"] <= 0.005 and r["max_abs_log_conformal_factor"] <= 0.05))
+            targets.append(("%s pattern: no piece under 1 %% of the largest" % r["mesh"],
+                            "%d" % r["tiny_pieces"], r["tiny_pieces"] == 0))
+            targets.append(("%s pattern: no fold inside a piece" % r["mesh"],
+                            "%d" % r["folds_inside_pieces"], r["folds_inside_pieces"] == 0))
+            targets.append(("%s: symmetric distance ≤ 2.5 %% of the diagonal" % r["mesh"],
+                            "%.2f %%" % r["max_distance_sym_pct"], r["max_distance_sym_pct"] <= 2.5))
     if 1 in bunny:
         targets.append(("bunny flow, 200 iterations, one thread ≤ 0.7 s (aim 0.35 s)",
                         "%.3f s" % bunny[1]["seconds"], bunny[1]["seconds"] <= 0.7))
