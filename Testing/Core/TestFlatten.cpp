@@ -720,3 +720,45 @@ TEST(Flatten, DevelopablePiecesGetNoDistortionSlit)
   EXPECT_LT(r.meanAbsLogConformalFactor, 1e-9);
   EXPECT_LT(r.maxAbsLogConformalFactor, 1e-9);
 }
+
+TEST(Flatten, CracksAlongAFoldAreNotGlued)
+{
+  // A sheet folded along x = 0.5, slit from its edge y = 0 halfway along the fold line: unfolded,
+  // the slit's two sides lie on each other, so crack gluing would zip it closed. Across a gentle
+  // fold that is right; across a fold of 170° (N·N = cos 170° < −0.9) it would put a fold no
+  // sheet can make inside the piece, so that crack stays open.
+  const int n = 8;
+  for (const double degrees : { 30.0, 170.0 })
+  {
+    const TriangleMesh sheet = makeFoldedSheet(n, degrees * pi / 180.0);
+    const HalfedgeMesh connectivity(sheet.faces, sheet.numberOfVertices());
+    std::vector<char> slit(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+    const auto vertex = [n](int i, int j) { return static_cast<Index>(j * (n + 1) + i); };
+    for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+    {
+      const Index a = connectivity.tail(2 * e), b = connectivity.head(2 * e);
+      for (int j = 0; j < n / 2; ++j)
+      {
+        if ((a == vertex(n / 2, j) && b == vertex(n / 2, j + 1)) ||
+          (b == vertex(n / 2, j) && a == vertex(n / 2, j + 1)))
+        {
+          slit[e] = 1;
+        }
+      }
+    }
+    const EdgeCutResult cut = cutAlongEdges(sheet, connectivity, slit);
+    ASSERT_EQ(cut.mesh.numberOfVertices(), sheet.numberOfVertices() + n / 2);
+    FlattenOptions options = withoutSlits();
+    options.resolveOverlaps = false;
+    const FlattenResult r = flattenPieces(cut.mesh, options, cut.originalVertex);
+    EXPECT_EQ(r.flippedTriangles, 0) << degrees;
+    if (degrees < 90.0)
+    {
+      EXPECT_EQ(r.gluedCrackEdges, n / 2) << "the gentle fold's crack is zipped closed";
+    }
+    else
+    {
+      EXPECT_EQ(r.gluedCrackEdges, 0) << "the sharp fold's crack stays open";
+    }
+  }
+}

@@ -5,6 +5,8 @@
 
 #include "developability/mesh/HalfedgeMesh.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <exception>
 #include <numeric>
@@ -121,13 +123,52 @@ bool tryToGlue(ZippedPiece& state, const std::vector<Crack>& cracks, Index nV, B
   return true;
 }
 
+/// The unit normal of the face on the boundary edge between @p u and @p v of @p current (whose
+/// connectivity is @p connectivity); zero when there is none.
+Eigen::Vector3d boundaryEdgeNormal(
+  const TriangleMesh& current, const HalfedgeMesh& connectivity, Index u, Index v)
+{
+  const Index start = connectivity.vertexHalfedge(u);
+  if (start < 0)
+  {
+    return Eigen::Vector3d::Zero();
+  }
+  Index h = start;
+  do
+  {
+    for (const Index g : { h, connectivity.twin(h) })
+    {
+      if (!connectivity.isBoundaryHalfedge(g) &&
+        ((connectivity.tail(g) == u && connectivity.head(g) == v) ||
+          (connectivity.tail(g) == v && connectivity.head(g) == u)))
+      {
+        const Eigen::Vector3i t = current.faces.row(connectivity.face(g));
+        const Eigen::Vector3d p0 = current.vertices.row(t[0]);
+        const Eigen::Vector3d n =
+          (Eigen::Vector3d(current.vertices.row(t[1])) - p0)
+            .cross(Eigen::Vector3d(current.vertices.row(t[2])) - p0);
+        return n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+      }
+    }
+    if (connectivity.isBoundaryHalfedge(h))
+    {
+      break;
+    }
+    h = connectivity.rotateCounterClockwise(h);
+  } while (h != start);
+  return Eigen::Vector3d::Zero();
+}
+
 /// The cracks of the current boundary loop, each zipped from its tip while the two copies of a
-/// pair lie within crackTolerance × the 3D length of the seam edge they end of each other.
+/// pair lie within crackTolerance × the 3D length of the seam edge they end of each other, and
+/// the two faces the glued edge would join do not fold onto each other (unit normals with
+/// N·N < −0.9, more than about 154°: a fold no sheet can make inside a piece).
 std::vector<Crack> findCracks(const ZippedPiece& state, const std::vector<Index>& identity,
   const std::vector<char>& failedTip, std::vector<char>& claimed, double crackTolerance)
 {
   const TriangleMesh& current = state.current;
   const TrialLayout& layout = state.layout;
+  const HalfedgeMesh connectivity(current.faces, current.numberOfVertices());
   // Find the cracks: tips of the boundary loop whose two neighbours are copies of one point,
   // zipped outwards while the copies lie on each other in the layout.
   const std::vector<Index>& loop = layout.boundary;
@@ -156,6 +197,11 @@ std::vector<Crack> findCracks(const ZippedPiece& state, const std::vector<Index>
       if ((layout.positions.row(a) - layout.positions.row(b)).norm() > crackTolerance * edge)
       {
         break;
+      }
+      if (boundaryEdgeNormal(current, connectivity, previous, a)
+            .dot(boundaryEdgeNormal(current, connectivity, previous, b)) < -0.9)
+      {
+        break; // gluing would make a fold inside the piece
       }
       crack.pairs.emplace_back(std::min(a, b), std::max(a, b));
       crack.length += edge;

@@ -77,7 +77,8 @@ struct FlattenOptions
   /// Crack gluing: a crack is a seam branch ending inside a piece, seen on the piece's boundary
   /// loop as a tip vertex whose two neighbours are copies of one 3D point. Zip it closed from the
   /// tip, pair of copies after pair of copies, while the two copies lie within crackTolerance ×
-  /// the length of the seam edge they end of each other in the layout; flatten the piece again
+  /// the length of the seam edge they end of each other in the layout and the two faces the
+  /// glued edge would join do not fold onto each other (unit normals N·N < −0.9); flatten the piece again
   /// and repeat (a zipped crack can bring the next pair together), until nothing closes. A round
   /// whose gluing would flip a triangle, add a boundary crossing or break the disk is retried one
   /// crack at a time; a crack that fails so is not tried again. Fewer, larger pieces and fewer
