@@ -16,3 +16,7 @@ add_test(NAME CLI.ReferenceOutputs
     "${CMAKE_CURRENT_BINARY_DIR}/work-reference"
     "${CMAKE_CURRENT_SOURCE_DIR}/ReferenceOutputs-vtk${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION}.sha256")
 set_tests_properties(CLI.ReferenceOutputs PROPERTIES TIMEOUT 600)
+add_test(NAME CLI.DevelopableInputs
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopableInputs.sh" $<TARGET_FILE:developability>
+    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work-developable")
+set_tests_properties(CLI.DevelopableInputs PROPERTIES TIMEOUT 300)
