@@ -3,7 +3,7 @@
 # scale: a cylinder with a cone frustum on top, meeting at a sharp crease (flat everywhere but on
 # the crease circle), written here as an OBJ. Without any flow (--maximum-iterations 0) Seam Cut
 # cuts it exactly along the crease into two pieces, flat inside, which flatten isometrically (mean
-# and max |log σ| at rounding level); with the default flow the mean |log σ| stays under 0.002.
+# and max |log σ| at the points' rounding level); with the default flow the mean |log σ| stays under 0.002.
 # usage: TestDevelopableInputs.sh DEVELOPABILITY_EXECUTABLE SOURCE_DIR WORK_DIR
 set -u
 cli="$1"
@@ -54,7 +54,8 @@ assert m["flipped_triangles"] == 0 and m["overlapping_pieces"] == 0, m
 if iterations == "0":
     # The crease circle (32 edges) and one slit from it to each open end (6 + 5 edges).
     assert m["pieces"] == 2 and m["seam_edges"] == 32 + 6 + 5, m
-    assert m["mean_abs_log_conformal_factor"] < 1e-9 and m["max_abs_log_conformal_factor"] < 1e-9, m
+    # 1e-6: VTK 9.1's OBJ reader reads the points in single precision (9.2's: 1e-15).
+    assert m["mean_abs_log_conformal_factor"] < 1e-6 and m["max_abs_log_conformal_factor"] < 1e-6, m
     assert m["max_distance_sym_pct"] == 0.0, m
 else:
     assert m["mean_abs_log_conformal_factor"] <= 0.002, m
