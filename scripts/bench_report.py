@@ -169,7 +169,7 @@ def report(records):
 
     large = [r for r in by(records, benchmark="flatten") if "seconds_per_100k_triangles" in r]
     if large:
-        lines.append("Flatten of one large piece (2 threads, median of 3 runs):")
+        lines.append("Flatten of one large piece (boundary first flattening alone, `--distortion-tolerance 0`; 2 threads, median of 3 runs):")
         lines.append("")
         lines.append("| triangles | seconds | seconds per 100k triangles |")
         lines.append("|---|---|---|")
