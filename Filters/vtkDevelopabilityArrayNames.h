@@ -39,6 +39,7 @@ constexpr const char* FlippedTriangles = "FlippedTriangles";
 constexpr const char* OverlappingPieces = "OverlappingPieces";
 constexpr const char* OverlapSplits = "OverlapSplits";
 constexpr const char* DistortionSlits = "DistortionSlits";
+constexpr const char* MergedPieces = "MergedPieces";
 constexpr const char* GluedCrackEdges = "GluedCrackEdges";
 constexpr const char* GluedCrackLength = "GluedCrackLength";
 } // namespace vtkDevelopabilityArrayNames

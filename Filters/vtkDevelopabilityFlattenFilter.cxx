@@ -30,8 +30,10 @@ static_assert(developability::FlattenOptions{}.pieceMargin == 0.05 &&
     developability::FlattenOptions{}.boundaryMode ==
       developability::BoundaryMode::BoundaryLengths &&
     developability::FlattenOptions{}.glueCracks &&
-    developability::FlattenOptions{}.crackTolerance == 0.02,
-  "the PieceMargin, ResolveOverlaps, BoundaryMode, GlueCracks and CrackTolerance defaults of "
+    developability::FlattenOptions{}.crackTolerance == 0.02 &&
+    developability::FlattenOptions{}.mergePieces,
+  "the PieceMargin, ResolveOverlaps, BoundaryMode, GlueCracks, CrackTolerance and MergePieces "
+  "defaults of "
   "vtkDevelopabilityFlattenFilter.h (and Developability.xml) must equal those of FlattenOptions");
 static_assert(static_cast<int>(developability::BoundaryMode::BoundaryLengths) ==
       vtkDevelopabilityFlattenFilter::BOUNDARY_LENGTHS &&
@@ -141,6 +143,7 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
   conversion::setFieldArray(mesh, names::OverlapSplits, static_cast<int>(result.overlapSplits));
   conversion::setFieldArray(
     mesh, names::DistortionSlits, static_cast<int>(result.distortionSlits));
+  conversion::setFieldArray(mesh, names::MergedPieces, static_cast<int>(result.mergedPieces));
   conversion::setFieldArray(mesh, names::GluedCrackEdges, static_cast<int>(result.gluedCrackEdges));
   conversion::setFieldArray(
     mesh, names::GluedCrackLength, std::vector<double>{ result.gluedCrackLength });
@@ -202,6 +205,7 @@ vtkDevelopabilityFlattenFilter::vtkDevelopabilityFlattenFilter()
   this->GlueCracks = parameterDefault("GlueCracks") != 0.0;
   this->CrackTolerance = parameterDefault("CrackTolerance");
   this->DistortionTolerance = parameterDefault("DistortionTolerance");
+  this->MergePieces = parameterDefault("MergePieces") != 0.0;
   this->BoundaryMode = static_cast<int>(parameterDefault("BoundaryMode"));
   this->SetNumberOfOutputPorts(2);
   this->FilterLabel = "Developability Flatten";
@@ -237,6 +241,7 @@ void vtkDevelopabilityFlattenFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "GlueCracks: " << (this->GlueCracks ? "On" : "Off") << "\n";
   os << indent << "CrackTolerance: " << this->CrackTolerance << "\n";
   os << indent << "DistortionTolerance: " << this->DistortionTolerance << "\n";
+  os << indent << "MergePieces: " << (this->MergePieces ? "On" : "Off") << "\n";
 }
 
 //------------------------------------------------------------------------------
@@ -265,6 +270,7 @@ int vtkDevelopabilityFlattenFilter::RequestSurfaceData(vtkPolyData* input,
   options.glueCracks = this->GlueCracks;
   options.crackTolerance = this->CrackTolerance;
   options.distortionTolerance = this->DistortionTolerance;
+  options.mergePieces = this->MergePieces;
   const developability::FlattenResult result =
     developability::flattenPieces(source.mesh, options, crackPointIdentity(source, input));
   const Eigen::Index nV = result.mesh.vertices.rows();

@@ -18,8 +18,9 @@
  * the paper's choice) or its angles.
  *
  * Input: vtkPolyData whose connected components are topological disks, typically the cut mesh of
- * Developability Seam Cut (port 0), or any disk-topology mesh. Coincident points are **never
- * merged**: the duplicated points along Seam Cut's seams are the cut. Polygons and strips are
+ * Developability Seam Cut (port 0), or any disk-topology mesh. Coincident points are never merged
+ * blindly: the duplicated points along Seam Cut's seams are the cut, and only crack gluing and
+ * piece merging (MergePieces) join copies, where the layout shows that the seam is not needed. Polygons and strips are
  * triangulated; lines and vertices are ignored with a warning. The mesh must be manifold,
  * consistently oriented, finite and free of zero-area triangles, and every piece must be a disk;
  * otherwise the filter reports the problem (a piece that is not a disk by its number, Euler
@@ -29,7 +30,8 @@
  * input's triangles (cell c = triangle c of the triangulated input), with the input's point, cell
  * and field arrays (input texture coordinates are replaced; an input PatchId, LogConformalFactor,
  * ... is replaced by the new one). When crack gluing merged the two copies of a seam point, they
- * become one point (the one with the smaller id; the other is dropped). When overlap splitting
+ * become one point (the one with the smaller id; the other is dropped); when piece merging joins
+ * two pieces, the copies of each point of the joined seam become one point (the larger piece's). When overlap splitting
  * cut a piece, the points on the split paths are duplicated as Seam Cut duplicates them (points ordered by input point, the copies of
  * one point next to each other, at its position, with its point data) and, unless the input has
  * one, a point array vtkOriginalPointIds (vtkIdType: the input point of each point) is added.
@@ -44,8 +46,9 @@
  * - field data: MeanAbsLogConformalFactor, MaxAbsLogConformalFactor, MaxQuasiConformalDistortion
  *   (double), FlippedTriangles, NumberOfPieces, OverlappingPieces (pieces still overlapping
  *   themselves; a warning when not 0), OverlapSplits (paths cut to remove overlaps),
- *   DistortionSlits (slits cut to bring pieces within DistortionTolerance) and GluedCrackEdges
- *   (seam edges closed by crack gluing) (int), GluedCrackLength (their total 3D length, double).
+ *   DistortionSlits (slits cut to bring pieces within DistortionTolerance), MergedPieces (merges
+ *   of neighbouring pieces) and GluedCrackEdges (seam edges closed by crack gluing) (int),
+ *   GluedCrackLength (their total 3D length, double).
  *
  * Output port 1, the layout: the same points, triangles and arrays as port 0, with every point at
  * (u, v, 0), its texture coordinates; point and cell normals are dropped (they no longer apply).
@@ -147,6 +150,21 @@ public:
   vtkGetMacro(DistortionTolerance, double);
   ///@}
 
+  ///@{
+  /**
+   * Merge pieces: join two neighbouring pieces along their common seam when their layouts
+   * already fit together there. Smallest pieces first, the smaller piece is moved rigidly onto
+   * the larger one along the longest stretch of their seam whose layout angles add up to a full
+   * turn; the seam points there become one point, and the merge is kept when no triangle beside
+   * the seam flips or distorts beyond the worse of the two pieces (or DistortionTolerance) and
+   * the merged piece does not overlap itself. Fewer pieces, shorter seams. Counted in
+   * MergedPieces. Default on.
+   */
+  vtkSetMacro(MergePieces, bool);
+  vtkGetMacro(MergePieces, bool);
+  vtkBooleanMacro(MergePieces, bool);
+  ///@}
+
 protected:
   vtkDevelopabilityFlattenFilter();
   ~vtkDevelopabilityFlattenFilter() override = default;
@@ -161,6 +179,7 @@ protected:
   bool GlueCracks = true;
   double CrackTolerance = 0.02;
   double DistortionTolerance = 0.001;
+  bool MergePieces = true;
 
 private:
   vtkDevelopabilityFlattenFilter(const vtkDevelopabilityFlattenFilter&) = delete;

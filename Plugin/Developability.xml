@@ -400,8 +400,9 @@
         ResolveOverlaps, a piece whose layout overlaps itself is split between the crossing
         boundary segments and flattened again, until no piece overlaps. The input is
         typically the Cut Mesh of Developability Seam Cut, or any mesh whose components are
-        topological disks. Coincident points are never merged: the duplicated points along the
-        seams are the cut. Polygons and strips are triangulated; lines and vertices are ignored with
+        topological disks. Coincident points are never merged blindly: the duplicated points along
+        the seams are the cut; only crack gluing and MergePieces join copies, where the layout
+        shows that the seam is not needed. Polygons and strips are triangulated; lines and vertices are ignored with
         a warning. The mesh must be manifold, consistently oriented, finite and free of zero-area
         triangles, and every piece must be a disk; otherwise the filter reports the problem (a
         piece that is not a disk by its number, Euler characteristic and boundary loops). Output
@@ -411,9 +412,10 @@
         data QuasiConformalDistortion (sigma_max/sigma_min of the map, 1 = conformal),
         AreaDistortion (signed area ratio, negative when flipped) and PatchId (the piece), field
         data MeanAbsLogConformalFactor, MaxAbsLogConformalFactor, MaxQuasiConformalDistortion,
-        FlippedTriangles, NumberOfPieces, OverlappingPieces, OverlapSplits, GluedCrackEdges and
-        GluedCrackLength. With GlueCracks, the two copies of a glued seam point become one point
-        (the smaller id). Points on the paths
+        FlippedTriangles, NumberOfPieces, OverlappingPieces, OverlapSplits, DistortionSlits,
+        MergedPieces, GluedCrackEdges and GluedCrackLength. With GlueCracks, the two copies of a
+        glued seam point become one point (the smaller id); with MergePieces, the copies of each
+        point of a joined seam become one point (the larger piece's). Points on the paths
         that split overlapping pieces are duplicated (with vtkOriginalPointIds, the input point of
         each point, when the input has none). Output port 1 (Layout): the same triangles and
         arrays with the points at (u, v, 0); normals are dropped. The input is never modified.
@@ -476,6 +478,18 @@
           slitting off. Default 0.001; range [0, 1].
         </Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="MergePieces" command="SetMergePieces" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Join two neighbouring pieces along their common seam when their layouts already fit
+          together there: smallest pieces first, the smaller piece is moved rigidly onto the
+          larger one along the longest stretch of their seam whose layout angles add up to a full
+          turn, the seam points there become one point, and the merge is kept when no triangle
+          beside the seam flips or distorts beyond the worse of the two pieces (or
+          DistortionTolerance) and the merged piece does not overlap itself. Fewer pieces, shorter
+          seams. Counted in MergedPieces. Default on.
+        </Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="BoundaryMode" command="SetBoundaryMode" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="BoundaryLengths"/>
@@ -499,6 +513,7 @@
         <Property name="GlueCracks"/>
         <Property name="CrackTolerance"/>
         <Property name="DistortionTolerance"/>
+        <Property name="MergePieces"/>
       </PropertyGroup>
       <PropertyGroup label="Layout">
         <Property name="PieceMargin"/>

@@ -157,6 +157,14 @@ int runFlatten(const std::vector<std::string>& arguments)
       {
         flatten->GlueCracksOff();
       }
+      else if (a == parameterOf("DevelopabilityFlatten", "MergePieces").option())
+      {
+        flatten->MergePiecesOn();
+      }
+      else if (a == "--no-merge-pieces")
+      {
+        flatten->MergePiecesOff();
+      }
       else if (a == parameterOf("DevelopabilityFlatten", "CrackTolerance").option())
       {
         flatten->SetCrackTolerance(
@@ -307,7 +315,9 @@ std::string flattenSummary(
                fieldValue(result, vtkDevelopabilityArrayNames::OverlappingPieces, 0))
           << " overlapping, "
           << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::DistortionSlits, 0))
-          << " distortion slits";
+          << " distortion slits, "
+          << static_cast<long>(fieldValue(result, vtkDevelopabilityArrayNames::MergedPieces, 0))
+          << " merged";
   summary.precision(3);
   summary << ", " << seconds << " s";
   for (size_t k = 0; k < written.size(); ++k)

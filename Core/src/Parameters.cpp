@@ -173,6 +173,9 @@ std::vector<Parameter> buildParameterTable()
     "mean |log σ|",
     "Slit a piece whose flattening's mean |log σ| exceeds this from its worst point to its "
     "boundary along the most curved path and flatten it again (0: off)."));
+  table.push_back(flag(L, "MergePieces", flatten.mergePieces,
+    "Join neighbouring pieces whose layouts fit together along their common seam (fewer pieces, "
+    "shorter seams)."));
   table.push_back(enumeration(L, "BoundaryMode", flatten.boundaryMode, boundaryModes,
     &boundaryModeName,
     "What each piece's boundary keeps: its 3D edge lengths or its 3D corner angles."));

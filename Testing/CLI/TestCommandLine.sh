@@ -184,7 +184,7 @@ echo "flow -> cut on bumpy_icosphere: $(grep '^cut:' "$work/stdout") (raw mesh: 
 # OUT.layout.vtp), the SVG cutting pattern, usage and input errors.
 py=/usr/bin/python3
 expect_status 0 "flatten --help" "$cli" flatten --help
-for option in --piece-margin --resolve-overlaps --no-resolve-overlaps --glue-cracks --no-glue-cracks --crack-tolerance --boundary-mode --svg --units --glue-tabs --tab-width --score-lines; do
+for option in --piece-margin --resolve-overlaps --no-resolve-overlaps --glue-cracks --no-glue-cracks --merge-pieces --no-merge-pieces --crack-tolerance --boundary-mode --svg --units --glue-tabs --tab-width --score-lines; do
   grep -q -- "$option" "$work/stdout" || fail "--help does not document flatten's $option"
 done
 grep -q "default 0.05" "$work/stdout" || fail "--help does not give the --piece-margin default"
@@ -197,14 +197,16 @@ echo "flow -> cut -> flatten on bumpy_icosphere: $(grep '^flatten:' "$work/stdou
 [ -s "$work/flat.layout.vtp" ] || fail "flatten did not write flat.layout.vtp"
 [ -s "$work/pattern.svg" ] || fail "flatten did not write pattern.svg"
 number='[0-9.e+-]*'
-grep -q "^flatten: [0-9]* vertices, 1280 triangles, [0-9]* pieces, flipped 0, mean |log σ| $number, max |log σ| $number, max QC $number, [0-9]* overlap splits, [0-9]* crack edges glued, 0 overlapping, [0-9]* distortion slits, $number s, wrote $work/flat.vtp, $work/flat.layout.vtp and $work/pattern.svg$" "$work/stdout" ||
+grep -q "^flatten: [0-9]* vertices, 1280 triangles, [0-9]* pieces, flipped 0, mean |log σ| $number, max |log σ| $number, max QC $number, [0-9]* overlap splits, [0-9]* crack edges glued, 0 overlapping, [0-9]* distortion slits, [0-9]* merged, $number s, wrote $work/flat.vtp, $work/flat.layout.vtp and $work/pattern.svg$" "$work/stdout" ||
   fail "flatten summary: $(cat "$work/stdout")"
 flat_pieces=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) pieces.*/\1/p' "$work/stdout")
 glued_default=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) crack edges glued.*/\1/p' "$work/stdout")
 splits=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) overlap splits.*/\1/p' "$work/stdout")
-# Every overlap split cuts one disk into two.
-[ "${flat_pieces:-0}" -eq "$((${pieces:-0} + ${splits:-0}))" ] ||
-  fail "flatten found ${flat_pieces:-?} pieces after ${splits:-?} overlap splits, the cut made ${pieces:-?}"
+merged=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) merged.*/\1/p' "$work/stdout")
+# Every overlap split cuts one disk into two, every merge joins two.
+[ "${flat_pieces:-0}" -eq "$((${pieces:-0} + ${splits:-0} - ${merged:-0}))" ] ||
+  fail "flatten found ${flat_pieces:-?} pieces after ${splits:-?} overlap splits and ${merged:-?} merges, the cut made ${pieces:-?}"
+[ "${merged:-0}" -gt 0 ] || fail "flatten merged no pieces of the bumpy icosphere's cut"
 mean_log=$(sed -n 's/^flatten: .*mean |log σ| \([^,]*\),.*/\1/p' "$work/stdout")
 awk -v m="$mean_log" 'BEGIN { exit !(m < 0.1) }' || fail "flatten after the flow: mean |log σ| $mean_log is not small"
 for file in flat.vtp flat.layout.vtp; do
@@ -240,9 +242,10 @@ assert not odd, "seam labels not on exactly two sides: %r" % odd[:10]
 print("pattern.svg: %d outlines, %d seam label pairs, %s x %s" % (len(outlines), len(seams), width, height))
 PY
 cat "$work/svg-check"
-# Without overlap splitting the pieces are the cut's (the overlaps reported, with a warning).
-expect_status 0 "flatten --no-resolve-overlaps" "$cli" flatten "$work/flowed-cut.vtp" --no-resolve-overlaps
-grep -q "^flatten: [0-9]* vertices, 1280 triangles, ${pieces:-x} pieces, flipped 0, .*, 0 overlap splits, [0-9]* crack edges glued, [0-9]* overlapping," "$work/stdout" ||
+# Without overlap splitting and piece merging the pieces are the cut's (the overlaps reported,
+# with a warning).
+expect_status 0 "flatten --no-resolve-overlaps" "$cli" flatten "$work/flowed-cut.vtp" --no-resolve-overlaps --no-merge-pieces
+grep -q "^flatten: [0-9]* vertices, 1280 triangles, ${pieces:-x} pieces, flipped 0, .*, 0 overlap splits, [0-9]* crack edges glued, [0-9]* overlapping, [0-9]* distortion slits, 0 merged," "$work/stdout" ||
   fail "flatten --no-resolve-overlaps: $(cat "$work/stdout")"
 overlapping=$(sed -n 's/^flatten: .* \([0-9][0-9]*\) overlapping.*/\1/p' "$work/stdout")
 if [ "${overlapping:-0}" -gt 0 ]; then
@@ -252,11 +255,11 @@ fi
 [ "${splits:-0}" -eq 0 ] || [ "${overlapping:-0}" -gt 0 ] ||
   fail "flatten split pieces that --no-resolve-overlaps does not find overlapping"
 # Crack gluing: off keeps every seam (the points of the cut); on, the glued points are gone
-# (distortion slits off: they add points of their own).
-expect_status 0 "flatten --no-glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --no-glue-cracks --no-resolve-overlaps --distortion-tolerance 0
+# (distortion slits and piece merging off: they add and remove points of their own).
+expect_status 0 "flatten --no-glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --no-glue-cracks --no-resolve-overlaps --distortion-tolerance 0 --no-merge-pieces
 grep -q "^flatten: $cut_points vertices, .* 0 crack edges glued," "$work/stdout" ||
   fail "flatten --no-glue-cracks changed the points ($cut_points in the cut): $(cat "$work/stdout")"
-expect_status 0 "flatten --glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --glue-cracks --no-resolve-overlaps --distortion-tolerance 0
+expect_status 0 "flatten --glue-cracks" "$cli" flatten "$work/flowed-cut.vtp" --glue-cracks --no-resolve-overlaps --distortion-tolerance 0 --no-merge-pieces
 grep -q ", 0 distortion slits, " "$work/stdout" || fail "--distortion-tolerance 0 slit: $(cat "$work/stdout")"
 kept=$(sed -n 's/^flatten: \([0-9][0-9]*\) vertices, .* \([0-9][0-9]*\) crack edges glued.*/\1 \2/p' "$work/stdout")
 [ -n "$kept" ] && [ "$(echo "$kept" | awk '{ print $1 + $2 }')" -eq "$cut_points" ] && [ "${kept#* }" -gt 0 ] ||

@@ -3,7 +3,9 @@
 # scale: a cylinder with a cone frustum on top, meeting at a sharp crease (flat everywhere but on
 # the crease circle), written here as an OBJ. Without any flow (--maximum-iterations 0) Seam Cut
 # cuts it exactly along the crease into two pieces, flat inside, which flatten isometrically (mean
-# and max |log σ| at the points' rounding level); with the default flow the mean |log σ| stays under 0.002.
+# and max |log σ| at the points' rounding level) and which Flatten's piece merging joins along
+# one crease edge (the crease bends the pattern everywhere else, so the rest of it stays a seam);
+# with the default flow the mean |log σ| stays under 0.002.
 # usage: TestDevelopableInputs.sh DEVELOPABILITY_EXECUTABLE SOURCE_DIR WORK_DIR
 set -u
 cli="$1"
@@ -52,8 +54,10 @@ print("%s iterations: %d pieces, seam length %.3f, mean |log σ| %.3g, max %.3g"
     m["max_abs_log_conformal_factor"]))
 assert m["flipped_triangles"] == 0 and m["overlapping_pieces"] == 0, m
 if iterations == "0":
-    # The crease circle (32 edges) and one slit from it to each open end (6 + 5 edges).
-    assert m["pieces"] == 2 and m["seam_edges"] == 32 + 6 + 5, m
+    # The cut: the crease circle (32 edges) and one slit from it to each open end (6 + 5 edges).
+    assert m["stages"]["cut"]["pieces"] == 2, m
+    # Flatten joins the two pieces along one crease edge.
+    assert m["pieces"] == 1 and m["seam_edges"] == 32 + 6 + 5 - 1, m
     # 1e-6: VTK 9.1's OBJ reader reads the points in single precision (9.2's: 1e-15).
     assert m["mean_abs_log_conformal_factor"] < 1e-6 and m["max_abs_log_conformal_factor"] < 1e-6, m
     assert m["max_distance_sym_pct"] == 0.0, m

@@ -762,3 +762,180 @@ TEST(Flatten, CracksAlongAFoldAreNotGlued)
     }
   }
 }
+
+namespace
+{
+
+/// Every piece of @p r (by patchId) is a topological disk: one boundary loop and
+/// V − E + F = 1 over its own vertices and edges.
+void expectEveryPieceIsADisk(const FlattenResult& r)
+{
+  const HalfedgeMesh connectivity(r.mesh.faces, r.mesh.numberOfVertices());
+  std::vector<Index> vertices(static_cast<size_t>(r.numberOfPieces), 0);
+  std::vector<Index> edges(static_cast<size_t>(r.numberOfPieces), 0);
+  std::vector<Index> faces(static_cast<size_t>(r.numberOfPieces), 0);
+  std::vector<Index> boundaryEdges(static_cast<size_t>(r.numberOfPieces), 0);
+  for (Index f = 0; f < r.mesh.numberOfFaces(); ++f)
+  {
+    ++faces[r.patchId[f]];
+  }
+  std::vector<Index> pieceOfVertex(static_cast<size_t>(r.mesh.numberOfVertices()), -1);
+  for (Index f = 0; f < r.mesh.numberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      pieceOfVertex[r.mesh.faces(f, c)] = r.patchId[f];
+    }
+  }
+  for (const Index p : pieceOfVertex)
+  {
+    if (p >= 0)
+    {
+      ++vertices[p];
+    }
+  }
+  for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+  {
+    const Index p = pieceOfVertex[connectivity.tail(2 * e)];
+    ++edges[p];
+    boundaryEdges[p] += connectivity.isBoundaryEdge(e) ? 1 : 0;
+  }
+  for (Index p = 0; p < r.numberOfPieces; ++p)
+  {
+    EXPECT_EQ(vertices[p] - edges[p] + faces[p], 1) << "piece " << p;
+    EXPECT_GT(boundaryEdges[p], 0) << "piece " << p;
+  }
+}
+
+/// The faces of a cube of makeCube(n), each a piece of its own (cut along the cube's edges).
+EdgeCutResult cubeFacesApart(int n)
+{
+  const TriangleMesh cube = makeCube(n);
+  const FaceGeometry geometry = computeFaceGeometry(cube.vertices, cube.faces);
+  const HalfedgeMesh connectivity(cube.faces, cube.numberOfVertices());
+  std::vector<char> cubeEdge(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+  for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+  {
+    cubeEdge[e] = geometry.normals.row(connectivity.face(2 * e))
+                      .dot(geometry.normals.row(connectivity.face(2 * e + 1))) < 0.5;
+  }
+  return cutAlongEdges(cube, connectivity, cubeEdge);
+}
+
+} // namespace
+
+TEST(Flatten, CubeFacesMergeIntoANet)
+{
+  // Six flat squares that meet along the cube's edges: along an edge their layouts fit (the
+  // angles at its inner points add up to 2π), at the corners they do not (3π/2), so piece
+  // merging joins them along whole cube edges, five times, into one net of the cube, isometric
+  // and without overlap. Each merge welds the n + 1 points of one cube edge.
+  const int n = 4;
+  const EdgeCutResult apart = cubeFacesApart(n);
+  ASSERT_EQ(apart.mesh.numberOfVertices(), 6 * (n + 1) * (n + 1));
+  const FlattenResult r = flattenPieces(apart.mesh, FlattenOptions(), apart.originalVertex);
+  EXPECT_EQ(r.numberOfPieces, 1);
+  EXPECT_EQ(r.mergedPieces, 5);
+  EXPECT_EQ(r.mesh.numberOfVertices(), 6 * (n + 1) * (n + 1) - 5 * (n + 1));
+  EXPECT_EQ(r.flippedTriangles, 0);
+  EXPECT_EQ(r.overlappingPieces, 0);
+  EXPECT_LT(worstEdgeLengthError(r.mesh, r), 1e-9);
+  expectEveryPieceIsADisk(r);
+  // Welded points are copies of one cube point.
+  for (Index v = 0; v < r.mesh.numberOfVertices(); ++v)
+  {
+    EXPECT_EQ(r.mesh.vertices.row(v), apart.mesh.vertices.row(r.originalVertex[v]));
+  }
+
+  // Off: the six squares stay apart.
+  FlattenOptions separate;
+  separate.mergePieces = false;
+  const FlattenResult kept = flattenPieces(apart.mesh, separate, apart.originalVertex);
+  EXPECT_EQ(kept.numberOfPieces, 6);
+  EXPECT_EQ(kept.mergedPieces, 0);
+  EXPECT_EQ(kept.mesh.numberOfVertices(), apart.mesh.numberOfVertices());
+}
+
+TEST(Flatten, CreasedAssemblyIsJoinedAlongOneCreaseEdgeOnly)
+{
+  // The cylinder and the cone meet at a crease whose points are curved (their layout angles add
+  // up to less than 2π): joining along more than one crease edge would bend the pattern, so the
+  // two pieces are joined along exactly one edge, and stay isometric.
+  const TriangleMesh assembly = makeCylinderConeAssembly(32, 6, 5);
+  const SeamCutResult cut =
+    cutAlongSeams(assembly, Eigen::VectorXd::Zero(assembly.numberOfVertices()), Eigen::MatrixX3d());
+  ASSERT_EQ(cut.numberOfPieces, 2);
+  const FlattenResult r = flattenPieces(cut.mesh, FlattenOptions(), cut.originalVertex);
+  EXPECT_EQ(r.numberOfPieces, 1);
+  EXPECT_EQ(r.mergedPieces, 1);
+  EXPECT_EQ(r.gluedCrackEdges, 0);
+  EXPECT_EQ(r.mesh.numberOfVertices(), cut.mesh.numberOfVertices() - 2);
+  EXPECT_EQ(r.flippedTriangles, 0);
+  EXPECT_EQ(r.overlappingPieces, 0);
+  EXPECT_LT(r.maxAbsLogConformalFactor, 1e-9);
+  expectEveryPieceIsADisk(r);
+}
+
+TEST(Flatten, MergingKeepsACurvedPatternFreeOfOverlapsAndFlips)
+{
+  // A bumpy sphere cut into many patches: the merges never flip a triangle, never make a piece
+  // overlap itself, keep every piece a disk and leave the distortion where it was.
+  const TriangleMesh sphere = perturbVertices(makeIcosphere(3), 0.005, 11);
+  const SeamCutResult cut = cutAlongSeams(
+    sphere, Eigen::VectorXd::Zero(sphere.numberOfVertices()), Eigen::MatrixX3d());
+  ASSERT_GT(cut.numberOfPieces, 2);
+  FlattenOptions separate;
+  separate.mergePieces = false;
+  const FlattenResult before = flattenPieces(cut.mesh, separate, cut.originalVertex);
+  const FlattenResult r = flattenPieces(cut.mesh, FlattenOptions(), cut.originalVertex);
+  EXPECT_GT(r.mergedPieces, 0);
+  EXPECT_EQ(r.numberOfPieces, before.numberOfPieces - r.mergedPieces);
+  EXPECT_EQ(r.flippedTriangles, 0);
+  EXPECT_EQ(r.overlappingPieces, 0);
+  expectEveryPieceIsADisk(r);
+  EXPECT_LE(r.maxQuasiConformalDistortion,
+    std::max(before.maxQuasiConformalDistortion, std::exp(2.0 * FlattenOptions().distortionTolerance)) *
+      (1.0 + 1e-12));
+  EXPECT_LE(r.meanAbsLogConformalFactor, before.meanAbsLogConformalFactor + 1e-3);
+  std::printf("bumpy sphere: %d pieces cut, %d flattened without merging, %d merged into %d; "
+              "mean |log σ| %.5f -> %.5f, max QC %.4f -> %.4f\n",
+    static_cast<int>(cut.numberOfPieces), static_cast<int>(before.numberOfPieces),
+    static_cast<int>(r.mergedPieces), static_cast<int>(r.numberOfPieces),
+    before.meanAbsLogConformalFactor, r.meanAbsLogConformalFactor,
+    before.maxQuasiConformalDistortion, r.maxQuasiConformalDistortion);
+}
+
+TEST(Flatten, PiecesAreNotJoinedAcrossAFold)
+{
+  // A sheet folded along x = 0.5 and cut apart along the fold: unfolded, the two halves fit
+  // along the whole fold line. Across a gentle fold they are joined back into the sheet; across
+  // a fold of 170° (N·N < −0.9) the joined piece would hold a fold no sheet can make, so they
+  // stay apart.
+  const int n = 8;
+  for (const double degrees : { 30.0, 170.0 })
+  {
+    const TriangleMesh sheet = makeFoldedSheet(n, degrees * pi / 180.0);
+    const HalfedgeMesh connectivity(sheet.faces, sheet.numberOfVertices());
+    std::vector<char> fold(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+    for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+    {
+      const Index a = connectivity.tail(2 * e), b = connectivity.head(2 * e);
+      fold[e] = a % (n + 1) == n / 2 && b % (n + 1) == n / 2;
+    }
+    const EdgeCutResult cut = cutAlongEdges(sheet, connectivity, fold);
+    ASSERT_EQ(cut.mesh.numberOfVertices(), sheet.numberOfVertices() + n + 1);
+    const FlattenResult r = flattenPieces(cut.mesh, FlattenOptions(), cut.originalVertex);
+    EXPECT_EQ(r.flippedTriangles, 0) << degrees;
+    EXPECT_LT(worstEdgeLengthError(r.mesh, r), 1e-9) << degrees;
+    if (degrees < 90.0)
+    {
+      EXPECT_EQ(r.numberOfPieces, 1) << "the gentle fold's seam is joined";
+      EXPECT_EQ(r.mesh.numberOfVertices(), sheet.numberOfVertices());
+    }
+    else
+    {
+      EXPECT_EQ(r.numberOfPieces, 2) << "the sharp fold's seam stays open";
+      EXPECT_EQ(r.mergedPieces, 0);
+    }
+  }
+}

@@ -46,8 +46,8 @@ TEST(Parameters, EveryFilterPropertyIsListedOnceWithADefaultInItsRange)
   EXPECT_EQ(count["DevelopabilityFlow"], 13);
   EXPECT_EQ(count["DevelopabilitySubdivide"], 2);
   EXPECT_EQ(count["DevelopabilitySeamCut"], 7);
-  EXPECT_EQ(count["DevelopabilityFlatten"], 6);
-  EXPECT_EQ(parameterTable().size(), 28u);
+  EXPECT_EQ(count["DevelopabilityFlatten"], 7);
+  EXPECT_EQ(parameterTable().size(), 29u);
 }
 
 TEST(Parameters, DefaultsAreThoseOfTheOptionStructs)
@@ -80,6 +80,7 @@ TEST(Parameters, DefaultsAreThoseOfTheOptionStructs)
   EXPECT_EQ(findParameter(L, "PieceMargin").defaultValue, flatten.pieceMargin);
   EXPECT_EQ(findParameter(L, "ResolveOverlaps").defaultValue, flatten.resolveOverlaps ? 1 : 0);
   EXPECT_EQ(findParameter(L, "GlueCracks").defaultValue, flatten.glueCracks ? 1 : 0);
+  EXPECT_EQ(findParameter(L, "MergePieces").defaultValue, flatten.mergePieces ? 1 : 0);
   EXPECT_EQ(findParameter(L, "CrackTolerance").defaultValue, flatten.crackTolerance);
   EXPECT_EQ(findParameter(L, "DistortionTolerance").defaultValue, flatten.distortionTolerance);
   EXPECT_EQ(

@@ -644,17 +644,39 @@ TEST(DevelopabilityFlattenFilter, TwoDisksAreLaidOutApart)
 
 TEST(DevelopabilityFlattenFilter, CoincidentPointsAreNeverMerged)
 {
-  // Two triangles whose shared diagonal has duplicated points: two pieces, six points.
+  // Two triangles whose shared diagonal has duplicated points: without piece merging two
+  // pieces, six points.
+  auto split =
+    MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } },
+      { { 0, 1, 2 }, { 3, 4, 5 } });
+  FlattenRun run;
+  RunFlatten(run, split, [](vtkDevelopabilityFlattenFilter* f) { f->MergePiecesOff(); });
+  EXPECT_EQ(run.Mesh->GetNumberOfPoints(), 6);
+  EXPECT_EQ(run.Layout->GetNumberOfPoints(), 6);
+  EXPECT_EQ(FieldValue(run.Mesh, names::NumberOfPieces), 2);
+  EXPECT_EQ(FieldValue(run.Mesh, names::MergedPieces), 0);
+  // The copies of a seam point are apart in the layout.
+  EXPECT_GT(Distance2D(run.Mesh, 0, 3), 0.0);
+}
+
+TEST(DevelopabilityFlattenFilter, MergePiecesJoinsASeamWhoseLayoutsFit)
+{
+  // The same two triangles with piece merging (the default): their layouts fit along the
+  // diagonal, so they become one piece over four points, isometric; the input is untouched.
   auto split =
     MakePolyData({ { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } },
       { { 0, 1, 2 }, { 3, 4, 5 } });
   FlattenRun run;
   RunFlatten(run, split);
-  EXPECT_EQ(run.Mesh->GetNumberOfPoints(), 6);
-  EXPECT_EQ(run.Layout->GetNumberOfPoints(), 6);
-  EXPECT_EQ(FieldValue(run.Mesh, names::NumberOfPieces), 2);
-  // The copies of a seam point are apart in the layout.
-  EXPECT_GT(Distance2D(run.Mesh, 0, 3), 0.0);
+  EXPECT_TRUE(run.Filter->GetMergePieces());
+  EXPECT_EQ(split->GetNumberOfPoints(), 6);
+  EXPECT_EQ(run.Mesh->GetNumberOfPoints(), 4);
+  EXPECT_EQ(run.Layout->GetNumberOfPoints(), 4);
+  EXPECT_EQ(run.Mesh->GetNumberOfCells(), 2);
+  EXPECT_EQ(FieldValue(run.Mesh, names::NumberOfPieces), 1);
+  EXPECT_EQ(FieldValue(run.Mesh, names::MergedPieces), 1);
+  EXPECT_EQ(FieldValue(run.Mesh, names::FlippedTriangles), 0);
+  EXPECT_LT(WorstEdgeLengthError(run.Mesh), 1e-9);
 }
 
 /// A planar (n + 1) × (n + 1) grid (n even) slit from the middle of its bottom side up to row
@@ -960,17 +982,19 @@ TEST(DevelopabilityFlattenFilter, SeamCutThenFlattenOnASphere)
       EXPECT_EQ(FieldValue(mesh, names::FlippedTriangles), 0);
       const double splits = FieldValue(mesh, names::OverlapSplits);
       const double overlapping = FieldValue(mesh, names::OverlappingPieces);
-      // Pieces: the cut's, plus one per split (a path across a disk makes two disks).
+      // Pieces: the cut's, plus one per split (a path across a disk makes two disks), minus one
+      // per merge.
+      const double merged = FieldValue(mesh, names::MergedPieces);
       EXPECT_EQ(FieldValue(mesh, names::NumberOfPieces),
-        FieldValue(cutMesh, names::NumberOfPieces) + splits);
+        FieldValue(cutMesh, names::NumberOfPieces) + splits - merged);
       // The same triangles at the same positions, the cut's arrays carried over.
       ExpectSameTrianglePositions(mesh, cutMesh);
-      if (splits == 0)
+      if (splits == 0 && merged == 0)
       {
         ExpectSamePoints(mesh, cutMesh);
         EXPECT_EQ(Cells(mesh->GetPolys()), Cells(cutMesh->GetPolys()));
       }
-      else
+      else if (merged == 0)
       {
         EXPECT_GT(mesh->GetNumberOfPoints(), cutMesh->GetNumberOfPoints());
       }

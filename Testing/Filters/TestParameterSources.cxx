@@ -102,6 +102,7 @@ std::map<std::string, Accessor> filterProperties()
     DEVELOPABILITY_PROPERTY(Flatten, L, GlueCracks),
     DEVELOPABILITY_PROPERTY(Flatten, L, CrackTolerance),
     DEVELOPABILITY_PROPERTY(Flatten, L, DistortionTolerance),
+    DEVELOPABILITY_PROPERTY(Flatten, L, MergePieces),
     DEVELOPABILITY_PROPERTY(Flatten, L, BoundaryMode),
   };
 }

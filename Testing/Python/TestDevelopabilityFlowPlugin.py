@@ -424,7 +424,8 @@ for kind, name, value in re.findall(r"^\s*(double|int|bool) (\w+) = ([^;]+);", h
     else:
         flatten_defaults[name] = int(flatten_enum_values.get(value, value))
 expected_flatten = {"PieceMargin": 0.05, "ResolveOverlaps": 1, "BoundaryMode": 0, "GlueCracks": 1,
-                    "CrackTolerance": 0.02, "DistortionTolerance": 0.001}
+                    "CrackTolerance": 0.02, "DistortionTolerance": 0.001,
+                    "MergePieces": 1}
 check(flatten_defaults == expected_flatten,
       "C++ defaults of Flatten %r, documented %r" % (flatten_defaults, expected_flatten))
 fine_sheet = globals()["DevelopabilitySubdivide"](Input=producer)
@@ -497,8 +498,9 @@ if names_ok:
     pieces = fd.GetArray("NumberOfPieces").GetValue(0)
     check(len(np.unique(patch_id)) == pieces, "PatchId has %d values for NumberOfPieces %d" % (len(np.unique(patch_id)), pieces))
     splits = fd.GetArray("OverlapSplits").GetValue(0)
-    check(pieces == cut_out.GetFieldData().GetArray("NumberOfPieces").GetValue(0) + splits,
-          "Flatten's NumberOfPieces is not Seam Cut's plus one per overlap split")
+    merged = fd.GetArray("MergedPieces").GetValue(0)
+    check(pieces == cut_out.GetFieldData().GetArray("NumberOfPieces").GetValue(0) + splits - merged,
+          "Flatten's NumberOfPieces is not Seam Cut's plus one per overlap split minus one per merge")
     check(fd.GetArray("OverlappingPieces").GetValue(0) == 0, "a piece still overlaps itself after splitting")
     flipped = fd.GetArray("FlippedTriangles").GetValue(0)
     check(flipped == 0, "Subdivide -> Flow -> Seam Cut -> Flatten: %d flipped triangles" % flipped)

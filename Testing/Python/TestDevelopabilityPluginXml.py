@@ -53,7 +53,7 @@ EXPECTED = {
     "DevelopabilityFlatten": {
         "label": "Developability Flatten", "header": "vtkDevelopabilityFlattenFilter.h",
         "groups": [("Flattening", ["BoundaryMode"]),
-                   ("Pieces", ["ResolveOverlaps", "GlueCracks", "CrackTolerance", "DistortionTolerance"]),
+                   ("Pieces", ["ResolveOverlaps", "GlueCracks", "CrackTolerance", "DistortionTolerance", "MergePieces"]),
                    ("Layout", ["PieceMargin"])],
         "advanced": {"CrackTolerance", "BoundaryMode"},
     },

@@ -18,43 +18,16 @@ namespace
 /// Per triangle: σ₁/σ₂ and σ₁σ₂ (signed) of the Jacobian of its map, and the flipped triangles.
 void measureTriangleDistortion(FlattenResult& result)
 {
-  const TriangleMesh& flat = result.mesh;
-  const Index nF = flat.numberOfFaces();
-  // --- distortion of each triangle's map ------------------------------------------------------
+  const Index nF = result.mesh.numberOfFaces();
   for (Index f = 0; f < nF; ++f)
   {
-    const Eigen::Vector3d p0 = flat.vertices.row(flat.faces(f, 0)).transpose();
-    const Eigen::Vector3d e1 = flat.vertices.row(flat.faces(f, 1)).transpose() - p0;
-    const Eigen::Vector3d e2 = flat.vertices.row(flat.faces(f, 2)).transpose() - p0;
-    // 3D edges in an orthonormal frame of the triangle's plane.
-    const Eigen::Vector3d x = e1.normalized();
-    const Eigen::Vector3d y = (e2 - e2.dot(x) * x).normalized();
-    Eigen::Matrix2d source;
-    source << e1.dot(x), e2.dot(x), e1.dot(y), e2.dot(y);
-    Eigen::Matrix2d target;
-    const Eigen::RowVector2d q0 = result.layout.row(flat.faces(f, 0));
-    target.col(0) = (result.layout.row(flat.faces(f, 1)) - q0).transpose();
-    target.col(1) = (result.layout.row(flat.faces(f, 2)) - q0).transpose();
-    const Eigen::Matrix2d jacobian = target * source.inverse();
-    const double determinant = jacobian.determinant();
-    // Singular values of a 2×2 matrix from its conformal and anti-conformal parts (no
-    // cancellation for nearly conformal maps): σ₁,₂ = |conformal| ± |anti-conformal|.
-    const double conformal =
-      0.5 * std::hypot(jacobian(0, 0) + jacobian(1, 1), jacobian(1, 0) - jacobian(0, 1));
-    const double antiConformal =
-      0.5 * std::hypot(jacobian(0, 0) - jacobian(1, 1), jacobian(1, 0) + jacobian(0, 1));
-    const double largest = conformal + antiConformal;
-    const double smallest = std::abs(conformal - antiConformal);
-    result.areaDistortion[f] = determinant;
-    if (!(determinant > 0.0))
+    const TriangleMap map = measureTriangleMap(result.mesh, result.layout, f);
+    result.areaDistortion[f] = map.areaRatio;
+    if (!(map.areaRatio > 0.0))
     {
       ++result.flippedTriangles;
-      result.quasiConformalDistortion[f] = std::numeric_limits<double>::infinity();
     }
-    else
-    {
-      result.quasiConformalDistortion[f] = largest / smallest;
-    }
+    result.quasiConformalDistortion[f] = map.quasiConformal;
     result.maxQuasiConformalDistortion =
       std::max(result.maxQuasiConformalDistortion, result.quasiConformalDistortion[f]);
   }
@@ -93,6 +66,35 @@ void measureLogConformalFactor(const FaceGeometry& geometry, FlattenResult& resu
 }
 
 } // namespace
+
+TriangleMap measureTriangleMap(const TriangleMesh& mesh, const Eigen::MatrixX2d& layout, Index f)
+{
+  const Eigen::Vector3d p0 = mesh.vertices.row(mesh.faces(f, 0)).transpose();
+  const Eigen::Vector3d e1 = mesh.vertices.row(mesh.faces(f, 1)).transpose() - p0;
+  const Eigen::Vector3d e2 = mesh.vertices.row(mesh.faces(f, 2)).transpose() - p0;
+  // 3D edges in an orthonormal frame of the triangle's plane.
+  const Eigen::Vector3d x = e1.normalized();
+  const Eigen::Vector3d y = (e2 - e2.dot(x) * x).normalized();
+  Eigen::Matrix2d source;
+  source << e1.dot(x), e2.dot(x), e1.dot(y), e2.dot(y);
+  Eigen::Matrix2d target;
+  const Eigen::RowVector2d q0 = layout.row(mesh.faces(f, 0));
+  target.col(0) = (layout.row(mesh.faces(f, 1)) - q0).transpose();
+  target.col(1) = (layout.row(mesh.faces(f, 2)) - q0).transpose();
+  const Eigen::Matrix2d jacobian = target * source.inverse();
+  TriangleMap map;
+  map.areaRatio = jacobian.determinant();
+  // Singular values of a 2×2 matrix from its conformal and anti-conformal parts (no
+  // cancellation for nearly conformal maps): σ₁,₂ = |conformal| ± |anti-conformal|.
+  const double conformal =
+    0.5 * std::hypot(jacobian(0, 0) + jacobian(1, 1), jacobian(1, 0) - jacobian(0, 1));
+  const double antiConformal =
+    0.5 * std::hypot(jacobian(0, 0) - jacobian(1, 1), jacobian(1, 0) + jacobian(0, 1));
+  map.quasiConformal = map.areaRatio > 0.0
+    ? (conformal + antiConformal) / std::abs(conformal - antiConformal)
+    : std::numeric_limits<double>::infinity();
+  return map;
+}
 
 void measureDistortion(FlattenResult& result)
 {

@@ -3,6 +3,7 @@
 #include "flatten/Distortion.h"
 #include "flatten/OverlapSplitting.h"
 #include "flatten/Packing.h"
+#include "flatten/PieceMerging.h"
 #include "flatten/Pieces.h"
 
 #include "developability/Errors.h"
@@ -60,17 +61,16 @@ void checkInput(
   }
 }
 
-/// The input with its cracks glued (§4.4, FlattenOptions::glueCracks), or as it is; the glued
-/// edges and their length into @p result.
+/// The input with its cracks glued (§4.4, FlattenOptions::glueCracks; @p identity: per input
+/// vertex, the 3D point it is a copy of), or as it is; the glued edges and their length into
+/// @p result.
 GluedMesh glueInput(const TriangleMesh& input, const FlattenOptions& options,
-  const std::vector<Index>& pointIdentity, FlattenResult& result)
+  const std::vector<Index>& identity, FlattenResult& result)
 {
   GluedMesh gluedInput;
   if (options.glueCracks)
   {
-    gluedInput = glueCracks(input,
-      pointIdentity.empty() ? mergeCoincidentVertices(input).inputToOutput : pointIdentity,
-      options);
+    gluedInput = glueCracks(input, identity, options);
     result.gluedCrackEdges = gluedInput.edges;
     result.gluedCrackLength = gluedInput.length;
   }
@@ -208,25 +208,30 @@ std::vector<std::vector<Index>> assembleParts(const PieceSet& inputSet,
   return numberOf;
 }
 
-/// result.patchId from the parts' numbers @p numberOf; returns per vertex of @p result its piece
-/// (−1: isolated).
-std::vector<Index> assignPatches(const PieceSet& inputSet,
-  const std::vector<PieceOutcome>& outcomes, const std::vector<std::vector<Index>>& numberOf,
-  Index numberOfFaces, FlattenResult& result)
+/// result.patchId from the parts' numbers @p numberOf.
+void assignPatches(const PieceSet& inputSet, const std::vector<PieceOutcome>& outcomes,
+  const std::vector<std::vector<Index>>& numberOf, Index numberOfFaces, FlattenResult& result)
 {
   const Index numberOfInputPieces = static_cast<Index>(outcomes.size());
   result.patchId.resize(static_cast<size_t>(numberOfFaces));
-  std::vector<Index> pieceOfVertex(static_cast<size_t>(result.mesh.numberOfVertices()), -1);
   for (Index p = 0; p < numberOfInputPieces; ++p)
   {
     for (Index i = 0; i < outcomes[p].mesh.numberOfFaces(); ++i)
     {
-      const Index f = inputSet.pieces[p].faces[i];
-      result.patchId[f] = numberOf[p][outcomes[p].set.patchId[i]];
-      for (int c = 0; c < 3; ++c)
-      {
-        pieceOfVertex[result.mesh.faces(f, c)] = result.patchId[f];
-      }
+      result.patchId[inputSet.pieces[p].faces[i]] = numberOf[p][outcomes[p].set.patchId[i]];
+    }
+  }
+}
+
+/// Per vertex of @p result its piece (−1: isolated).
+std::vector<Index> pieceOfEachVertex(const FlattenResult& result)
+{
+  std::vector<Index> pieceOfVertex(static_cast<size_t>(result.mesh.numberOfVertices()), -1);
+  for (Index f = 0; f < result.mesh.numberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      pieceOfVertex[result.mesh.faces(f, c)] = result.patchId[f];
     }
   }
   return pieceOfVertex;
@@ -251,8 +256,11 @@ FlattenResult flattenPieces(
     return result;
   }
 
+  // Per input vertex, the 3D point it is a copy of.
+  const std::vector<Index> identity =
+    pointIdentity.empty() ? mergeCoincidentVertices(input).inputToOutput : pointIdentity;
   // Crack gluing first; everything after works on the glued mesh.
-  const GluedMesh gluedInput = glueInput(input, options, pointIdentity, result);
+  const GluedMesh gluedInput = glueInput(input, options, identity, result);
   const TriangleMesh& mesh = gluedInput.mesh;
   result.mesh = mesh;
   result.originalVertex.resize(static_cast<size_t>(mesh.numberOfVertices()));
@@ -271,16 +279,19 @@ FlattenResult flattenPieces(
     assembleVertices(mesh, gluedConnectivity, parts, outcomes, result);
   const std::vector<std::vector<Index>> numberOf =
     assembleParts(inputSet, outcomes, globalOf, result);
-  const std::vector<Index> pieceOfVertex =
-    assignPatches(inputSet, outcomes, numberOf, mesh.numberOfFaces(), result);
+  assignPatches(inputSet, outcomes, numberOf, mesh.numberOfFaces(), result);
 
   for (Index& v : result.originalVertex)
   {
     v = gluedInput.inputVertex[v];
   }
+  if (options.mergePieces)
+  {
+    result.mergedPieces = mergeNeighbouringPieces(identity, options.distortionTolerance, result);
+  }
 
   measureDistortion(result);
-  packPieces(pieceOfVertex, result.numberOfPieces, options.pieceMargin, result.layout);
+  packPieces(pieceOfEachVertex(result), result.numberOfPieces, options.pieceMargin, result.layout);
   return result;
 }
 

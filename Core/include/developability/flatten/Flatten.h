@@ -6,7 +6,7 @@
 /// for a given cut), at true scale, pieces laid out side by side without touching.
 ///
 /// Per piece (a connected component of the input: the duplicated seam points of Seam Cut's output
-/// separate the pieces, nothing is merged):
+/// separate the pieces; only crack gluing and piece merging, below, join copies):
 /// 1. cotan Laplacian A (positive semi-definite), one sparse Cholesky factorization of its
 ///    interior block A_II, reused for every solve below;
 /// 2. Dirichlet-to-Neumann map: with boundary data u_B = 0, solve A_II u_I = −Ω_I (Ω: angle
@@ -28,6 +28,10 @@
 /// piece, whose two sides often lie on each other in the layout), every crack is zipped closed
 /// from its end while its two sides stay within CrackTolerance of each other, and the piece is
 /// flattened again, until no crack closes further (below, "Crack gluing").
+/// 6. piece merging: neighbouring pieces whose layouts already fit together along their common
+///    seam are joined there, smallest pieces first (the smaller moved rigidly onto the larger, the
+///    arc welded; kept when no triangle beside it flips or distorts beyond the worse piece or
+///    distortionTolerance and the union does not overlap itself): fewer pieces and shorter seams.
 /// Then the quality measures of each triangle's map f: 3D → 2D (singular values σ₁ ≥ σ₂ of its
 /// Jacobian) and a shelf packing of the pieces, each turned so that its principal axis is
 /// horizontal.
@@ -94,6 +98,9 @@ struct FlattenOptions
   double distortionTolerance = 0.001;
   /// Upper bound on the distortion slits per piece (the piece budget); ≥ 0.
   int maximumDistortionSlits = 20;
+  /// Piece merging (step 6): join neighbouring pieces whose layouts fit together along their
+  /// common seam (see the file comment).
+  bool mergePieces = true;
 };
 
 struct FlattenResult
@@ -130,9 +137,11 @@ struct FlattenResult
   /// not overlap itself (a locally injective map of a disk with a simple boundary is injective).
   std::vector<Index> boundaryCrossings;
   Index overlappingPieces = 0; ///< pieces with boundary crossings (after the splitting)
-  Index overlapSplits = 0; ///< paths cut to remove overlaps and kept: pieces = input pieces + this
+  /// Paths cut to remove overlaps and kept: pieces = input pieces + this − mergedPieces.
+  Index overlapSplits = 0;
   Index regluedSplits = 0; ///< further paths cut and then glued back (the merged piece fits)
   Index distortionSlits = 0; ///< slits cut to bring pieces within distortionTolerance (step 5a)
+  Index mergedPieces = 0;    ///< merges of neighbouring pieces (step 6)
   Index gluedCrackEdges = 0;    ///< seam edges closed by crack gluing (= input vertices merged)
   double gluedCrackLength = 0.0; ///< their total 3D length
 };
