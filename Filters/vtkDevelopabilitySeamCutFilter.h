@@ -8,7 +8,9 @@
  * the closed seam curves through those curved vertices, where the flow has gathered the
  * curvature, are cut first and in full (thinned to one edge wide; regions under 1 % of their
  * component's area are merged into their largest neighbour), so that each piece is one
- * developable patch; CutMode Punctures skips that step. Then a cut graph through all punctures, all boundary loops and, on surfaces of genus
+ * developable patch, and so is every edge across which the surface folds back onto itself
+ * (neighbouring unit normals N·N < −0.9: a fold no sheet can make inside a piece); CutMode
+ * Punctures skips that step. Then a cut graph through all punctures, all boundary loops and, on surfaces of genus
  * g > 0, a system of 2g loops makes every piece a topological disk, ready for flattening. Cut
  * paths are shortest paths for the edge weight |e| · (LengthWeight + RulingWeight · (1 − a_e)),
  * a_e ∈ [0, 1] the alignment of the edge with the ruling directions at its ends, so that seams

@@ -310,8 +310,10 @@
           Seams (default): the closed seam curves through the curved points (angle defect above
           AngleDefectThreshold), where the flow has gathered the curvature, are cut first and in
           full, thinned to one edge wide (regions under 1 % of their component's area join their
-          largest neighbour), so that every piece is one developable patch; the remaining
-          punctures, boundaries and handles are then joined as in Punctures. Punctures: one cut
+          largest neighbour), so that every piece is one developable patch, and so is every edge
+          across which the surface folds back onto itself (neighbouring normals N·N below -0.9:
+          a fold no sheet can make inside a piece); the remaining punctures, boundaries and
+          handles are then joined as in Punctures. Punctures: one cut
           graph through the punctures alone (a Steiner tree on a sphere). Default Seams.
         </Documentation>
       </IntVectorProperty>

@@ -301,7 +301,8 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
         }
         const Index f = readConnectivity.face(2 * e), g = readConnectivity.face(2 * e + 1);
         if (readGeometry.areas[f] > 0.0 && readGeometry.areas[g] > 0.0 &&
-          readGeometry.normals.row(f).dot(readGeometry.normals.row(g)) < -0.9)
+          readGeometry.normals.row(f).dot(readGeometry.normals.row(g)) <
+            foldNormalCosine)
         {
           ++folds;
         }

@@ -144,7 +144,8 @@ std::vector<Parameter> buildParameterTable()
   table.push_back(enumeration(C, "CutMode", cut.cutMode, static_cast<int>(CutMode::Punctures) + 1,
     &cutModeName,
     "Seams: cut every closed seam curve between curved vertices in full (one piece per "
-    "developable patch), then join the rest; Punctures: one tree through the punctures."));
+    "developable patch) and every fold (N·N < −0.9), then join the rest; Punctures: one tree "
+    "through the punctures."));
   table.push_back(number(C, "EnergyThreshold", R, cut.energyThreshold, 0.0, 1e9, "E", "",
     "Interior vertices whose DevelopabilityEnergy exceeds this (the paper's ε) are punctures the "
     "cut passes through."));

@@ -115,7 +115,8 @@ assert abs(m["mean_distance_pct"] - 100 * 0.1 / math.sqrt(5)) < 1e-6, m
 assert abs(m["max_distance_sym_pct"] - 100 * math.hypot(1.0, 0.1) / math.sqrt(5)) < 1e-6, m
 PY
 # A sheet folded by 170° along x = 0.5 (n = 4: four edges on the fold line): developable, so the
-# cut leaves it one piece, and the four fold edges inside it are folds (N·N = cos 170° < −0.9).
+# Punctures cut leaves it one piece, and the four fold edges inside it are folds
+# (N·N = cos 170° < −0.9); the default (Seams) cut cuts along them: two pieces, no fold inside.
 "$py" - "$work/folded.obj" <<'PY'
 import math, sys
 n, angle = 4, math.radians(170)
@@ -135,13 +136,21 @@ for j in range(n):
         lines += ["f %d %d %d" % (a, b, c), "f %d %d %d" % (a, c, d)]
 open(sys.argv[1], "w").write("\n".join(lines) + "\n")
 PY
-expect_status 0 "cut the folded sheet" "$cli" cut "$work/folded.obj" -o "$work/folded-cut.vtp"
+expect_status 0 "cut the folded sheet" "$cli" cut "$work/folded.obj" --cut-mode Punctures -o "$work/folded-cut.vtp"
 expect_status 0 "metrics of the folded sheet" "$cli" metrics "$work/folded-cut.vtp" --metrics-json "$work/folded.json"
 check "folds inside pieces" "$work/folded.json" <<'PY'
 import json, sys
 m = json.load(open(sys.argv[1]))
 assert m["pieces"] == 1 and m["seam_edges"] == 0, m
 assert m["folds_inside_pieces"] == 4 and m["tiny_pieces"] == 0, m
+PY
+expect_status 0 "cut the folded sheet along its fold" "$cli" cut "$work/folded.obj" -o "$work/folded-seams.vtp"
+expect_status 0 "metrics of the folded sheet cut along its fold" "$cli" metrics "$work/folded-seams.vtp" --metrics-json "$work/folded-seams.json"
+check "a fold is cut" "$work/folded-seams.json" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1]))
+assert m["pieces"] == 2 and m["seam_edges"] == 4, m
+assert m["folds_inside_pieces"] == 0 and m["tiny_pieces"] == 0, m
 PY
 
 # --- metrics against Examples/flow_metrics.py and the flow's TotalEnergy -------------------------

@@ -675,6 +675,33 @@ TEST(SeamCut, SeamsModeLeavesAFoldedSheetWhole)
   EXPECT_LT(r.pieceCurvature.at(0), 1e-12);
 }
 
+TEST(SeamCut, SeamsModeCutsAlongAFoldBackOnly)
+{
+  // A fold of 1.2 rad stays whole (above); folded by 170° (N·N = cos 170° < −0.9) the sheet
+  // folds back onto itself, which no sheet can do inside a piece: the n fold edges are cut, from
+  // boundary to boundary, into the two halves. Punctures mode keeps the former cut (none).
+  const int n = 8;
+  const TriangleMesh sheet = makeFoldedSheet(n, 170.0 * 3.14159265358979323846 / 180.0);
+  const SeamCutResult r = cutAlongSeams(sheet, zeroEnergy(sheet), noRulings);
+  expectValidCut(sheet, zeroEnergy(sheet), SeamCutOptions(), r);
+  EXPECT_EQ(r.foldEdges, n);
+  EXPECT_EQ(r.cutEdges, n);
+  EXPECT_EQ(r.numberOfPieces, 2);
+  EXPECT_TRUE(r.seamCurveEdges.empty());
+  for (const std::vector<Index>& seam : r.seams)
+  {
+    for (const Index v : seam)
+    {
+      EXPECT_NEAR(sheet.vertices(v, 0), 0.5, 1e-12) << "a cut vertex off the fold line";
+    }
+  }
+  SeamCutOptions punctures;
+  punctures.cutMode = CutMode::Punctures;
+  const SeamCutResult former = cutAlongSeams(sheet, zeroEnergy(sheet), noRulings, punctures);
+  EXPECT_EQ(former.foldEdges, 0);
+  EXPECT_EQ(former.numberOfPieces, 1);
+}
+
 TEST(SeamCut, SeamsModeOnCurvedMeshesGivesDisksWithoutSlivers)
 {
   // Everything curved (an icosphere: Ω ≈ 0.078 at every vertex) or random patches of curved

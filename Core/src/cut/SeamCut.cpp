@@ -144,6 +144,18 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
         result.seamCurveEdges.emplace_back(std::min(a, b), std::max(a, b));
       }
     }
+    // Folds: an interior edge across which the surface folds back onto itself is cut as well (a
+    // fold no sheet can make inside a piece); like a seam curve, in full with both ends sources.
+    for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+    {
+      if (!seamCurves[e] && !connectivity.isBoundaryEdge(e) &&
+        geometry.normals.row(connectivity.face(2 * e))
+            .dot(geometry.normals.row(connectivity.face(2 * e + 1))) < foldNormalCosine)
+      {
+        seamCurves[e] = 1;
+        ++result.foldEdges;
+      }
+    }
   }
 
   // Steps 1–4 (SeamCut.h): the cut graph through the punctures, the seam curves, the boundaries
@@ -152,6 +164,14 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
     cut::computeEdgeWeights(mesh, connectivity, rulingDirection, options);
   cut::CutSources sources =
     cut::selectSources(connectivity, components, vertexEnergy, angleDefect, options);
+  for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+  {
+    if (seamCurves[e]) // a seam curve's ends are sources already (curved or boundary), a fold's not
+    {
+      sources.isSource[connectivity.tail(2 * e)] = 1;
+      sources.isSource[connectivity.head(2 * e)] = 1;
+    }
+  }
   result.punctures = std::move(sources.punctures);
   const cut::ShortestPathForest forest =
     cut::shortestPathForest(connectivity, adjacency, weights.weight, sources.isSource);

@@ -4,6 +4,7 @@
 #include "mesh/DisjointSets.h"
 
 #include "developability/mesh/HalfedgeMesh.h"
+#include "developability/mesh/MeshGeometry.h"
 
 #include <Eigen/Geometry>
 
@@ -199,7 +200,7 @@ std::vector<Crack> findCracks(const ZippedPiece& state, const std::vector<Index>
         break;
       }
       if (boundaryEdgeNormal(current, connectivity, previous, a)
-            .dot(boundaryEdgeNormal(current, connectivity, previous, b)) < -0.9)
+            .dot(boundaryEdgeNormal(current, connectivity, previous, b)) < foldNormalCosine)
       {
         break; // gluing would make a fold inside the piece
       }

@@ -23,9 +23,6 @@ namespace
 {
 
 constexpr double twoPi = 6.283185307179586;
-/// Faces whose unit normals meet at N·N below this fold onto each other (as for crack gluing and
-/// the metrics' folds): a seam across such a fold is never joined.
-constexpr double foldCosine = -0.9;
 
 /// A piece while merging: its faces, its counter-clockwise boundary loop (vertices of the mesh
 /// as it is being welded), and what the acceptance of a merge compares with.
@@ -292,7 +289,7 @@ std::vector<Arc> PieceMerger::partsOf(Index s, const Arc& arc) const
       loopVertex(small, arc.sStart + i + 1));
     const Index bFace = faceWithEdge(loopVertex(large, arc.bStart + 1 - i),
       loopVertex(large, arc.bStart - i));
-    if (sFace < 0 || bFace < 0 || normals_.row(sFace).dot(normals_.row(bFace)) < foldCosine)
+    if (sFace < 0 || bFace < 0 || normals_.row(sFace).dot(normals_.row(bFace)) < foldNormalCosine)
     {
       close(i);
       start = i + 1;

@@ -7,9 +7,11 @@
 ///
 /// Construction (one pass over the whole mesh, components independent):
 /// 0. Seams mode (the default, CutMode): the seam curves, where the flow has gathered the
-///    curvature, are extracted (CutMode::Seams) and marked as cut; their vertices are sources of
-///    step 2 and their edges are never tree, cotree or candidate edges, so that steps 2–4 work on
-///    the surface cut open along them (each region between seam curves its own piece).
+///    curvature, are extracted (CutMode::Seams) and marked as cut, and so is every interior edge
+///    across which the surface folds back onto itself (N·N < foldNormalCosine: a fold no sheet
+///    can make inside a piece); their vertices are sources of step 2 and their edges are never
+///    tree, cotree or candidate edges, so that steps 2–4 work on the surface cut open along them
+///    (each region between seam curves its own piece, a fold a slit in it).
 /// 1. Edge weights w(e) = |e| · (lengthWeight + rulingWeight · (1 − a_e)), a_e ∈ [0, 1] the mean
 ///    alignment |⟨ê, r_v⟩| of the edge with the ruling directions r_v at its two ends, so that cuts
 ///    prefer to follow rulings.
@@ -118,6 +120,9 @@ struct SeamCutResult
   /// Seams mode: the input edges of the closed seam curves, as (low, high) vertex pairs (a subset
   /// of the cut); empty in Punctures mode.
   std::vector<std::pair<Index, Index>> seamCurveEdges;
+  /// Seams mode: the interior edges cut because the surface folds back across them (unit
+  /// normals N·N < foldNormalCosine), not on a seam curve; 0 in Punctures mode.
+  Index foldEdges = 0;
   /// Per piece: Σ|Ω_i| over the input vertices inside it (on neither the cut nor the boundary),
   /// the curvature its flattening must absorb (0 for a piece whose interior is flat, which then
   /// flattens isometrically).

@@ -14,6 +14,12 @@
 namespace developability
 {
 
+/// Two neighbouring faces whose unit normals meet at N·N below this fold onto each other (more
+/// than about 154°): a fold no sheet can make inside a piece. Seam Cut (Seams mode) cuts along
+/// such edges, crack gluing and piece merging never join across them, and the metrics count the
+/// ones left inside pieces.
+constexpr double foldNormalCosine = -0.9;
+
 /// Area, unit normal and the three tip angles of one triangle.
 struct TriangleGeometry
 {
