@@ -177,8 +177,10 @@ public:
   /**
    * Largest distance a point may move from its start position, as a fraction of the input's
    * bounding-box diagonal (a stiff penalty beyond it; so the result stays within about this
-   * distance of the input surface). The pure flow grows SPIKE vertices at horns, fins and
-   * fingertips; 0 turns the limit off (the paper's pure flow). Default 0.02; range [0, 1].
+   * distance of the input surface; a point that remeshing removes hands its start position to
+   * the point it merged into, so the input's tips and corners too stay within the limit of the
+   * result). The pure flow grows SPIKE vertices at horns, fins and fingertips; 0 turns the limit
+   * off (the paper's pure flow). Default 0.02; range [0, 1].
    */
   vtkSetClampMacro(MaximumDisplacement, double, 0.0, 1.0);
   vtkGetMacro(MaximumDisplacement, double);

@@ -146,8 +146,10 @@
           Largest distance a point may move from its start position, as a fraction of the input's
           bounding-box diagonal: a stiff penalty beyond it keeps the result within about this
           distance of the input surface (the pure flow grows needle-like SPIKE vertices at horns,
-          fins and fingertips, 4-7 % of the diagonal away on real meshes). 0 turns the limit off
-          (the paper's pure flow). Default 0.02; range [0, 1].
+          fins and fingertips, 4-7 % of the diagonal away on real meshes). A point that remeshing
+          removes hands its start position to the point it merged into, so the input's tips and
+          corners too stay within the limit of the result. 0 turns the limit off (the paper's
+          pure flow). Default 0.02; range [0, 1].
         </Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="FixedPointsArray" command="SetFixedPointsArray" number_of_elements="1" default_values="">

@@ -390,6 +390,32 @@ TEST(DevelopabilityFlow, DisplacementLimitPenaltyMatchesFiniteDifferences)
   EXPECT_EQ(displacementLimitPenalty(positions, anchor, 0.0, nullptr), 0.0);
 }
 
+TEST(DevelopabilityFlow, InheritedAnchorsOfTheDisplacementLimitMatchFiniteDifferences)
+{
+  // The vertices' own anchors plus 25 inherited ones on random owners (some owners several).
+  const Eigen::MatrixX3d anchor = Eigen::MatrixX3d::Random(40, 3);
+  const Eigen::MatrixX3d positions = anchor + 0.08 * Eigen::MatrixX3d::Random(40, 3);
+  const Eigen::MatrixX3d inherited = anchor.topRows(25) + 0.09 * Eigen::MatrixX3d::Random(25, 3);
+  std::vector<Index> owner(25);
+  for (Index k = 0; k < 25; ++k)
+  {
+    owner[k] = (7 * k) % 30;
+  }
+  const double limit = 0.07;
+  Eigen::MatrixX3d gradient = Eigen::MatrixX3d::Zero(40, 3);
+  const double value =
+    displacementLimitPenalty(positions, anchor, inherited, owner, limit, &gradient);
+  EXPECT_GT(value, displacementLimitPenalty(positions, anchor, limit, nullptr));
+  const Eigen::MatrixX3d reference = developability::testing::finiteDifferenceGradient(
+    [&](const Eigen::MatrixX3d& x)
+    { return displacementLimitPenalty(x, anchor, inherited, owner, limit, nullptr); },
+    positions, 1e-7);
+  EXPECT_LT(developability::testing::relativeError(gradient, reference), 1e-6);
+  // Without inherited anchors it is the plain penalty.
+  EXPECT_EQ(displacementLimitPenalty(positions, anchor, Eigen::MatrixX3d(0, 3), {}, limit, nullptr),
+    displacementLimitPenalty(positions, anchor, limit, nullptr));
+}
+
 TEST(DevelopabilityFlow, MaximumDisplacementBoundsHowFarVerticesMove)
 {
   const TriangleMesh mesh = perturbVertices(makeIcosphere(2), 0.02, 9);
@@ -414,6 +440,38 @@ TEST(DevelopabilityFlow, MaximumDisplacementBoundsHowFarVerticesMove)
   EXPECT_LT(held.totalEnergy, 0.7 * held.energyHistory.front()); // still more developable
   options.maximumDisplacement = -0.1;
   EXPECT_THROW(runDevelopabilityFlow(mesh, options), InvalidInputError);
+}
+
+TEST(DevelopabilityFlow, DisplacementLimitHoldsForVerticesThatRemeshingRemoves)
+{
+  // With remeshing at a large angle threshold, edge collapses remove input vertices; each hands
+  // its start position to the vertex it merged into, so every input vertex still has a result
+  // vertex within about the limit (the symmetric distance), not only every result vertex one.
+  TriangleMesh mesh = perturbVertices(makeIcosphere(2), 0.02, 9);
+  for (Index f = 0; f < mesh.numberOfFaces(); f += 40) // needles: b pulled next to a
+  {
+    const Index a = mesh.faces(f, 0), b = mesh.faces(f, 1);
+    mesh.vertices.row(b) = mesh.vertices.row(a) + 0.05 * (mesh.vertices.row(b) - mesh.vertices.row(a));
+  }
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 80;
+  options.subdivisionLevels = 0;
+  const Eigen::Vector3d extent =
+    mesh.vertices.colwise().maxCoeff() - mesh.vertices.colwise().minCoeff();
+  const double diagonal = extent.norm();
+  options.maximumDisplacement = 0.01;
+  const DevelopabilityFlowResult held = runDevelopabilityFlow(mesh, options);
+  ASSERT_GT(held.collapses, 0);
+  double farthest = 0.0; // input vertex to its nearest result vertex
+  for (Index v = 0; v < mesh.numberOfVertices(); ++v)
+  {
+    const double nearest =
+      (held.mesh.vertices.rowwise() - mesh.vertices.row(v)).rowwise().norm().minCoeff();
+    farthest = std::max(farthest, nearest / diagonal);
+  }
+  std::printf("%d collapses; farthest input vertex from the result: %.4f (limit 0.01)\n",
+    held.collapses, farthest);
+  EXPECT_LT(farthest, 1.1 * options.maximumDisplacement);
 }
 
 namespace

@@ -184,6 +184,7 @@ TEST(Remeshing, MeshWithoutSmallAnglesIsReturnedBitwise)
     {
       EXPECT_EQ(result.vertexSource[v], v);
     }
+    EXPECT_EQ(result.vertexDestination, result.vertexSource);
     EXPECT_FALSE(result.changed());
     EXPECT_EQ(result.remainingSmallAngles, 0);
     EXPECT_EQ(result.refusedFlips + result.refusedCollapses, 0);
@@ -208,6 +209,7 @@ TEST(Remeshing, IcosphereNeedleIsCollapsedOnceToTheMidpoint)
   EXPECT_EQ(connectivity.eulerCharacteristic(), 2);
   // The lower index survives at the midpoint; every other vertex is unmoved.
   EXPECT_EQ(outputOf(result, b), -1);
+  EXPECT_EQ(result.vertexDestination[b], outputOf(result, a));
   for (Index o = 0; o < result.mesh.numberOfVertices(); ++o)
   {
     const Index s = result.vertexSource[o];
@@ -656,6 +658,21 @@ TEST(Remeshing, RandomStressKeepsEveryInvariant)
             EXPECT_EQ(
               connectivity.numberOfBoundaryLoops(), baseConnectivity.numberOfBoundaryLoops());
             EXPECT_EQ(result.mesh.numberOfVertices(), noisy.numberOfVertices() - result.collapses);
+            // Every input vertex has its destination: itself when it survived, else a survivor.
+            ASSERT_EQ(static_cast<Index>(result.vertexDestination.size()), noisy.numberOfVertices());
+            Index removed = 0;
+            for (Index v = 0; v < noisy.numberOfVertices(); ++v)
+            {
+              const Index o = result.vertexDestination[v];
+              ASSERT_GE(o, 0);
+              ASSERT_LT(o, result.mesh.numberOfVertices());
+              removed += result.vertexSource[o] != v ? 1 : 0;
+            }
+            EXPECT_EQ(removed, result.collapses);
+            for (Index o = 0; o < result.mesh.numberOfVertices(); ++o)
+            {
+              EXPECT_EQ(result.vertexDestination[result.vertexSource[o]], o);
+            }
 
             // Small-corner accounting: a collapse removes at least one, a flip at least one or
             // none while raising its pair's smallest corner; none is created.

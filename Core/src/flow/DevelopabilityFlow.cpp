@@ -329,7 +329,8 @@ bool FlowRun::optimizeOnce(LevelState& level)
   // Objective: E(f) + displacement limit + w Σ a_i |f_i − f_i⁰|², fixed rows of the gradient
   // zeroed.
   FlowObjective flowObjective(
-    topology, state.anchor, state.fixed, options.fidelityWeight, options.maximumDisplacement);
+    topology, state.anchor, state.inheritedAnchor, state.inheritedOwner, state.fixed,
+    options.fidelityWeight, options.maximumDisplacement);
   const Objective objective = std::ref(flowObjective);
 
   OptimizerOptions optimizer = optimizerOptions(level);

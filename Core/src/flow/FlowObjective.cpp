@@ -37,9 +37,12 @@ TopologyState::TopologyState(const FlowState& state, EnergyType type)
 }
 
 FlowObjective::FlowObjective(const TopologyState& topology, const Eigen::MatrixX3d& anchor,
+  const Eigen::MatrixX3d& inheritedAnchor, const std::vector<Index>& inheritedOwner,
   const std::vector<char>& fixed, double fidelityWeight, double maximumDisplacement)
   : topology(topology)
   , anchor(anchor)
+  , inheritedAnchor(inheritedAnchor)
+  , inheritedOwner(inheritedOwner)
   , fixed(fixed)
   , weight(fidelityWeight)
   , maximumDisplacement(maximumDisplacement)
@@ -56,8 +59,8 @@ double FlowObjective::operator()(const Eigen::VectorXd& x, Eigen::VectorXd* grad
   double value =
     topology.energy->evaluate(positions, gradient ? &gradientMatrix : nullptr, nullptr);
   energyAtLastPoint = value;
-  value += displacementLimitPenalty(
-    positions, anchor, maximumDisplacement, gradient ? &gradientMatrix : nullptr);
+  value += displacementLimitPenalty(positions, anchor, inheritedAnchor, inheritedOwner,
+    maximumDisplacement, gradient ? &gradientMatrix : nullptr);
   if (weight > 0.0)
   {
     const Eigen::MatrixX3d displacement = positions - anchor;
@@ -84,8 +87,39 @@ double FlowObjective::operator()(const Eigen::VectorXd& x, Eigen::VectorXd* grad
   return value;
 }
 
+namespace
+{
+
+/// K max(0, |f_v − a| − d)², its gradient added to row v of @p gradient when given.
+double limitTerm(const Eigen::MatrixX3d& positions, Index v, const Eigen::RowVector3d& anchor,
+  double limit, Eigen::MatrixX3d* gradient)
+{
+  const Eigen::RowVector3d displacement = positions.row(v) - anchor;
+  const double distance = displacement.norm();
+  if (!(distance > limit))
+  {
+    return 0.0;
+  }
+  const double excess = distance - limit;
+  if (gradient)
+  {
+    gradient->row(v) += (2.0 * displacementLimitStiffness * excess / distance) * displacement;
+  }
+  return displacementLimitStiffness * excess * excess;
+}
+
+} // namespace
+
 double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3d& anchor,
   double limit, Eigen::MatrixX3d* gradient)
+{
+  return displacementLimitPenalty(
+    positions, anchor, Eigen::MatrixX3d(0, 3), std::vector<Index>(), limit, gradient);
+}
+
+double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3d& anchor,
+  const Eigen::MatrixX3d& inheritedAnchor, const std::vector<Index>& inheritedOwner, double limit,
+  Eigen::MatrixX3d* gradient)
 {
   if (!(limit > 0.0))
   {
@@ -94,17 +128,11 @@ double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::
   double penalty = 0.0;
   for (Index v = 0; v < static_cast<Index>(positions.rows()); ++v)
   {
-    const Eigen::RowVector3d displacement = positions.row(v) - anchor.row(v);
-    const double distance = displacement.norm();
-    if (distance > limit)
-    {
-      const double excess = distance - limit;
-      penalty += displacementLimitStiffness * excess * excess;
-      if (gradient)
-      {
-        gradient->row(v) += (2.0 * displacementLimitStiffness * excess / distance) * displacement;
-      }
-    }
+    penalty += limitTerm(positions, v, anchor.row(v), limit, gradient);
+  }
+  for (Index k = 0; k < static_cast<Index>(inheritedOwner.size()); ++k)
+  {
+    penalty += limitTerm(positions, inheritedOwner[k], inheritedAnchor.row(k), limit, gradient);
   }
   return penalty;
 }

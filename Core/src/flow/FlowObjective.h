@@ -38,10 +38,13 @@ struct TopologyState
 class FlowObjective
 {
 public:
-  /// The objective on @p topology with targets f⁰ = @p anchor (one row per vertex), vertices
-  /// marked in @p fixed held still, fidelity weight w = @p fidelityWeight and displacement limit
-  /// @p maximumDisplacement (0: none). Keeps references to the first three.
+  /// The objective on @p topology with targets f⁰ = @p anchor (one row per vertex), the
+  /// inherited anchors of the displacement limit (@p inheritedAnchor, of vertices
+  /// @p inheritedOwner; FlowState), vertices marked in @p fixed held still, fidelity weight
+  /// w = @p fidelityWeight and displacement limit @p maximumDisplacement (0: none). Keeps
+  /// references to the first five.
   FlowObjective(const TopologyState& topology, const Eigen::MatrixX3d& anchor,
+    const Eigen::MatrixX3d& inheritedAnchor, const std::vector<Index>& inheritedOwner,
     const std::vector<char>& fixed, double fidelityWeight, double maximumDisplacement);
 
   /// The value at the flat positions @p x, and its gradient into @p gradient when non-null.
@@ -55,6 +58,8 @@ public:
 private:
   const TopologyState& topology;
   const Eigen::MatrixX3d& anchor;
+  const Eigen::MatrixX3d& inheritedAnchor;
+  const std::vector<Index>& inheritedOwner;
   const std::vector<char>& fixed;
   const double weight;
   const double maximumDisplacement;

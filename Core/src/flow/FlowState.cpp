@@ -93,6 +93,30 @@ RemeshingResult remeshState(FlowState& state, double minimumAngle)
     faceOrigin[f] =
       it != oldFaceOrigin.end() && it->first == key ? it->second : originAtVertex[first];
   }
+  // Inherited anchors follow their owner; a removed vertex's own anchor joins them.
+  const Index oldVertices = state.mesh.numberOfVertices();
+  std::vector<Index> inheritedOwner;
+  std::vector<Eigen::RowVector3d> inherited;
+  for (Index k = 0; k < static_cast<Index>(state.inheritedOwner.size()); ++k)
+  {
+    inheritedOwner.push_back(result.vertexDestination[state.inheritedOwner[k]]);
+    inherited.push_back(state.inheritedAnchor.row(k));
+  }
+  for (Index v = 0; v < oldVertices; ++v)
+  {
+    const Index destination = result.vertexDestination[v];
+    if (destination >= 0 && result.vertexSource[destination] != v)
+    {
+      inheritedOwner.push_back(destination);
+      inherited.push_back(state.anchor.row(v));
+    }
+  }
+  state.inheritedAnchor.resize(static_cast<Index>(inherited.size()), 3);
+  for (size_t k = 0; k < inherited.size(); ++k)
+  {
+    state.inheritedAnchor.row(static_cast<Index>(k)) = inherited[k];
+  }
+  state.inheritedOwner.swap(inheritedOwner);
   state.mesh = result.mesh;
   state.fixed.swap(fixed);
   state.vertexOrigin.swap(vertexOrigin);

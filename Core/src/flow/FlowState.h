@@ -19,16 +19,23 @@ struct FlowState
   TriangleMesh mesh;
   std::vector<char> fixed; ///< per vertex
   Eigen::MatrixX3d anchor; ///< fidelity targets f⁰ per vertex
+  /// The start positions of the vertices remeshing collapsed away, each held by the displacement
+  /// limit to the vertex it merged into (inheritedOwner, one per row).
+  Eigen::MatrixX3d inheritedAnchor = Eigen::MatrixX3d(0, 3);
+  std::vector<Index> inheritedOwner;
   std::vector<Index> vertexOrigin;
   std::vector<Index> faceOrigin;
   bool connectivityChanged = false;
 };
 
 /// One 4-1 subdivision of the state: midpoints get the midpoint of their parents' anchors, are
-/// fixed when both parents are, and descend from their first parent; children from their parent.
+/// fixed when both parents are, and descend from their first parent; children from their parent
+/// (old vertices keep their numbers, and so their inherited anchors).
 void subdivideState(FlowState& state);
 
-/// Applies remeshSmallAngles() to the state. Returns the remeshing result's counts.
+/// Applies remeshSmallAngles() to the state: vertices follow their source; a collapsed-away
+/// vertex's anchor (and its inherited ones) pass to the vertex it merged into. Returns the
+/// remeshing result's counts.
 RemeshingResult remeshState(FlowState& state, double minimumAngle);
 
 } // namespace developability

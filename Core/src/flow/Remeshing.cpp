@@ -152,6 +152,7 @@ public:
   SmallAngleEditor(const TriangleMesh& mesh, const RemeshingOptions& options)
     : positions_(mesh.vertices)
     , vertexRemoved_(static_cast<size_t>(mesh.numberOfVertices()), 0)
+    , collapsedInto_(static_cast<size_t>(mesh.numberOfVertices()), -1)
     , fixed_(options.fixedVertices)
     , minimumAngle_(options.minimumAngle)
   {
@@ -237,6 +238,15 @@ public:
   }
 
   bool isRemoved(Index v) const { return vertexRemoved_[v] != 0; }
+  /// The vertex @p v is now: itself, or the kept endpoint of the collapses that removed it.
+  Index survivorOf(Index v) const
+  {
+    while (collapsedInto_[v] >= 0)
+    {
+      v = collapsedInto_[v];
+    }
+    return v;
+  }
 
 private:
   /// Drops dead faces, rebuilds the incidences and clears the touched marks.
@@ -551,6 +561,7 @@ private:
     }
     vertexFaces_[removed].clear();
     vertexRemoved_[removed] = 1;
+    collapsedInto_[removed] = kept;
     touched_[a] = 1;
     touched_[b] = 1;
     return true;
@@ -561,6 +572,7 @@ private:
   std::vector<char> faceAlive_;
   std::vector<std::vector<Index>> vertexFaces_;
   std::vector<char> vertexRemoved_;
+  std::vector<Index> collapsedInto_; ///< per vertex: the kept endpoint of its collapse, or −1
   std::vector<char> touched_;
   std::vector<char> fixed_;
   double minimumAngle_;
@@ -631,6 +643,7 @@ RemeshingResult remeshSmallAngles(const TriangleMesh& mesh, const RemeshingOptio
     {
       result.vertexSource[v] = v;
     }
+    result.vertexDestination = result.vertexSource;
     return result;
   }
 
@@ -668,6 +681,11 @@ RemeshingResult remeshSmallAngles(const TriangleMesh& mesh, const RemeshingOptio
       inputToOutput[v] = static_cast<Index>(result.vertexSource.size());
       result.vertexSource.push_back(v);
     }
+  }
+  result.vertexDestination.resize(static_cast<size_t>(nV));
+  for (Index v = 0; v < nV; ++v)
+  {
+    result.vertexDestination[v] = inputToOutput[editor.survivorOf(v)];
   }
   const Index nOut = static_cast<Index>(result.vertexSource.size());
   result.mesh.vertices.resize(nOut, 3);

@@ -74,7 +74,10 @@ struct DevelopabilityFlowOptions
   double fidelityWeight = 0.0;
   /// Displacement limit d, as a fraction of the input's bounding-box diagonal (0 = no limit): a
   /// stiff penalty displacementLimitPenalty() beyond d keeps every vertex within about d of its
-  /// start position (subdivided with the mesh), and so within about d of the input surface.
+  /// start position (subdivided with the mesh), and so within about d of the input surface; a
+  /// vertex that remeshing collapses away hands its start position to the vertex it merged into,
+  /// which then stays within about d of it too, so the input's tips and corners stay within d of
+  /// the result (the symmetric distance).
   /// The pure flow grows SPIKE vertices (§4.1, Fig. 9–10) at horns, fins and fingertips that end
   /// 3.7–6.8 % of the diagonal away (measured, default flow on spot, fish, hand, torus); with
   /// 0.02 every vertex stays within 2.0 % at a flat share 0–4 points lower.
@@ -132,6 +135,14 @@ constexpr double displacementLimitStiffness = 1e4;
 /// Adds its gradient to @p gradient when given (#V×3, not cleared). @p limit ≤ 0: 0.
 double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3d& anchor,
   double limit, Eigen::MatrixX3d* gradient);
+
+/// The same, plus K Σ_k max(0, |f_{o_k} − a_k| − d)² over the inherited anchors a_k =
+/// @p inheritedAnchor row k of the vertices o_k = @p inheritedOwner[k]: the start positions of the
+/// vertices that remeshing collapsed into o_k, so that the input's tips and corners stay within
+/// the limit of the result even where their own vertex is gone.
+double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::MatrixX3d& anchor,
+  const Eigen::MatrixX3d& inheritedAnchor, const std::vector<Index>& inheritedOwner, double limit,
+  Eigen::MatrixX3d* gradient);
 
 DevelopabilityFlowResult runDevelopabilityFlow(const TriangleMesh& input,
   const DevelopabilityFlowOptions& options, const Progress& progress = Progress());

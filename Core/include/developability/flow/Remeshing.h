@@ -30,6 +30,9 @@ struct RemeshingResult
   /// For each output vertex, the input vertex it comes from (the kept endpoint of a collapse);
   /// strictly increasing.
   std::vector<Index> vertexSource;
+  /// For each input vertex, the output vertex it became: itself, or the kept endpoint of the
+  /// collapse (or chain of collapses) that removed it. vertexDestination[vertexSource[o]] = o.
+  std::vector<Index> vertexDestination;
   Index flips = 0;
   Index collapses = 0;
   /// Small corners left in the output (refused operations, or deferred past maximumPasses).
