@@ -60,9 +60,8 @@ CutSources selectSources(const HalfedgeMesh& connectivity, const MeshComponents&
     {
       continue;
     }
-    if (!isBoundary[v] &&
-      (vertexEnergy[v] > options.energyThreshold ||
-        std::abs(angleDefect[v]) > options.angleDefectThreshold))
+    if ((!isBoundary[v] && vertexEnergy[v] > options.energyThreshold) ||
+      isCurvedVertex(components, angleDefect, options.angleDefectThreshold, v))
     {
       sources.punctures.push_back(v);
       isSource[v] = 1;

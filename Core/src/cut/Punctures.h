@@ -8,6 +8,7 @@
 #include "developability/cut/SeamCut.h"
 #include "developability/mesh/HalfedgeMesh.h"
 
+#include <cmath>
 #include <vector>
 
 namespace developability
@@ -29,6 +30,16 @@ struct CutSources
   std::vector<char> isSource;   ///< per vertex: puncture, boundary vertex or root
   std::vector<Index> punctures; ///< ascending (SeamCutResult::punctures)
 };
+
+/// A curved vertex: in a component, not on its boundary, |Ω| (@p angleDefect) above
+/// @p threshold (SeamCutOptions::angleDefectThreshold). Curved vertices are punctures, and the
+/// seam curves run through them.
+inline bool isCurvedVertex(const MeshComponents& components, const Eigen::VectorXd& angleDefect,
+  double threshold, Index v)
+{
+  return components.vertexComponent[v] >= 0 && !components.isBoundary[v] &&
+    std::abs(angleDefect[v]) > threshold;
+}
 
 /// The components of @p connectivity and which of their vertices lie on a boundary (§4.4).
 MeshComponents findComponents(const HalfedgeMesh& connectivity);

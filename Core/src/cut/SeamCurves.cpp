@@ -114,10 +114,7 @@ std::vector<char> extractSeamCurves(const HalfedgeMesh& connectivity,
   std::vector<char> curved(static_cast<size_t>(nV), 0);
   for (Index v = 0; v < nV; ++v)
   {
-    curved[v] = components.vertexComponent[v] >= 0 && !components.isBoundary[v] &&
-        std::abs(angleDefect[v]) > options.angleDefectThreshold
-      ? 1
-      : 0;
+    curved[v] = isCurvedVertex(components, angleDefect, options.angleDefectThreshold, v) ? 1 : 0;
   }
   // Candidates and their strength: the smaller |Ω| of the curved ends (a boundary end is no
   // weaker than the curved one).

@@ -1,10 +1,7 @@
 #include "flatten/DistortionSlits.h"
+#include "flatten/InteriorPaths.h"
 
 #include <cmath>
-#include <functional>
-#include <limits>
-#include <queue>
-#include <utility>
 
 namespace developability
 {
@@ -63,54 +60,16 @@ bool findDistortionSlit(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
   {
     return false;
   }
-  const Index nV = mesh.numberOfVertices();
-  const double infinity = std::numeric_limits<double>::infinity();
-  std::vector<double> distance(static_cast<size_t>(nV), infinity);
-  std::vector<Index> parentHalfedge(static_cast<size_t>(nV), -1);
-  using Entry = std::pair<double, Index>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  distance[source] = 0.0;
-  queue.emplace(0.0, source);
-  Index target = -1;
-  while (!queue.empty())
-  {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > distance[v])
+  // Cheapest for the cost length / curvature, ending at any boundary vertex.
+  return cheapestPathToBoundary(
+    connectivity, source,
+    [&](Index v, Index u)
     {
-      continue;
-    }
-    if (connectivity.isBoundaryVertex(v))
-    {
-      target = v; // the first boundary vertex reached ends the path
-      break;
-    }
-    const Index start = connectivity.vertexHalfedge(v);
-    Index h = start;
-    do
-    {
-      const Index u = connectivity.head(h);
       const double length = (mesh.vertices.row(u) - mesh.vertices.row(v)).norm();
       const double curvature = 0.5 * (std::abs(angleDefect[u]) + std::abs(angleDefect[v]));
-      const double candidate = d + length / (curvature + 1e-5);
-      if (candidate < distance[u])
-      {
-        distance[u] = candidate;
-        parentHalfedge[u] = h;
-        queue.emplace(candidate, u);
-      }
-      h = connectivity.rotateCounterClockwise(h);
-    } while (h != start);
-  }
-  if (target < 0)
-  {
-    return false;
-  }
-  for (Index v = target; v != source; v = connectivity.tail(parentHalfedge[v]))
-  {
-    path.push_back(parentHalfedge[v]);
-  }
-  return true;
+      return length / (curvature + 1e-5);
+    },
+    [](Index) { return true; }, path);
 }
 
 } // namespace flatten

@@ -1,6 +1,7 @@
 #include "flatten/OverlapSplitting.h"
 #include "flatten/Bff.h"
 #include "flatten/DistortionSlits.h"
+#include "flatten/InteriorPaths.h"
 #include "flatten/LayoutChecks.h"
 #include "flatten/TrialLayout.h"
 #include "mesh/DisjointSets.h"
@@ -14,7 +15,6 @@
 #include <limits>
 #include <numeric>
 #include <optional>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -24,83 +24,6 @@ namespace flatten
 {
 namespace
 {
-
-/// Shortest path (3D lengths) from @p source through interior vertices to a boundary vertex
-/// accepted by @p isTarget, over non-boundary edges; its halfedges (from the target back to the
-/// source) are appended to @p path. Returns false when there is none.
-template <typename IsTarget>
-bool shortestInteriorPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivity, Index source,
-  const std::vector<Index>& loopPosition, IsTarget isTarget, std::vector<Index>& path)
-{
-  using Entry = std::pair<double, Index>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  std::vector<std::pair<Index, double>> reached; // (vertex, distance), to find and reset
-  static thread_local std::vector<double> distance;
-  static thread_local std::vector<Index> parentHalfedge;
-  if (distance.size() != static_cast<size_t>(mesh.numberOfVertices()))
-  {
-    distance.assign(
-      static_cast<size_t>(mesh.numberOfVertices()), std::numeric_limits<double>::infinity());
-    parentHalfedge.assign(static_cast<size_t>(mesh.numberOfVertices()), -1);
-  }
-  std::vector<Index> visited{ source };
-  distance[source] = 0.0;
-  queue.emplace(0.0, source);
-  Index target = -1;
-  while (!queue.empty())
-  {
-    const auto [d, v] = queue.top();
-    queue.pop();
-    if (d > distance[v])
-    {
-      continue;
-    }
-    if (v != source && loopPosition[v] >= 0)
-    {
-      target = v; // only accepted boundary vertices are ever queued
-      break;
-    }
-    // Outgoing halfedges counter-clockwise (for a boundary vertex from the one after the
-    // boundary up to the boundary halfedge).
-    const Index start = connectivity.vertexHalfedge(v);
-    for (Index h = start; !connectivity.isBoundaryHalfedge(h);)
-    {
-      if (!connectivity.isBoundaryEdge(connectivity.edge(h)))
-      {
-        const Index u = connectivity.head(h);
-        const double candidate = d + (mesh.vertices.row(u) - mesh.vertices.row(v)).norm();
-        if ((loopPosition[u] < 0 || isTarget(loopPosition[u])) && candidate < distance[u])
-        {
-          if (std::isinf(distance[u]))
-          {
-            visited.push_back(u);
-          }
-          distance[u] = candidate;
-          parentHalfedge[u] = h;
-          queue.emplace(candidate, u);
-        }
-      }
-      h = connectivity.rotateCounterClockwise(h);
-      if (h == start)
-      {
-        break;
-      }
-    }
-  }
-  if (target >= 0)
-  {
-    for (Index v = target; v != source; v = connectivity.tail(parentHalfedge[v]))
-    {
-      path.push_back(parentHalfedge[v]);
-    }
-  }
-  for (const Index v : visited)
-  {
-    distance[v] = std::numeric_limits<double>::infinity();
-    parentHalfedge[v] = -1;
-  }
-  return target >= 0;
-}
 
 /// The halfedges (into @p path) of a path that splits @p piece so that boundary segments @p
 /// crossing.first and @p crossing.second end up in different pieces: the shortest interior path
@@ -137,8 +60,11 @@ bool findSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
     {
       continue;
     }
-    found = shortestInteriorPath(
-      mesh, connectivity, loop[(first + offset) % n], loopPosition, inOtherArc, path);
+    // Shortest in 3D length, ending on the other arc.
+    found = cheapestPathToBoundary(
+      connectivity, loop[(first + offset) % n],
+      [&](Index v, Index u) { return (mesh.vertices.row(u) - mesh.vertices.row(v)).norm(); },
+      [&](Index u) { return inOtherArc(loopPosition[u]); }, path);
   }
   for (Index m = 0; m < n; ++m)
   {
@@ -313,12 +239,13 @@ void PieceSplitter::relieveDistortion()
   {
     return;
   }
+  // Slits duplicate vertices but move none: face f keeps its 3D geometry throughout.
+  const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
   while (result.distortionSlits < options.maximumDistortionSlits && result.set.pieces.size() == 1)
   {
     const TriangleMesh& current = result.mesh;
     const HalfedgeMesh& connectivity = currentConnectivity();
     const Piece& piece = result.set.pieces.front();
-    const FaceGeometry geometry = computeFaceGeometry(current.vertices, current.faces);
     const PieceScale before = measurePieceScale(current, geometry, piece, result.layout);
     if (before.meanAbs <= options.distortionTolerance)
     {
@@ -347,9 +274,8 @@ void PieceSplitter::relieveDistortion()
     bool better = result.set.pieces.size() == 1;
     if (better)
     {
-      const FaceGeometry slitGeometry = computeFaceGeometry(result.mesh.vertices, result.mesh.faces);
       const PieceScale after =
-        measurePieceScale(result.mesh, slitGeometry, result.set.pieces.front(), result.layout);
+        measurePieceScale(result.mesh, geometry, result.set.pieces.front(), result.layout);
       better = after.meanAbs < before.meanAbs && countFlippedTriangles(result.mesh, result.layout) == 0;
     }
     if (!better)
