@@ -125,7 +125,21 @@ def report(records):
                 r["mean_abs_log_conformal_factor"], r["max_abs_log_conformal_factor"],
                 r["max_distance_pct"], r["max_distance_sym_pct"]))
         lines.append("")
+        # The pattern before the seam curves, distortion slits, piece merging and fold cut (the
+        # cut through the punctures alone at an angle defect threshold of 0.05 rad, no slits):
+        # pieces, seam length, mean |log σ|, measured on the same flow.
+        baseline = {"bunny": (42, 22.3, 0.0213), "spot_low_resolution": (57, 29.6, 0.0061),
+                    "fish_low_resolution": (11, 16.3, 0.0270), "hand_lowres": (19, 5.52, 0.0192),
+                    "torus": (1, 6.00, 0.299)}
         for r in patterns:
+            if r["mesh"] in baseline:
+                pieces, seam, mean = baseline[r["mesh"]]
+                targets.append(("%s pattern: pieces ≤ %d and seam length ≤ %.3g (before), mean "
+                                "\\|log σ\\| ≤ %.4f" % (r["mesh"], pieces, seam, mean),
+                                "%d, %.3g, %.4f" % (r["pieces"], r["seam_length"],
+                                                    r["mean_abs_log_conformal_factor"]),
+                                r["pieces"] <= pieces and r["seam_length"] <= seam and
+                                r["mean_abs_log_conformal_factor"] <= mean))
             targets.append(("%s pattern: mean \\|log σ\\| ≤ 0.005, max ≤ 0.05" % r["mesh"],
                             "%.4f, %.3f" % (r["mean_abs_log_conformal_factor"], r["max_abs_log_conformal_factor"]),
                             r["mean_abs_log_conformal_factor"] <= 0.005 and r["max_abs_log_conformal_factor"] <= 0.05))
