@@ -8,7 +8,8 @@
 # again when Flatten gained DistortionTolerance (distortion slits, default 0.001), and when it
 # gained MergePieces (default on: neighbouring pieces joined where their layouts fit), and when Seam
 # Cut's Seams mode began to cut along folds, and when the displacement limit began to hold the
-# start positions of collapsed-away vertices. One file per VTK version
+# start positions of collapsed-away vertices, and when piece merging gained its second stage. One
+# file per VTK version
 # (ReferenceOutputs-vtk<major>.<minor>.sha256): VTK 9.1's OBJ reader splits the icosphere's points
 # differently from 9.2's (496 against 462 coincident points to merge), so the merged meshes and
 # every result after them differ between the two. metrics.json is compared without the entries

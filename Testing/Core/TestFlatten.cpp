@@ -939,3 +939,47 @@ TEST(Flatten, PiecesAreNotJoinedAcrossAFold)
     }
   }
 }
+
+TEST(Flatten, SmallPieceOnACurvedSeamIsFlattenedAgainWithItsNeighbour)
+{
+  // A saddle sheet with a small corner piece cut off along a path through saddle points: no run
+  // of the seam fits rigidly (the layouts' angles overlap at its points), so the first stage
+  // leaves two pieces; the second welds the small piece along the whole seam and flattens the
+  // union again, which stays within mergeDistortionBudget.
+  const int n = 24; // the small piece: 2 × 2 cells, under 1 % of the sheet
+  const TriangleMesh sheet = makeSheet(
+    n, n, [](double s, double t) { return Eigen::Vector3d(s, t, 0.15 * (s * s - t * t)); });
+  const HalfedgeMesh connectivity(sheet.faces, sheet.numberOfVertices());
+  const auto inCorner = [&](Index f)
+  {
+    const Eigen::RowVector3d centre = (sheet.vertices.row(sheet.faces(f, 0)) +
+      sheet.vertices.row(sheet.faces(f, 1)) + sheet.vertices.row(sheet.faces(f, 2))) / 3.0;
+    return centre.x() > 0.5 && centre.x() < 0.5 + 2.0 / n && centre.y() < 2.0 / n;
+  };
+  std::vector<char> seam(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+  for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+  {
+    seam[e] = !connectivity.isBoundaryEdge(e) &&
+      inCorner(connectivity.face(2 * e)) != inCorner(connectivity.face(2 * e + 1));
+  }
+  const EdgeCutResult cut = cutAlongEdges(sheet, connectivity, seam);
+  FlattenOptions options; // the merging alone: no distortion slits, no overlap splits
+  options.distortionTolerance = 0.0;
+  options.resolveOverlaps = false;
+  FlattenOptions rigidOnly = options;
+  rigidOnly.mergeDistortionBudget = 0.0;
+  const FlattenResult first = flattenPieces(cut.mesh, rigidOnly, cut.originalVertex);
+  ASSERT_EQ(first.numberOfPieces, 2) << "the seam fits rigidly after all";
+  EXPECT_EQ(first.mergedPieces, 0);
+  const FlattenResult r = flattenPieces(cut.mesh, options, cut.originalVertex);
+  EXPECT_EQ(r.numberOfPieces, 1);
+  EXPECT_EQ(r.mergedPieces, 1);
+  EXPECT_EQ(r.mesh.numberOfVertices(), sheet.numberOfVertices());
+  EXPECT_EQ(r.flippedTriangles, 0);
+  EXPECT_EQ(r.overlappingPieces, 0);
+  EXPECT_LE(r.meanAbsLogConformalFactor, FlattenOptions().mergeDistortionBudget);
+  expectEveryPieceIsADisk(r);
+  FlattenOptions bad;
+  bad.mergeDistortionBudget = -1.0;
+  EXPECT_THROW(flattenPieces(cut.mesh, bad, cut.originalVertex), InvalidInputError);
+}

@@ -44,6 +44,10 @@ void checkInput(
   {
     throw InvalidInputError("distortionTolerance must be finite and non-negative");
   }
+  if (!std::isfinite(options.mergeDistortionBudget) || options.mergeDistortionBudget < 0.0)
+  {
+    throw InvalidInputError("mergeDistortionBudget must be finite and non-negative");
+  }
   if (options.maximumDistortionSlits < 0)
   {
     throw InvalidInputError("maximumDistortionSlits must be non-negative");
@@ -287,7 +291,8 @@ FlattenResult flattenPieces(
   }
   if (options.mergePieces)
   {
-    result.mergedPieces = mergeNeighbouringPieces(identity, options.distortionTolerance, result);
+    result.mergedPieces = mergeNeighbouringPieces(identity, options.distortionTolerance,
+      options.mergeDistortionBudget, options.boundaryMode, result);
   }
 
   measureDistortion(result);

@@ -2,6 +2,8 @@
 #include "flatten/Distortion.h"
 #include "flatten/LayoutChecks.h"
 #include "flatten/Pieces.h"
+#include "flatten/TrialLayout.h"
+#include "flatten/DistortionSlits.h"
 
 #include "developability/mesh/HalfedgeMesh.h"
 #include "developability/mesh/MeshGeometry.h"
@@ -23,6 +25,9 @@ namespace
 {
 
 constexpr double twoPi = 6.283185307179586;
+/// The second stage works on pieces under this share of the largest piece's area (the metrics'
+/// "pieces under 1 % of the largest").
+constexpr double smallPieceFraction = 0.01;
 
 /// A piece while merging: its faces, its counter-clockwise boundary loop (vertices of the mesh
 /// as it is being welded), and what the acceptance of a merge compares with.
@@ -81,6 +86,10 @@ public:
   PieceMerger(const std::vector<Index>& identity, double tolerance, FlattenResult& result);
   /// One pass over the pieces, smallest first; returns the merges made.
   Index mergePass();
+  /// One pass of the second stage over the small pieces (under smallPieceFraction of the largest
+  /// piece's area), smallest first: each is flattened again together with a neighbour (see
+  /// mergeNeighbouringPieces); returns the merges made.
+  Index reflattenPass(double budget, BoundaryMode mode);
   /// result's vertices without the welded ones, its pieces renumbered by their smallest face.
   void finish();
 
@@ -104,6 +113,12 @@ private:
   Index faceWithEdge(Index a, Index b) const;
   /// Moves piece @p s onto arc.partner, welds the arc and keeps it when acceptable.
   bool tryMerge(Index s, const Arc& arc);
+  /// Welds piece @p s to arc.partner along the whole arc, flattens the union again and keeps it
+  /// when it stays within @p budget (mean |log σ|; max 10 × budget) without crossing or flip.
+  bool tryReflatten(Index s, const Arc& arc, double budget, BoundaryMode mode);
+  /// The loop edges of the live pieces that do not overlap, by the identities of their ends;
+  /// returns those pieces, smallest first.
+  std::vector<Index> indexLoopEdges();
 
   const std::vector<Index>& identity_;
   const double tolerance_;
@@ -490,7 +505,7 @@ bool PieceMerger::tryMerge(Index s, const Arc& arc)
   return true;
 }
 
-Index PieceMerger::mergePass()
+std::vector<Index> PieceMerger::indexLoopEdges()
 {
   const Index numberOfGroups = static_cast<Index>(groups_.size());
   loopEdges_.clear();
@@ -516,6 +531,146 @@ Index PieceMerger::mergePass()
         std::make_pair(groups_[b].area, groups_[b].smallestFace);
     });
   touched_.assign(static_cast<size_t>(numberOfGroups), 0);
+  return order;
+}
+
+Index PieceMerger::reflattenPass(double budget, BoundaryMode mode)
+{
+  const std::vector<Index> order = indexLoopEdges();
+  double largest = 0.0;
+  for (const Index g : order)
+  {
+    largest = std::max(largest, groups_[g].area);
+  }
+  Index merges = 0;
+  for (const Index s : order)
+  {
+    if (touched_[s] || !(groups_[s].area < smallPieceFraction * largest))
+    {
+      continue;
+    }
+    for (const Arc& arc : arcsOf(s))
+    {
+      if (tryReflatten(s, arc, budget, mode))
+      {
+        ++merges;
+        break;
+      }
+    }
+  }
+  return merges;
+}
+
+bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryMode mode)
+{
+  Group& small = groups_[s];
+  Group& large = groups_[arc.partner];
+  const Index nS = static_cast<Index>(small.loop.size());
+  const Index nB = static_cast<Index>(large.loop.size());
+  const Index k = std::min<Index>(arc.edges, std::min(nS, nB) - 1);
+  if (k < 1 || nS + nB - 2 * k < 3)
+  {
+    return false;
+  }
+  // The union as a mesh of its own: the small piece's arc vertices welded to the large one's.
+  TriangleMesh& mesh = result_.mesh;
+  std::unordered_map<Index, Index> weld;
+  for (Index i = 0; i <= k; ++i)
+  {
+    weld[loopVertex(small, arc.sStart + i)] = loopVertex(large, arc.bStart + 1 - i);
+  }
+  const auto welded = [&](Index v)
+  {
+    const auto found = weld.find(v);
+    return found == weld.end() ? v : found->second;
+  };
+  std::vector<Index> faces = large.faces;
+  faces.insert(faces.end(), small.faces.begin(), small.faces.end());
+  std::unordered_map<Index, Index> localOf;
+  std::vector<Index> globalOf;
+  TriangleMesh together;
+  together.faces.resize(static_cast<Index>(faces.size()), 3);
+  for (Index q = 0; q < static_cast<Index>(faces.size()); ++q)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const Index v = welded(mesh.faces(faces[q], c));
+      const auto [entry, added] = localOf.emplace(v, static_cast<Index>(globalOf.size()));
+      if (added)
+      {
+        globalOf.push_back(v);
+      }
+      together.faces(q, c) = entry->second;
+    }
+  }
+  together.vertices.resize(static_cast<Index>(globalOf.size()), 3);
+  for (Index v = 0; v < static_cast<Index>(globalOf.size()); ++v)
+  {
+    together.vertices.row(v) = mesh.vertices.row(globalOf[v]);
+  }
+  TrialLayout trial;
+  if (!flattenAsOnePiece(together, mode, trial) || trial.boundaryCrossings > 0 ||
+    trial.flippedTriangles > 0)
+  {
+    return false;
+  }
+  Piece piece;
+  piece.faces.resize(faces.size());
+  std::iota(piece.faces.begin(), piece.faces.end(), 0);
+  const PieceScale scale = measurePieceScale(together,
+    computeFaceGeometry(together.vertices, together.faces), piece, trial.positions);
+  if (!(scale.meanAbs <= budget) || !(scale.logScale.cwiseAbs().maxCoeff() <= 10.0 * budget))
+  {
+    return false;
+  }
+
+  // Kept: the small piece's faces point to the welded vertices, the union takes its new layout.
+  for (const Index f : small.faces)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      mesh.faces(f, c) = welded(mesh.faces(f, c));
+    }
+  }
+  for (Index v = 0; v < static_cast<Index>(globalOf.size()); ++v)
+  {
+    result_.layout.row(globalOf[v]) = trial.positions.row(v);
+  }
+  for (Index i = 0; i <= k; ++i)
+  {
+    const Index from = loopVertex(small, arc.sStart + i), to = loopVertex(large, arc.bStart + 1 - i);
+    removed_[from] = 1;
+    facesAt_[to].insert(facesAt_[to].end(), facesAt_[from].begin(), facesAt_[from].end());
+    facesAt_[from].clear();
+  }
+  large.faces = std::move(faces);
+  large.loop.clear();
+  for (const Index v : trial.boundary)
+  {
+    large.loop.push_back(globalOf[v]);
+  }
+  large.area += small.area;
+  large.smallestFace = std::min(large.smallestFace, small.smallestFace);
+  large.worstLogArea = 0.0;
+  large.worstQuasiConformal = 1.0;
+  for (const Index f : large.faces)
+  {
+    const TriangleMap map = measureTriangleMap(mesh, result_.layout, f);
+    large.worstLogArea = std::max(large.worstLogArea, std::abs(0.5 * std::log(map.areaRatio)));
+    large.worstQuasiConformal = std::max(large.worstQuasiConformal, map.quasiConformal);
+  }
+  large.closingCorrection = trial.closingCorrection;
+  small.alive = false;
+  small.faces.clear();
+  small.loop.clear();
+  touched_[s] = 1;
+  touched_[arc.partner] = 1;
+  return true;
+}
+
+Index PieceMerger::mergePass()
+{
+  const std::vector<Index> order = indexLoopEdges();
   Index merges = 0;
   for (const Index s : order)
   {
@@ -609,8 +764,8 @@ void PieceMerger::finish()
 
 } // namespace
 
-Index mergeNeighbouringPieces(
-  const std::vector<Index>& identity, double tolerance, FlattenResult& result)
+Index mergeNeighbouringPieces(const std::vector<Index>& identity, double tolerance,
+  double reflattenBudget, BoundaryMode mode, FlattenResult& result)
 {
   if (result.numberOfPieces < 2)
   {
@@ -618,9 +773,22 @@ Index mergeNeighbouringPieces(
   }
   PieceMerger merger(identity, tolerance, result);
   Index merges = 0;
-  for (Index pass = merger.mergePass(); pass > 0; pass = merger.mergePass())
+  const auto rigidPasses = [&]()
   {
-    merges += pass;
+    for (Index pass = merger.mergePass(); pass > 0; pass = merger.mergePass())
+    {
+      merges += pass;
+    }
+  };
+  rigidPasses();
+  if (reflattenBudget > 0.0)
+  {
+    for (Index pass = merger.reflattenPass(reflattenBudget, mode); pass > 0;
+         pass = merger.reflattenPass(reflattenBudget, mode))
+    {
+      merges += pass;
+      rigidPasses();
+    }
   }
   merger.finish();
   return merges;
