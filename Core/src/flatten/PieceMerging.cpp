@@ -572,6 +572,19 @@ bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryM
   {
     return false;
   }
+  // Never across a fold (as the first stage).
+  for (Index i = 0; i < k; ++i)
+  {
+    const Index sFace = faceWithEdge(loopVertex(small, arc.sStart + i),
+      loopVertex(small, arc.sStart + i + 1));
+    const Index bFace = faceWithEdge(loopVertex(large, arc.bStart + 1 - i),
+      loopVertex(large, arc.bStart - i));
+    if (sFace < 0 || bFace < 0 ||
+      normals_.row(sFace).dot(normals_.row(bFace)) < foldNormalCosine)
+    {
+      return false;
+    }
+  }
   // The union as a mesh of its own: the small piece's arc vertices welded to the large one's.
   TriangleMesh& mesh = result_.mesh;
   std::unordered_map<Index, Index> weld;

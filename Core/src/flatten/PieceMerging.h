@@ -30,7 +30,8 @@ namespace flatten
 /// The union of two disks glued along one boundary arc is a disk. Repeated until nothing merges.
 /// Then, when @p reflattenBudget > 0, a second stage for the pieces under 1 % of the largest
 /// piece's area that found no rigid fit (their seams are curved): smallest first, each is welded
-/// to a neighbour along their whole common arc and the union is flattened again (BFF, @p mode);
+/// to a neighbour along their whole common arc (unless the faces fold across one of its edges)
+/// and the union is flattened again (BFF, @p mode);
 /// the union is kept when it neither crosses itself nor flips a triangle and its mean |log σ|
 /// stays ≤ @p reflattenBudget and its max ≤ 10 × @p reflattenBudget; after each such pass the
 /// rigid passes run again. Returns the number of merges (each lowers result.numberOfPieces by
