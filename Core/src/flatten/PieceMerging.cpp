@@ -111,6 +111,33 @@ private:
   double angleSum(Index v) const;
   /// The face with the (boundary) edge from @p a to @p b, −1 when there is none.
   Index faceWithEdge(Index a, Index b) const;
+  /// Do the faces of @p small and @p large fold onto each other (N·N < foldNormalCosine) across
+  /// edge @p i of @p arc (or is one of them missing)?
+  bool foldsAcross(const Group& small, const Group& large, const Arc& arc, Index i) const
+  {
+    const Index sFace =
+      faceWithEdge(loopVertex(small, arc.sStart + i), loopVertex(small, arc.sStart + i + 1));
+    const Index bFace =
+      faceWithEdge(loopVertex(large, arc.bStart + 1 - i), loopVertex(large, arc.bStart - i));
+    return sFace < 0 || bFace < 0 ||
+      normals_.row(sFace).dot(normals_.row(bFace)) < foldNormalCosine;
+  }
+  /// Vertex @p from (of a piece being merged) becomes @p to: removed, its faces now around @p to.
+  void weldVertex(Index from, Index to)
+  {
+    removed_[from] = 1;
+    facesAt_[to].insert(facesAt_[to].end(), facesAt_[from].begin(), facesAt_[from].end());
+    facesAt_[from].clear();
+  }
+  /// Piece @p s is now part of piece @p partner: both done for this pass.
+  void retire(Index s, Index partner)
+  {
+    groups_[s].alive = false;
+    groups_[s].faces.clear();
+    groups_[s].loop.clear();
+    touched_[s] = 1;
+    touched_[partner] = 1;
+  }
   /// Moves piece @p s onto arc.partner, welds the arc and keeps it when acceptable.
   bool tryMerge(Index s, const Arc& arc);
   /// Welds piece @p s to arc.partner along the whole arc, flattens the union again and keeps it
@@ -300,11 +327,7 @@ std::vector<Arc> PieceMerger::partsOf(Index s, const Arc& arc) const
   };
   for (Index i = 0; i < k; ++i)
   {
-    const Index sFace = faceWithEdge(loopVertex(small, arc.sStart + i),
-      loopVertex(small, arc.sStart + i + 1));
-    const Index bFace = faceWithEdge(loopVertex(large, arc.bStart + 1 - i),
-      loopVertex(large, arc.bStart - i));
-    if (sFace < 0 || bFace < 0 || normals_.row(sFace).dot(normals_.row(bFace)) < foldNormalCosine)
+    if (foldsAcross(small, large, arc, i))
     {
       close(i);
       start = i + 1;
@@ -484,10 +507,7 @@ bool PieceMerger::tryMerge(Index s, const Arc& arc)
   // Kept.
   for (Index i = 0; i <= k; ++i)
   {
-    removed_[sArc[i]] = 1;
-    facesAt_[bArc[i]].insert(
-      facesAt_[bArc[i]].end(), facesAt_[sArc[i]].begin(), facesAt_[sArc[i]].end());
-    facesAt_[sArc[i]].clear();
+    weldVertex(sArc[i], bArc[i]);
   }
   large.faces.insert(large.faces.end(), small.faces.begin(), small.faces.end());
   large.loop = std::move(loop);
@@ -497,11 +517,7 @@ bool PieceMerger::tryMerge(Index s, const Arc& arc)
   large.worstQuasiConformal =
     std::max({ large.worstQuasiConformal, small.worstQuasiConformal, worstQuasiConformal });
   large.closingCorrection = std::max(large.closingCorrection, small.closingCorrection);
-  small.alive = false;
-  small.faces.clear();
-  small.loop.clear();
-  touched_[s] = 1;
-  touched_[arc.partner] = 1;
+  retire(s, arc.partner);
   return true;
 }
 
@@ -575,12 +591,7 @@ bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryM
   // Never across a fold (as the first stage).
   for (Index i = 0; i < k; ++i)
   {
-    const Index sFace = faceWithEdge(loopVertex(small, arc.sStart + i),
-      loopVertex(small, arc.sStart + i + 1));
-    const Index bFace = faceWithEdge(loopVertex(large, arc.bStart + 1 - i),
-      loopVertex(large, arc.bStart - i));
-    if (sFace < 0 || bFace < 0 ||
-      normals_.row(sFace).dot(normals_.row(bFace)) < foldNormalCosine)
+    if (foldsAcross(small, large, arc, i))
     {
       return false;
     }
@@ -651,10 +662,7 @@ bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryM
   }
   for (Index i = 0; i <= k; ++i)
   {
-    const Index from = loopVertex(small, arc.sStart + i), to = loopVertex(large, arc.bStart + 1 - i);
-    removed_[from] = 1;
-    facesAt_[to].insert(facesAt_[to].end(), facesAt_[from].begin(), facesAt_[from].end());
-    facesAt_[from].clear();
+    weldVertex(loopVertex(small, arc.sStart + i), loopVertex(large, arc.bStart + 1 - i));
   }
   large.faces = std::move(faces);
   large.loop.clear();
@@ -673,11 +681,7 @@ bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryM
     large.worstQuasiConformal = std::max(large.worstQuasiConformal, map.quasiConformal);
   }
   large.closingCorrection = trial.closingCorrection;
-  small.alive = false;
-  small.faces.clear();
-  small.loop.clear();
-  touched_[s] = 1;
-  touched_[arc.partner] = 1;
+  retire(s, arc.partner);
   return true;
 }
 
