@@ -39,6 +39,7 @@ add_library(DevelopabilityCore STATIC
   src/flatten/OverlapSplitting.cpp
   src/flatten/Packing.cpp
   src/flatten/PieceMerging.cpp
+  src/flatten/PieceReflattening.cpp
   src/flatten/Pieces.cpp
   src/flatten/TrialLayout.cpp
   src/pattern/BoundaryLoops.cpp

@@ -1,19 +1,16 @@
 #include "flatten/PieceMerging.h"
 #include "flatten/Distortion.h"
 #include "flatten/LayoutChecks.h"
+#include "flatten/PieceMerger.h"
 #include "flatten/Pieces.h"
-#include "flatten/TrialLayout.h"
-#include "flatten/DistortionSlits.h"
 
 #include "developability/mesh/HalfedgeMesh.h"
 #include "developability/mesh/MeshGeometry.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <numeric>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -21,50 +18,8 @@ namespace developability
 {
 namespace flatten
 {
-namespace
+namespace merging
 {
-
-constexpr double twoPi = 6.283185307179586;
-/// The second stage works on pieces under this share of the largest piece's area (the metrics'
-/// "pieces under 1 % of the largest").
-constexpr double smallPieceFraction = 0.01;
-
-/// A piece while merging: its faces, its counter-clockwise boundary loop (vertices of the mesh
-/// as it is being welded), and what the acceptance of a merge compares with.
-struct Group
-{
-  std::vector<Index> faces;
-  std::vector<Index> loop;
-  double area = 0.0;
-  Index smallestFace = 0;
-  double worstLogArea = 0.0;         ///< max |½ log area ratio| over its triangles
-  double worstQuasiConformal = 1.0;  ///< max σ₁/σ₂ over its triangles
-  double closingCorrection = 0.0;
-  Index crossings = 0;               ///< boundary crossings (such a piece is left alone)
-  bool alive = true;
-};
-
-/// An arc shared by piece S (the smaller) and piece B: S's loop edges at positions sStart …
-/// sStart+edges−1 are copies of B's loop edges at positions bStart, bStart−1, …, reversed
-/// (consistently oriented disks run along a common seam in opposite directions).
-struct Arc
-{
-  Index partner = -1;
-  Index sStart = 0;
-  Index bStart = 0;
-  Index edges = 0;
-  double length = 0.0;
-};
-
-struct EdgeKeyHash
-{
-  size_t operator()(const std::pair<Index, Index>& key) const
-  {
-    return std::hash<std::uint64_t>()(
-      (static_cast<std::uint64_t>(static_cast<std::uint32_t>(key.first)) << 32) |
-      static_cast<std::uint32_t>(key.second));
-  }
-};
 
 /// The angle of face @p f of @p mesh at its vertex @p v in @p layout.
 double layoutAngle(const TriangleMesh& mesh, const Eigen::MatrixX2d& layout, Index f, Index v)
@@ -78,86 +33,6 @@ double layoutAngle(const TriangleMesh& mesh, const Eigen::MatrixX2d& layout, Ind
   const Eigen::RowVector2d b = layout.row(mesh.faces(f, (c + 2) % 3)) - layout.row(v);
   return std::atan2(std::abs(a.x() * b.y() - a.y() * b.x()), a.dot(b));
 }
-
-/// Piece merging over result (see mergeNeighbouringPieces).
-class PieceMerger
-{
-public:
-  PieceMerger(const std::vector<Index>& identity, double tolerance, FlattenResult& result);
-  /// One pass over the pieces, smallest first; returns the merges made.
-  Index mergePass();
-  /// One pass of the second stage over the small pieces (under smallPieceFraction of the largest
-  /// piece's area), smallest first: each is flattened again together with a neighbour (see
-  /// mergeNeighbouringPieces); returns the merges made.
-  Index reflattenPass(double budget, BoundaryMode mode);
-  /// result's vertices without the welded ones, its pieces renumbered by their smallest face.
-  void finish();
-
-private:
-  Index identityOf(Index v) const { return identity_[result_.originalVertex[v]]; }
-  Index loopVertex(const Group& g, Index position) const
-  {
-    const Index n = static_cast<Index>(g.loop.size());
-    return g.loop[((position % n) + n) % n];
-  }
-  /// The longest arc that piece @p s shares with each larger neighbour, longest first.
-  std::vector<Arc> arcsOf(Index s) const;
-  /// The sub-arcs of @p arc (of piece @p s) to try, longest first: the whole arc when the layout
-  /// angles of the two pieces add up to 2π (within tolerance) at each of its inner vertices,
-  /// otherwise the runs between the vertices where they do not (gluing there would bend the
-  /// pattern), at most maximumParts; never the whole loop of either piece.
-  std::vector<Arc> partsOf(Index s, const Arc& arc) const;
-  /// The layout angles of the faces around @p v.
-  double angleSum(Index v) const;
-  /// The face with the (boundary) edge from @p a to @p b, −1 when there is none.
-  Index faceWithEdge(Index a, Index b) const;
-  /// Do the faces of @p small and @p large fold onto each other (N·N < foldNormalCosine) across
-  /// edge @p i of @p arc (or is one of them missing)?
-  bool foldsAcross(const Group& small, const Group& large, const Arc& arc, Index i) const
-  {
-    const Index sFace =
-      faceWithEdge(loopVertex(small, arc.sStart + i), loopVertex(small, arc.sStart + i + 1));
-    const Index bFace =
-      faceWithEdge(loopVertex(large, arc.bStart + 1 - i), loopVertex(large, arc.bStart - i));
-    return sFace < 0 || bFace < 0 ||
-      normals_.row(sFace).dot(normals_.row(bFace)) < foldNormalCosine;
-  }
-  /// Vertex @p from (of a piece being merged) becomes @p to: removed, its faces now around @p to.
-  void weldVertex(Index from, Index to)
-  {
-    removed_[from] = 1;
-    facesAt_[to].insert(facesAt_[to].end(), facesAt_[from].begin(), facesAt_[from].end());
-    facesAt_[from].clear();
-  }
-  /// Piece @p s is now part of piece @p partner: both done for this pass.
-  void retire(Index s, Index partner)
-  {
-    groups_[s].alive = false;
-    groups_[s].faces.clear();
-    groups_[s].loop.clear();
-    touched_[s] = 1;
-    touched_[partner] = 1;
-  }
-  /// Moves piece @p s onto arc.partner, welds the arc and keeps it when acceptable.
-  bool tryMerge(Index s, const Arc& arc);
-  /// Welds piece @p s to arc.partner along the whole arc, flattens the union again and keeps it
-  /// when it stays within @p budget (mean |log σ|; max 10 × budget) without crossing or flip.
-  bool tryReflatten(Index s, const Arc& arc, double budget, BoundaryMode mode);
-  /// The loop edges of the live pieces that do not overlap, by the identities of their ends;
-  /// returns those pieces, smallest first.
-  std::vector<Index> indexLoopEdges();
-
-  const std::vector<Index>& identity_;
-  const double tolerance_;
-  FlattenResult& result_;
-  std::vector<Group> groups_;
-  std::vector<std::vector<Index>> facesAt_; ///< per vertex, the faces around it
-  std::vector<char> removed_;               ///< per vertex: welded to another copy
-  std::vector<char> touched_;               ///< per group: merged in this pass
-  Eigen::MatrixX3d normals_;                ///< per face, its unit normal in 3D
-  std::unordered_map<std::pair<Index, Index>, std::vector<std::pair<Index, Index>>, EdgeKeyHash>
-    loopEdges_; ///< (identity of tail, of head) → (group, loop position)
-};
 
 PieceMerger::PieceMerger(
   const std::vector<Index>& identity, double tolerance, FlattenResult& result)
@@ -550,141 +425,6 @@ std::vector<Index> PieceMerger::indexLoopEdges()
   return order;
 }
 
-Index PieceMerger::reflattenPass(double budget, BoundaryMode mode)
-{
-  const std::vector<Index> order = indexLoopEdges();
-  double largest = 0.0;
-  for (const Index g : order)
-  {
-    largest = std::max(largest, groups_[g].area);
-  }
-  Index merges = 0;
-  for (const Index s : order)
-  {
-    if (touched_[s] || !(groups_[s].area < smallPieceFraction * largest))
-    {
-      continue;
-    }
-    for (const Arc& arc : arcsOf(s))
-    {
-      if (tryReflatten(s, arc, budget, mode))
-      {
-        ++merges;
-        break;
-      }
-    }
-  }
-  return merges;
-}
-
-bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryMode mode)
-{
-  Group& small = groups_[s];
-  Group& large = groups_[arc.partner];
-  const Index nS = static_cast<Index>(small.loop.size());
-  const Index nB = static_cast<Index>(large.loop.size());
-  const Index k = std::min<Index>(arc.edges, std::min(nS, nB) - 1);
-  if (k < 1 || nS + nB - 2 * k < 3)
-  {
-    return false;
-  }
-  // Never across a fold (as the first stage).
-  for (Index i = 0; i < k; ++i)
-  {
-    if (foldsAcross(small, large, arc, i))
-    {
-      return false;
-    }
-  }
-  // The union as a mesh of its own: the small piece's arc vertices welded to the large one's.
-  TriangleMesh& mesh = result_.mesh;
-  std::unordered_map<Index, Index> weld;
-  for (Index i = 0; i <= k; ++i)
-  {
-    weld[loopVertex(small, arc.sStart + i)] = loopVertex(large, arc.bStart + 1 - i);
-  }
-  const auto welded = [&](Index v)
-  {
-    const auto found = weld.find(v);
-    return found == weld.end() ? v : found->second;
-  };
-  std::vector<Index> faces = large.faces;
-  faces.insert(faces.end(), small.faces.begin(), small.faces.end());
-  std::unordered_map<Index, Index> localOf;
-  std::vector<Index> globalOf;
-  TriangleMesh together;
-  together.faces.resize(static_cast<Index>(faces.size()), 3);
-  for (Index q = 0; q < static_cast<Index>(faces.size()); ++q)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      const Index v = welded(mesh.faces(faces[q], c));
-      const auto [entry, added] = localOf.emplace(v, static_cast<Index>(globalOf.size()));
-      if (added)
-      {
-        globalOf.push_back(v);
-      }
-      together.faces(q, c) = entry->second;
-    }
-  }
-  together.vertices.resize(static_cast<Index>(globalOf.size()), 3);
-  for (Index v = 0; v < static_cast<Index>(globalOf.size()); ++v)
-  {
-    together.vertices.row(v) = mesh.vertices.row(globalOf[v]);
-  }
-  TrialLayout trial;
-  if (!flattenAsOnePiece(together, mode, trial) || trial.boundaryCrossings > 0 ||
-    trial.flippedTriangles > 0)
-  {
-    return false;
-  }
-  Piece piece;
-  piece.faces.resize(faces.size());
-  std::iota(piece.faces.begin(), piece.faces.end(), 0);
-  const PieceScale scale = measurePieceScale(together,
-    computeFaceGeometry(together.vertices, together.faces), piece, trial.positions);
-  if (!(scale.meanAbs <= budget) || !(scale.logScale.cwiseAbs().maxCoeff() <= 10.0 * budget))
-  {
-    return false;
-  }
-
-  // Kept: the small piece's faces point to the welded vertices, the union takes its new layout.
-  for (const Index f : small.faces)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      mesh.faces(f, c) = welded(mesh.faces(f, c));
-    }
-  }
-  for (Index v = 0; v < static_cast<Index>(globalOf.size()); ++v)
-  {
-    result_.layout.row(globalOf[v]) = trial.positions.row(v);
-  }
-  for (Index i = 0; i <= k; ++i)
-  {
-    weldVertex(loopVertex(small, arc.sStart + i), loopVertex(large, arc.bStart + 1 - i));
-  }
-  large.faces = std::move(faces);
-  large.loop.clear();
-  for (const Index v : trial.boundary)
-  {
-    large.loop.push_back(globalOf[v]);
-  }
-  large.area += small.area;
-  large.smallestFace = std::min(large.smallestFace, small.smallestFace);
-  large.worstLogArea = 0.0;
-  large.worstQuasiConformal = 1.0;
-  for (const Index f : large.faces)
-  {
-    const TriangleMap map = measureTriangleMap(mesh, result_.layout, f);
-    large.worstLogArea = std::max(large.worstLogArea, std::abs(0.5 * std::log(map.areaRatio)));
-    large.worstQuasiConformal = std::max(large.worstQuasiConformal, map.quasiConformal);
-  }
-  large.closingCorrection = trial.closingCorrection;
-  retire(s, arc.partner);
-  return true;
-}
-
 Index PieceMerger::mergePass()
 {
   const std::vector<Index> order = indexLoopEdges();
@@ -778,8 +518,8 @@ void PieceMerger::finish()
     result_.overlappingPieces += group.crossings > 0 ? 1 : 0;
   }
 }
+} // namespace merging
 
-} // namespace
 
 Index mergeNeighbouringPieces(const std::vector<Index>& identity, double tolerance,
   double reflattenBudget, BoundaryMode mode, FlattenResult& result)
@@ -788,7 +528,7 @@ Index mergeNeighbouringPieces(const std::vector<Index>& identity, double toleran
   {
     return 0;
   }
-  PieceMerger merger(identity, tolerance, result);
+  merging::PieceMerger merger(identity, tolerance, result);
   Index merges = 0;
   const auto rigidPasses = [&]()
   {
