@@ -157,8 +157,8 @@ public:
    * the larger one along the longest stretch of their seam whose layout angles add up to a full
    * turn; the seam points there become one point, and the merge is kept when no triangle beside
    * the seam flips or distorts beyond the worse of the two pieces (or DistortionTolerance) and
-   * the merged piece does not overlap itself. Then a piece under 1 % of the largest that found no
-   * such fit is welded to a neighbour along their whole seam and the union flattened again, kept
+   * the merged piece does not overlap itself. Then a piece that found no such fit (smallest
+   * first) is welded to a neighbour along their whole seam and the union flattened again, kept
    * when its mean |log scale| stays within 0.003 (max 0.03) without overlap or flip. Fewer
    * pieces, shorter seams. Counted in MergedPieces. Default on.
    */

@@ -879,7 +879,8 @@ TEST(Flatten, CreasedAssemblyIsJoinedAlongOneCreaseEdgeOnly)
 TEST(Flatten, MergingKeepsACurvedPatternFreeOfOverlapsAndFlips)
 {
   // A bumpy sphere cut into many patches: the merges never flip a triangle, never make a piece
-  // overlap itself, keep every piece a disk and leave the distortion where it was.
+  // overlap itself and keep every piece a disk; the rigid stage leaves the distortion where it
+  // was, the second stage keeps it within its budget.
   const TriangleMesh sphere = perturbVertices(makeIcosphere(3), 0.005, 11);
   const SeamCutResult cut = cutAlongSeams(
     sphere, Eigen::VectorXd::Zero(sphere.numberOfVertices()), Eigen::MatrixX3d());
@@ -887,22 +888,33 @@ TEST(Flatten, MergingKeepsACurvedPatternFreeOfOverlapsAndFlips)
   FlattenOptions separate;
   separate.mergePieces = false;
   const FlattenResult before = flattenPieces(cut.mesh, separate, cut.originalVertex);
+  FlattenOptions rigidOnly;
+  rigidOnly.mergeDistortionBudget = 0.0;
+  const FlattenResult rigid = flattenPieces(cut.mesh, rigidOnly, cut.originalVertex);
   const FlattenResult r = flattenPieces(cut.mesh, FlattenOptions(), cut.originalVertex);
-  EXPECT_GT(r.mergedPieces, 0);
-  EXPECT_EQ(r.numberOfPieces, before.numberOfPieces - r.mergedPieces);
-  EXPECT_EQ(r.flippedTriangles, 0);
-  EXPECT_EQ(r.overlappingPieces, 0);
-  expectEveryPieceIsADisk(r);
-  EXPECT_LE(r.maxQuasiConformalDistortion,
+  for (const FlattenResult* merged : { &rigid, &r })
+  {
+    EXPECT_GT(merged->mergedPieces, 0);
+    EXPECT_EQ(merged->numberOfPieces, before.numberOfPieces - merged->mergedPieces);
+    EXPECT_EQ(merged->flippedTriangles, 0);
+    EXPECT_EQ(merged->overlappingPieces, 0);
+    expectEveryPieceIsADisk(*merged);
+  }
+  EXPECT_LE(rigid.maxQuasiConformalDistortion,
     std::max(before.maxQuasiConformalDistortion, std::exp(2.0 * FlattenOptions().distortionTolerance)) *
       (1.0 + 1e-12));
-  EXPECT_LE(r.meanAbsLogConformalFactor, before.meanAbsLogConformalFactor + 1e-3);
-  std::printf("bumpy sphere: %d pieces cut, %d flattened without merging, %d merged into %d; "
-              "mean |log σ| %.5f -> %.5f, max QC %.4f -> %.4f\n",
+  EXPECT_LE(rigid.meanAbsLogConformalFactor, before.meanAbsLogConformalFactor + 1e-3);
+  EXPECT_LE(r.numberOfPieces, rigid.numberOfPieces);
+  EXPECT_LE(r.meanAbsLogConformalFactor, FlattenOptions().mergeDistortionBudget);
+  std::printf("bumpy sphere: %d pieces cut, %d flattened without merging, %d merged rigidly into "
+              "%d, %d in all into %d; mean |log σ| %.5f -> %.5f -> %.5f, max QC %.4f -> %.4f -> "
+              "%.4f\n",
     static_cast<int>(cut.numberOfPieces), static_cast<int>(before.numberOfPieces),
+    static_cast<int>(rigid.mergedPieces), static_cast<int>(rigid.numberOfPieces),
     static_cast<int>(r.mergedPieces), static_cast<int>(r.numberOfPieces),
-    before.meanAbsLogConformalFactor, r.meanAbsLogConformalFactor,
-    before.maxQuasiConformalDistortion, r.maxQuasiConformalDistortion);
+    before.meanAbsLogConformalFactor, rigid.meanAbsLogConformalFactor,
+    r.meanAbsLogConformalFactor, before.maxQuasiConformalDistortion,
+    rigid.maxQuasiConformalDistortion, r.maxQuasiConformalDistortion);
 }
 
 TEST(Flatten, PiecesAreNotJoinedAcrossAFold)
@@ -982,4 +994,54 @@ TEST(Flatten, SmallPieceOnACurvedSeamIsFlattenedAgainWithItsNeighbour)
   FlattenOptions bad;
   bad.mergeDistortionBudget = -1.0;
   EXPECT_THROW(flattenPieces(cut.mesh, bad, cut.originalVertex), InvalidInputError);
+}
+
+TEST(Flatten, HalvesOfAGentleSaddleAreFlattenedAgainAsOneWithinTheBudget)
+{
+  // A saddle sheet cut into two equal halves along x = 0.5: the halves' layout angles overlap
+  // along the seam (angle sums over 2π), so no run fits rigidly. The second stage takes pieces of
+  // any size: on a gentle saddle the union flattens within mergeDistortionBudget and is kept; on
+  // a steep one it does not and the halves stay apart.
+  const int n = 12;
+  for (const double amplitude : { 0.05, 0.6 })
+  {
+    const TriangleMesh sheet = makeSheet(n, n,
+      [&](double s, double t) { return Eigen::Vector3d(s, t, amplitude * (s * s - t * t)); });
+    const HalfedgeMesh connectivity(sheet.faces, sheet.numberOfVertices());
+    const auto leftHalf = [&](Index f)
+    {
+      return (sheet.vertices(sheet.faces(f, 0), 0) + sheet.vertices(sheet.faces(f, 1), 0) +
+        sheet.vertices(sheet.faces(f, 2), 0)) / 3.0 < 0.5;
+    };
+    std::vector<char> seam(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+    for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+    {
+      seam[e] = !connectivity.isBoundaryEdge(e) &&
+        leftHalf(connectivity.face(2 * e)) != leftHalf(connectivity.face(2 * e + 1));
+    }
+    const EdgeCutResult cut = cutAlongEdges(sheet, connectivity, seam);
+    ASSERT_EQ(cut.mesh.numberOfVertices(), sheet.numberOfVertices() + n + 1);
+    FlattenOptions options; // the merging alone: no distortion slits, no overlap splits
+    options.distortionTolerance = 0.0;
+    options.resolveOverlaps = false;
+    FlattenOptions rigidOnly = options;
+    rigidOnly.mergeDistortionBudget = 0.0;
+    const FlattenResult first = flattenPieces(cut.mesh, rigidOnly, cut.originalVertex);
+    ASSERT_EQ(first.numberOfPieces, 2) << amplitude << ": the seam fits rigidly after all";
+    const FlattenResult r = flattenPieces(cut.mesh, options, cut.originalVertex);
+    EXPECT_EQ(r.flippedTriangles, 0) << amplitude;
+    EXPECT_EQ(r.overlappingPieces, 0) << amplitude;
+    expectEveryPieceIsADisk(r);
+    if (amplitude < 0.1)
+    {
+      EXPECT_EQ(r.numberOfPieces, 1) << amplitude;
+      EXPECT_EQ(r.mesh.numberOfVertices(), sheet.numberOfVertices()) << amplitude;
+      EXPECT_LE(r.meanAbsLogConformalFactor, options.mergeDistortionBudget) << amplitude;
+    }
+    else
+    {
+      EXPECT_EQ(r.numberOfPieces, 2) << amplitude << ": the union is beyond the budget";
+      EXPECT_EQ(r.mergedPieces, 0) << amplitude;
+    }
+  }
 }

@@ -2,7 +2,7 @@
 /// @file PieceMerger.h
 /// The state of piece merging (PieceMerging.h), private to Core: the pieces being merged with
 /// their boundary loops, and the passes of its two stages. PieceMerging.cpp holds the rigid
-/// stage and the driver, PieceReflattening.cpp the second stage (a small piece flattened again
+/// stage and the driver, PieceReflattening.cpp the second stage (a piece flattened again
 /// together with a neighbour).
 
 #include "developability/flatten/Flatten.h"
@@ -22,9 +22,6 @@ namespace merging
 {
 
 constexpr double twoPi = 6.283185307179586;
-/// The second stage works on pieces under this share of the largest piece's area (the metrics'
-/// "pieces under 1 % of the largest").
-constexpr double smallPieceFraction = 0.01;
 
 /// A piece while merging: its faces, its counter-clockwise boundary loop (vertices of the mesh
 /// as it is being welded), and what the acceptance of a merge compares with.
@@ -73,8 +70,7 @@ public:
   PieceMerger(const std::vector<Index>& identity, double tolerance, FlattenResult& result);
   /// One pass over the pieces, smallest first; returns the merges made.
   Index mergePass();
-  /// One pass of the second stage over the small pieces (under smallPieceFraction of the largest
-  /// piece's area), smallest first: each is flattened again together with a neighbour (see
+  /// One pass of the second stage over the pieces, smallest first: each is flattened again together with a neighbour (see
   /// mergeNeighbouringPieces); returns the merges made.
   Index reflattenPass(double budget, BoundaryMode mode);
   /// result's vertices without the welded ones, its pieces renumbered by their smallest face.

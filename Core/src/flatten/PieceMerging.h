@@ -28,8 +28,8 @@ namespace flatten
 ///   ends), and the merged boundary has no crossing segments (so the union does not overlap
 ///   itself, as for every piece; pieces that overlap already are left alone).
 /// The union of two disks glued along one boundary arc is a disk. Repeated until nothing merges.
-/// Then, when @p reflattenBudget > 0, a second stage for the pieces under 1 % of the largest
-/// piece's area that found no rigid fit (their seams are curved): smallest first, each is welded
+/// Then, when @p reflattenBudget > 0, a second stage for the pieces that found no rigid fit
+/// (their seams are curved): smallest first, each is welded
 /// to a neighbour along their whole common arc (unless the faces fold across one of its edges)
 /// and the union is flattened again (BFF, @p mode);
 /// the union is kept when it neither crosses itself nor flips a triangle and its mean |log σ|

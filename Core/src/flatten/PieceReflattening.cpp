@@ -21,16 +21,10 @@ namespace merging
 
 Index PieceMerger::reflattenPass(double budget, BoundaryMode mode)
 {
-  const std::vector<Index> order = indexLoopEdges();
-  double largest = 0.0;
-  for (const Index g : order)
-  {
-    largest = std::max(largest, groups_[g].area);
-  }
   Index merges = 0;
-  for (const Index s : order)
+  for (const Index s : indexLoopEdges())
   {
-    if (touched_[s] || !(groups_[s].area < smallPieceFraction * largest))
+    if (touched_[s])
     {
       continue;
     }

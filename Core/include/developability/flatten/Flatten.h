@@ -32,8 +32,8 @@
 ///    seam are joined there, smallest pieces first (the smaller moved rigidly onto the larger, the
 ///    arc welded; kept when no triangle beside it flips or distorts beyond the worse piece or
 ///    distortionTolerance and the union does not overlap itself): fewer pieces and shorter seams;
-///    then a piece under 1 % of the largest that found no such fit is flattened again together
-///    with a neighbour, kept within mergeDistortionBudget.
+///    then a piece that found no such fit is flattened again together with a neighbour, kept
+///    within mergeDistortionBudget.
 /// Then the quality measures of each triangle's map f: 3D → 2D (singular values σ₁ ≥ σ₂ of its
 /// Jacobian) and a shelf packing of the pieces, each turned so that its principal axis is
 /// horizontal.
@@ -103,8 +103,7 @@ struct FlattenOptions
   /// Piece merging (step 6): join neighbouring pieces whose layouts fit together along their
   /// common seam (see the file comment).
   bool mergePieces = true;
-  /// Piece merging, second stage: a piece under 1 % of the largest piece's area that found no
-  /// rigid fit is welded to a neighbour along their whole common seam and the union flattened
+  /// Piece merging, second stage: a piece that found no rigid fit (smallest first) is welded to a neighbour along their whole common seam and the union flattened
   /// again; kept when the union's mean |log σ| stays ≤ this (its max ≤ 10 × this), without a
   /// crossing or a flip. 0 turns the stage off; ≥ 0.
   double mergeDistortionBudget = 0.003;
