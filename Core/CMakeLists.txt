@@ -44,6 +44,7 @@ add_library(DevelopabilityCore STATIC
   src/flatten/TrialLayout.cpp
   src/pattern/BoundaryLoops.cpp
   src/pattern/CuttingPattern.cpp
+  src/pattern/DxfWriter.cpp
   src/pattern/GlueTabs.cpp
   src/pattern/PatternGeometry.cpp
   src/pattern/ScoreLines.cpp

@@ -3,6 +3,7 @@ set(classes
   vtkDevelopabilityAlgorithm
   vtkDevelopabilityFlattenFilter
   vtkDevelopabilityFlowFilter
+  vtkDevelopabilityPatternWriter
   vtkDevelopabilitySeamCutFilter
   vtkDevelopabilitySubdivideFilter)
 

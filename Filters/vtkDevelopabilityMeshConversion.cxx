@@ -1,5 +1,7 @@
 #include "vtkDevelopabilityMeshConversion.h"
 
+#include "vtkDevelopabilityArrayNames.h"
+
 #include "developability/Errors.h"
 
 #include "vtkCellArray.h"
@@ -14,6 +16,11 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkTriangleFilter.h"
+
+#include <array>
+#include <cmath>
+#include <map>
+#include <string>
 
 namespace vtkDevelopabilityMeshConversion
 {
@@ -275,6 +282,90 @@ void setFieldArray(vtkPolyData* output, const char* name, const std::vector<doub
 void setFieldArray(vtkPolyData* output, const char* name, int value)
 {
   replaceArray<vtkIntArray>(output->GetFieldData(), name, std::vector<int>{ value });
+}
+
+developability::CuttingPatternInput extractCuttingPatternInput(
+  vtkPolyData* flattened, bool scoreLines)
+{
+  namespace names = vtkDevelopabilityArrayNames;
+  developability::CuttingPatternInput pattern;
+  vtkDataArray* uv = flattened->GetPointData()->GetTCoords();
+  vtkDataArray* patchId = flattened->GetCellData()->GetArray(names::PatchId);
+  const vtkIdType nPoints = flattened->GetNumberOfPoints();
+  if (!uv || uv->GetNumberOfComponents() != 2 || uv->GetNumberOfTuples() != nPoints)
+  {
+    throw developability::InvalidInputError("the cutting pattern needs the flat layout: texture "
+                                            "coordinates with 2 components (the output of "
+                                            "Developability Flatten)");
+  }
+  if (!patchId || patchId->GetNumberOfTuples() != flattened->GetNumberOfCells())
+  {
+    throw developability::InvalidInputError(
+      std::string("the cutting pattern needs the cell data ") + names::PatchId +
+      " (the output of Developability Flatten)");
+  }
+  pattern.layout.resize(static_cast<size_t>(nPoints));
+  for (vtkIdType p = 0; p < nPoints; ++p)
+  {
+    pattern.layout[p] = { uv->GetComponent(p, 0), uv->GetComponent(p, 1) };
+    if (!std::isfinite(pattern.layout[p][0]) || !std::isfinite(pattern.layout[p][1]))
+    {
+      throw developability::InvalidInputError(
+        "the layout of point " + std::to_string(p) + " is not finite");
+    }
+  }
+  // Cell ids of vtkPolyData: vertices, lines, then polygons.
+  vtkIdType cell = flattened->GetNumberOfVerts() + flattened->GetNumberOfLines();
+  vtkCellArray* polys = flattened->GetPolys();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids); ++cell)
+  {
+    if (count == 3)
+    {
+      pattern.triangles.push_back({ ids[0], ids[1], ids[2] });
+      pattern.patchId.push_back(static_cast<int>(patchId->GetComponent(cell, 0)));
+    }
+  }
+  pattern.originalPointIds.resize(static_cast<size_t>(nPoints));
+  vtkDataArray* original = flattened->GetPointData()->GetArray(names::vtkOriginalPointIds);
+  if (original && original->GetNumberOfTuples() == nPoints)
+  {
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      pattern.originalPointIds[p] = static_cast<long long>(original->GetComponent(p, 0));
+    }
+  }
+  else
+  {
+    std::map<std::array<double, 3>, long long> idOfPosition;
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      std::array<double, 3> x;
+      flattened->GetPoint(p, x.data());
+      pattern.originalPointIds[p] = idOfPosition.emplace(x, p).first->second;
+    }
+  }
+  if (scoreLines)
+  {
+    vtkDataArray* rulings = flattened->GetPointData()->GetArray(names::RulingDirection);
+    if (!rulings || rulings->GetNumberOfComponents() != 3 ||
+      rulings->GetNumberOfTuples() != nPoints)
+    {
+      throw developability::InvalidInputError(std::string("score lines need the point data ") +
+        names::RulingDirection +
+        " (3 components), which the input lacks: flatten the output of Developability Flow (or "
+        "of Seam Cut after it)");
+    }
+    pattern.surfacePoints.resize(static_cast<size_t>(nPoints));
+    pattern.rulingDirection.resize(static_cast<size_t>(nPoints));
+    for (vtkIdType p = 0; p < nPoints; ++p)
+    {
+      flattened->GetPoint(p, pattern.surfacePoints[p].data());
+      rulings->GetTuple(p, pattern.rulingDirection[p].data());
+    }
+  }
+  return pattern;
 }
 
 } // namespace vtkDevelopabilityMeshConversion

@@ -8,6 +8,7 @@
 #define vtkDevelopabilityMeshConversion_h
 
 #include "developability/mesh/TriangleMesh.h"
+#include "developability/pattern/CuttingPattern.h"
 
 #include "vtkSmartPointer.h"
 #include "vtkType.h"
@@ -77,6 +78,15 @@ void setCellArray(vtkPolyData* output, const char* name, const std::vector<doubl
 /// Adds (replacing) field-data arrays.
 void setFieldArray(vtkPolyData* output, const char* name, const std::vector<double>& values);
 void setFieldArray(vtkPolyData* output, const char* name, int value);
+
+/// The cutting pattern's input from Developability Flatten's first output @p flattened: layout =
+/// its texture coordinates, its triangles with their cell data PatchId, and as original ids its
+/// point data vtkOriginalPointIds or, without them, one id per distinct 3D position (so that a
+/// cut mesh that lost the array still gets seam labels). With @p scoreLines also its 3D points
+/// and its point data RulingDirection (which the flow computes and Seam Cut and Flatten pass on).
+/// Throws developability::InvalidInputError naming what is missing.
+developability::CuttingPatternInput extractCuttingPatternInput(
+  vtkPolyData* flattened, bool scoreLines);
 
 } // namespace vtkDevelopabilityMeshConversion
 

@@ -530,4 +530,88 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="writers">
+    <WriterProxy name="DevelopabilityPatternWriter" class="vtkDevelopabilityPatternWriter" label="Developability cutting pattern">
+      <Documentation
+        short_help="Write the cutting pattern of Developability Flatten's output as SVG or DXF."
+        long_help="The flat pieces of Developability Flatten as a pattern to cut: SVG for printing, DXF for laser cutters and CNC software.">
+        Writes the cutting pattern of the first output of Developability Flatten: one closed
+        outline per boundary loop of every piece, a label P&lt;k&gt; per piece and the same label
+        a&lt;n&gt; on the two sides of every seam, optionally glue tabs and score lines along the
+        rulings of the bent parts. The extension chooses the format: .svg (SVG 1.1) or .dxf
+        (ASCII DXF R2000, layers CUT, SCORE, TAB, LABEL). The drawing is in Units; with Scale
+        0 it is sized so that the longest side of the pieces is TargetSize units (300 mm when
+        TargetSize is 0). The file is written in full beside its name and then renamed, so a
+        failed write leaves an existing file untouched.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The file to write: .svg or .dxf.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="Units" command="SetUnits" number_of_elements="1" default_values="mm">
+        <StringListDomain name="list">
+          <String value="mm"/>
+          <String value="cm"/>
+          <String value="m"/>
+          <String value="in"/>
+          <String value="px"/>
+        </StringListDomain>
+        <Documentation>
+          The length unit of the drawing (px: 1/96 inch). The SVG's width and height and the DXF's
+          coordinates are in it.
+        </Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Drawing units per input length unit: 1 draws one input unit as one unit (true scale).
+          0 sizes the pattern by TargetSize instead.
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TargetSize" command="SetTargetSize" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          With Scale 0: the longest side of the pattern's pieces, in Units. 0 gives 300 mm (a sheet
+          of paper or plywood), whatever the Units.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="GlueTabs" command="SetGlueTabs" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          A glue tab along one side of every seam, outside its piece; a tab that would cover a piece
+          or another tab is halved, then left out.
+        </Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="TabWidth" command="SetTabWidth" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>
+          Width of the glue tabs in input length units; 0: 2 % of the largest piece's extent.
+        </Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ScoreLines" command="SetScoreLines" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Score lines along the rulings of the bent parts (to bend, not fold, the sheet along);
+          needs the point data RulingDirection of Developability Flow.
+        </Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Labels" command="SetLabels" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>The piece labels P&lt;k&gt; and the matching seam labels a&lt;n&gt;.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="svg dxf" file_description="Developability cutting pattern"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -70,19 +70,25 @@ const char* const kFlattenPattern = R"(  --svg FILE                      also wr
                                   a label P<k> per piece, the same label a<n> on both sides of
                                   every seam (sides found by vtkOriginalPointIds, or by equal 3D
                                   positions when INPUT lacks that array)
-  --units U                       what one input length unit is in the SVG: mm (default), cm, m,
-                                  in or px (true scale; needs --svg)
-  --glue-tabs                     add a glue tab (class glue-tab) along one side of every seam:
-                                  the side of the piece with the smaller number, outside the
-                                  piece, a trapezoid with about 45 degree ends; a tab that would
-                                  cover a piece or another tab is halved, then left out (needs
-                                  --svg)
+  --dxf FILE                      also write it as ASCII DXF (R2000) for laser cutters and CNC
+                                  software: layers CUT (closed outlines), SCORE, TAB, LABEL
+  --units U                       the drawing's length unit: mm (default), cm, m, in or px
+  --scale S                       drawing units per input length unit (1: true scale); without
+                                  it the pattern is scaled to --size
+  --size L                        the longest side of the pattern's pieces, in --units (default
+                                  300 mm, whatever the units)
+  --glue-tabs                     add a glue tab (class glue-tab, layer TAB) along one side of
+                                  every seam: the side of the piece with the smaller number,
+                                  outside the piece, a trapezoid with about 45 degree ends; a tab
+                                  that would cover a piece or another tab is halved, then left out
   --tab-width W                   width of the glue tabs in input length units (default 2 % of
                                   the largest piece's extent; needs --glue-tabs)
-  --score-lines                   add dashed score lines (class score-line) along the rulings of
-                                  the bent parts, about every 5 % of a piece's extent, to bend the
-                                  sheet along; needs --svg and the point data RulingDirection of
-                                  `flow` in INPUT (kept by `cut`)
+  --score-lines                   add score lines (class score-line, layer SCORE) along the
+                                  rulings of the bent parts, about every 5 % of a piece's extent,
+                                  to bend the sheet along; needs the point data RulingDirection
+                                  of `flow` in INPUT (kept by `cut`)
+  --no-labels                     leave out the piece and seam labels
+  The pattern options need --svg or --dxf.
   With -o OUT.vtp (or .obj, .ply) the 3D mesh with its texture coordinates goes to OUT.vtp and
   the flat layout (z = 0) to OUT.layout.vtp (always .vtp).
 
@@ -90,8 +96,9 @@ const char* const kFlattenPattern = R"(  --svg FILE                      also wr
 const char* const kUsageTail = R"(Options of `pipeline` (developability pipeline INPUT --output-dir DIR [options]):
   Runs flow -> cut -> flatten with the filters' defaults, printing each stage's summary as it
   finishes and the metrics table (see `metrics`) at the end, and writes into DIR (created when
-  missing): flow.vtp, cut.vtp, seams.vtp, flat.vtp, layout.vtp, the cutting pattern pattern.svg
-  (mm, with glue tabs and score lines, as flatten --glue-tabs --score-lines) and metrics.json.
+  missing): flow.vtp, cut.vtp, seams.vtp, flat.vtp, layout.vtp, the cutting pattern as
+  pattern.svg and pattern.dxf (with glue tabs and score lines, as flatten --glue-tabs
+  --score-lines; --units, --scale and --size as for flatten) and metrics.json.
   --output-dir DIR                the directory of the results (required; -o does not apply)
   The options of `flow` above (--energy-type, --optimizer, --maximum-iterations,
   --gradient-tolerance, --subdivision-levels, --remesh, --no-remesh, --small-angle-threshold,

@@ -391,14 +391,72 @@ std::string flattenSummary(
 std::string patternSummary(const developability::CuttingPatternSummary& pattern,
   const developability::CuttingPatternOptions& options);
 
-/// The cutting pattern's input from Flatten's outputs (see FlattenCommand.cxx).
-developability::CuttingPatternInput cuttingPatternInput(vtkPolyData* mesh, bool scoreLines);
+/// The options of the cutting pattern given on the command line.
+struct PatternArguments
+{
+  developability::CuttingPatternOptions options;
+  bool sizeGiven = false;     ///< --units, --scale or --size
+  bool tabWidthGiven = false; ///< --tab-width
+};
 
-/// Writes the SVG cutting pattern of @p input to @p svgFile; a file that cannot be written is a
-/// RunError.
-developability::CuttingPatternSummary writeCuttingPattern(
-  const developability::CuttingPatternInput& input,
-  const developability::CuttingPatternOptions& options, const std::string& svgFile);
+/// A positive finite number given to @p option; otherwise a UsageError saying what it expects.
+double parsePositiveNumber(const std::string& option, const std::string& text, const char* what);
+
+/// Applies the cutting-pattern size option @p a (--units, --scale, --size; value() fetches its
+/// value) to @p pattern, and with @p drawing also the drawing options (--glue-tabs, --tab-width,
+/// --score-lines, --no-labels); false for an option that is not one of these.
+template <class Value>
+bool parsePatternOption(
+  const std::string& a, const Value& value, PatternArguments& pattern, bool drawing)
+{
+  developability::CuttingPatternOptions& options = pattern.options;
+  if (a == "--units")
+  {
+    options.units = value();
+    if (!developability::isCuttingPatternUnit(options.units))
+    {
+      throw UsageError{ "unknown --units '" + options.units + "' (available: mm, cm, m, in, px)" };
+    }
+    pattern.sizeGiven = true;
+  }
+  else if (a == "--scale")
+  {
+    options.scale = parsePositiveNumber(a, value(), "drawing units per input length unit");
+    pattern.sizeGiven = true;
+  }
+  else if (a == "--size")
+  {
+    options.targetSize = parsePositiveNumber(a, value(), "the longest side of the pattern");
+    pattern.sizeGiven = true;
+  }
+  else if (drawing && a == "--glue-tabs")
+  {
+    options.glueTabs = true;
+  }
+  else if (drawing && a == "--tab-width")
+  {
+    options.tabWidth = parsePositiveNumber(a, value(), "a width in input length units");
+    pattern.tabWidthGiven = true;
+  }
+  else if (drawing && a == "--score-lines")
+  {
+    options.scoreLines = true;
+  }
+  else if (drawing && a == "--no-labels")
+  {
+    options.labels = false;
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
+
+/// Writes the cutting pattern of Flatten's first output @p flattened to @p file (.svg or .dxf)
+/// with vtkDevelopabilityPatternWriter; its errors are a RunError.
+developability::CuttingPatternSummary writeCuttingPattern(vtkPolyData* flattened,
+  const developability::CuttingPatternOptions& options, const std::string& file);
 
 /// The metrics of @p design (against @p reference, may be null), errors as RunError naming
 /// @p name.

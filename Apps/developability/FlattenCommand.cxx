@@ -4,6 +4,7 @@
 #include "CommandLine.h"
 
 #include "vtkDevelopabilityArrayNames.h"
+#include "vtkDevelopabilityPatternWriter.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -30,109 +31,59 @@ std::string layoutPath(const std::string& output)
   return output.substr(0, output.size() - extension.size()) + ".layout.vtp";
 }
 
-/// The cutting pattern's input from Flatten's outputs: layout = the texture coordinates, the
-/// triangles, PatchId, and as original ids the mesh's vtkOriginalPointIds or, without them, one
-/// id per distinct 3D position (so that a cut mesh that lost the array still gets seam labels).
-/// With @p scoreLines also the 3D points and the point data RulingDirection, which the flow
-/// computes and Seam Cut and Flatten pass on; its absence is a RunError naming it.
-developability::CuttingPatternInput cuttingPatternInput(vtkPolyData* mesh, bool scoreLines)
+double parsePositiveNumber(const std::string& option, const std::string& text, const char* what)
 {
-  developability::CuttingPatternInput pattern;
-  vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
-  vtkDataArray* patchId = mesh->GetCellData()->GetArray(vtkDevelopabilityArrayNames::PatchId);
-  const vtkIdType nPoints = mesh->GetNumberOfPoints();
-  if (!uv || uv->GetNumberOfComponents() != 2 || uv->GetNumberOfTuples() != nPoints || !patchId)
+  char* end = nullptr;
+  const double number = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(number > 0.0) || !std::isfinite(number))
   {
-    throw RunError{ "the flattened mesh lacks its texture coordinates or PatchId" };
+    throw UsageError{ option + " expects a positive number (" + what + "), got '" + text + "'" };
   }
-  pattern.layout.resize(static_cast<size_t>(nPoints));
-  for (vtkIdType p = 0; p < nPoints; ++p)
-  {
-    pattern.layout[p] = { uv->GetComponent(p, 0), uv->GetComponent(p, 1) };
-  }
-  vtkCellArray* polys = mesh->GetPolys();
-  vtkIdType count = 0;
-  const vtkIdType* ids = nullptr;
-  vtkIdType cell = 0;
-  for (polys->InitTraversal(); polys->GetNextCell(count, ids); ++cell)
-  {
-    if (count == 3)
-    {
-      pattern.triangles.push_back({ ids[0], ids[1], ids[2] });
-      pattern.patchId.push_back(static_cast<int>(patchId->GetComponent(cell, 0)));
-    }
-  }
-  pattern.originalPointIds.resize(static_cast<size_t>(nPoints));
-  vtkDataArray* original =
-    mesh->GetPointData()->GetArray(vtkDevelopabilityArrayNames::vtkOriginalPointIds);
-  if (original && original->GetNumberOfTuples() == nPoints)
-  {
-    for (vtkIdType p = 0; p < nPoints; ++p)
-    {
-      pattern.originalPointIds[p] = static_cast<long long>(original->GetComponent(p, 0));
-    }
-  }
-  else
-  {
-    std::map<std::array<double, 3>, long long> idOfPosition;
-    for (vtkIdType p = 0; p < nPoints; ++p)
-    {
-      std::array<double, 3> x;
-      mesh->GetPoint(p, x.data());
-      pattern.originalPointIds[p] = idOfPosition.emplace(x, p).first->second;
-    }
-  }
-  if (scoreLines)
-  {
-    vtkDataArray* rulings =
-      mesh->GetPointData()->GetArray(vtkDevelopabilityArrayNames::RulingDirection);
-    if (!rulings || rulings->GetNumberOfComponents() != 3 ||
-      rulings->GetNumberOfTuples() != nPoints)
-    {
-      throw RunError{ std::string("--score-lines needs the point data ") +
-        vtkDevelopabilityArrayNames::RulingDirection +
-        " (3 components), which INPUT lacks: flatten the output of `developability flow` (or of "
-        "`cut` after it)" };
-    }
-    pattern.surfacePoints.resize(static_cast<size_t>(nPoints));
-    pattern.rulingDirection.resize(static_cast<size_t>(nPoints));
-    for (vtkIdType p = 0; p < nPoints; ++p)
-    {
-      mesh->GetPoint(p, pattern.surfacePoints[p].data());
-      rulings->GetTuple(p, pattern.rulingDirection[p].data());
-    }
-  }
-  return pattern;
+  return number;
 }
 
-/// Writes the SVG cutting pattern of @p input to @p svgFile; a file that cannot be written is a
-/// RunError.
-developability::CuttingPatternSummary writeCuttingPattern(
-  const developability::CuttingPatternInput& input,
-  const developability::CuttingPatternOptions& options, const std::string& svgFile)
+developability::CuttingPatternSummary writeCuttingPattern(vtkPolyData* flattened,
+  const developability::CuttingPatternOptions& options, const std::string& file)
 {
-  std::ofstream svg(svgFile);
-  if (!svg)
+  vtkNew<vtkDevelopabilityPatternWriter> writer;
+  writer->SetInputData(flattened);
+  writer->SetFileName(file.c_str());
+  writer->SetUnits(options.units.c_str());
+  writer->SetScale(options.scale);
+  writer->SetTargetSize(options.targetSize);
+  writer->SetGlueTabs(options.glueTabs);
+  writer->SetTabWidth(options.tabWidth);
+  writer->SetScoreLines(options.scoreLines);
+  writer->SetLabels(options.labels);
+  MessageCollector messages;
+  messages.observe(writer, false);
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || !messages.errors().empty())
   {
-    throw RunError{ "cannot write '" + svgFile + "'" };
+    throw RunError{ messages.errors().empty() ? "cannot write '" + file + "'"
+                                              : messages.errors().front() };
   }
-  const developability::CuttingPatternSummary pattern =
-    developability::writeCuttingPatternSvg(input, options, svg);
-  svg.close();
-  if (!svg)
-  {
-    throw RunError{ "cannot write '" + svgFile + "'" };
-  }
-  return pattern;
+  developability::CuttingPatternSummary summary;
+  summary.outlines = writer->GetNumberOfOutlines();
+  summary.seamLabelPairs = writer->GetNumberOfSeamLabelPairs();
+  summary.glueTabs = writer->GetNumberOfGlueTabs();
+  summary.glueTabsHalved = writer->GetNumberOfHalvedGlueTabs();
+  summary.glueTabsDropped = writer->GetNumberOfDroppedGlueTabs();
+  summary.scoreLines = writer->GetNumberOfScoreLines();
+  summary.smallPieces = writer->GetNumberOfSmallPieces();
+  summary.scale = writer->GetDrawingScale();
+  summary.width = writer->GetPatternWidth();
+  summary.height = writer->GetPatternHeight();
+  return summary;
 }
 
 int runFlatten(const std::vector<std::string>& arguments)
 {
   vtkNew<vtkDevelopabilityFlattenFilter> flatten;
   std::string svgFile;
-  std::string units;
-  developability::CuttingPatternOptions patternOptions;
-  bool tabWidthGiven = false;
+  std::string dxfFile;
+  PatternArguments pattern;
+  const developability::CuttingPatternOptions& patternOptions = pattern.options;
   const CommonArguments common = parseArguments("flatten", arguments, flatten.Get(),
     [&](const std::string& a, const auto& value)
     {
@@ -184,34 +135,12 @@ int runFlatten(const std::vector<std::string>& arguments)
       {
         svgFile = value();
       }
-      else if (a == "--units")
+      else if (a == "--dxf")
       {
-        units = value();
-        if (!developability::isCuttingPatternUnit(units))
-        {
-          throw UsageError{ "unknown --units '" + units + "' (available: mm, cm, m, in, px)" };
-        }
+        dxfFile = value();
       }
-      else if (a == "--glue-tabs")
+      else if (parsePatternOption(a, value, pattern, true))
       {
-        patternOptions.glueTabs = true;
-      }
-      else if (a == "--tab-width")
-      {
-        const std::string text = value();
-        char* end = nullptr;
-        patternOptions.tabWidth = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !(patternOptions.tabWidth > 0.0) ||
-          !std::isfinite(patternOptions.tabWidth))
-        {
-          throw UsageError{ "--tab-width expects a positive width in input length units, got '" +
-            text + "'" };
-        }
-        tabWidthGiven = true;
-      }
-      else if (a == "--score-lines")
-      {
-        patternOptions.scoreLines = true;
       }
       else if (a == "--merge-coincident-points" || a == "--no-merge-coincident-points")
       {
@@ -230,43 +159,60 @@ int runFlatten(const std::vector<std::string>& arguments)
     std::cout << usageText();
     return 0;
   }
-  if (!units.empty() && svgFile.empty())
+  const bool writesPattern = !svgFile.empty() || !dxfFile.empty();
+  if (pattern.sizeGiven && !writesPattern)
   {
-    throw UsageError{ "--units sets the size of the cutting pattern: it needs --svg FILE" };
+    throw UsageError{ "--units, --scale and --size set the size of the cutting pattern: they need "
+                      "--svg FILE or --dxf FILE" };
   }
-  if (patternOptions.glueTabs && svgFile.empty())
+  if ((patternOptions.glueTabs || patternOptions.scoreLines || !patternOptions.labels) &&
+    !writesPattern)
   {
-    throw UsageError{ "--glue-tabs draws on the cutting pattern: it needs --svg FILE" };
+    throw UsageError{ "--glue-tabs, --score-lines and --no-labels draw on the cutting pattern: "
+                      "they need --svg FILE or --dxf FILE" };
   }
-  if (tabWidthGiven && !patternOptions.glueTabs)
+  if (pattern.tabWidthGiven && !patternOptions.glueTabs)
   {
     throw UsageError{ "--tab-width sets the width of the glue tabs: it needs --glue-tabs" };
   }
-  if (patternOptions.scoreLines && svgFile.empty())
+  for (const std::string& file : { svgFile, dxfFile })
   {
-    throw UsageError{ "--score-lines draws on the cutting pattern: it needs --svg FILE" };
+    if (!file.empty() && (file == common.input || file == common.output))
+    {
+      throw UsageError{ "the cutting pattern '" + file + "' would overwrite " +
+        (file == common.input ? "INPUT" : "the output") };
+    }
+  }
+  if (!svgFile.empty() && lowerExtension(svgFile) != ".svg")
+  {
+    throw UsageError{ "--svg FILE must end in .svg, got '" + svgFile + "'" };
+  }
+  if (!dxfFile.empty() && lowerExtension(dxfFile) != ".dxf")
+  {
+    throw UsageError{ "--dxf FILE must end in .dxf, got '" + dxfFile + "'" };
   }
   const double seconds = runFilter(flatten, common, "flatten");
   vtkPolyData* result = flatten->GetOutput(0);
-  // The pattern's input before the layout is written: a missing RulingDirection stops here.
-  developability::CuttingPatternInput patternInput;
-  if (!svgFile.empty())
+  // A missing RulingDirection stops here, before anything is written.
+  if (patternOptions.scoreLines &&
+    !result->GetPointData()->GetArray(vtkDevelopabilityArrayNames::RulingDirection))
   {
-    patternInput = cuttingPatternInput(result, patternOptions.scoreLines);
+    throw RunError{ std::string("--score-lines needs the point data ") +
+      vtkDevelopabilityArrayNames::RulingDirection +
+      ", which INPUT lacks: flatten the output of `developability flow` (or of `cut` after it)" };
   }
   const std::string layoutFile = common.output.empty() ? std::string() : layoutPath(common.output);
   if (!layoutFile.empty())
   {
     writeSurface(flatten->GetOutput(1), layoutFile);
   }
-  developability::CuttingPatternSummary pattern;
-  if (!svgFile.empty())
+  developability::CuttingPatternSummary summary;
+  for (const std::string& file : { svgFile, dxfFile })
   {
-    if (!units.empty())
+    if (!file.empty())
     {
-      patternOptions.units = units;
+      summary = writeCuttingPattern(result, patternOptions, file);
     }
-    pattern = writeCuttingPattern(patternInput, patternOptions, svgFile);
   }
   if (common.quiet)
   {
@@ -277,14 +223,17 @@ int runFlatten(const std::vector<std::string>& arguments)
   {
     written = { common.output, layoutFile };
   }
-  if (!svgFile.empty())
+  for (const std::string& file : { svgFile, dxfFile })
   {
-    written.push_back(svgFile);
+    if (!file.empty())
+    {
+      written.push_back(file);
+    }
   }
   std::cout << flattenSummary(flatten, seconds, written) << std::endl;
-  if (!svgFile.empty())
+  if (writesPattern)
   {
-    std::cout << patternSummary(pattern, patternOptions) << std::endl;
+    std::cout << patternSummary(summary, patternOptions) << std::endl;
   }
   return 0;
 }
@@ -332,8 +281,11 @@ std::string patternSummary(const developability::CuttingPatternSummary& pattern,
   const developability::CuttingPatternOptions& options)
 {
   std::ostringstream summary;
-  summary << "cutting pattern: " << pattern.outlines << " outlines, " << pattern.seamLabelPairs
-          << " seam label pairs";
+  summary.precision(4);
+  summary << "cutting pattern: " << pattern.width << " x " << pattern.height << " " << options.units
+          << " (1 input unit = " << pattern.scale << " " << options.units << "), "
+          << pattern.outlines << " outlines, " << pattern.smallPieces
+          << " under 1 % of the largest, " << pattern.seamLabelPairs << " seam label pairs";
   if (options.glueTabs)
   {
     summary << ", " << pattern.glueTabs << " glue tabs (" << pattern.glueTabsHalved

@@ -34,6 +34,7 @@ int runPipeline(const std::vector<std::string>& arguments)
   vtkNew<vtkDevelopabilityFlowFilter> flow;
   vtkNew<vtkDevelopabilitySeamCutFilter> cut;
   std::string outputDir;
+  PatternArguments pattern;
   const CommonArguments common = parseArguments("pipeline", arguments, flow.Get(),
     [&](const std::string& a, const auto& value)
     {
@@ -42,7 +43,8 @@ int runPipeline(const std::vector<std::string>& arguments)
         outputDir = value();
         return true;
       }
-      return parseFlowOption(flow.Get(), a, value) || parseCutOption(cut.Get(), a, value);
+      return parseFlowOption(flow.Get(), a, value) || parseCutOption(cut.Get(), a, value) ||
+        parsePatternOption(a, value, pattern, false);
     });
   if (common.help)
   {
@@ -72,6 +74,7 @@ int runPipeline(const std::vector<std::string>& arguments)
   const std::string flatFile = inDir("flat.vtp");
   const std::string layoutFile = inDir("layout.vtp");
   const std::string svgFile = inDir("pattern.svg");
+  const std::string dxfFile = inDir("pattern.dxf");
   const std::string jsonFile = inDir("metrics.json");
   auto print = [&common](const std::string& line)
   {
@@ -107,13 +110,14 @@ int runPipeline(const std::vector<std::string>& arguments)
   writeSurface(flatten->GetOutput(1), layoutFile);
   print(flattenSummary(flatten, flattenSeconds, { flatFile, layoutFile }));
   const auto patternStart = Clock::now();
-  developability::CuttingPatternOptions patternOptions;
+  developability::CuttingPatternOptions patternOptions = pattern.options;
   patternOptions.glueTabs = true;
   patternOptions.scoreLines = true;
-  const developability::CuttingPatternSummary pattern =
-    writeCuttingPattern(cuttingPatternInput(flat, true), patternOptions, svgFile);
+  const developability::CuttingPatternSummary patternDrawn =
+    writeCuttingPattern(flat, patternOptions, svgFile);
+  writeCuttingPattern(flat, patternOptions, dxfFile);
   const double patternSeconds = std::chrono::duration<double>(Clock::now() - patternStart).count();
-  print(patternSummary(pattern, patternOptions) + ", wrote " + svgFile);
+  print(patternSummary(patternDrawn, patternOptions) + ", wrote " + svgFile + " and " + dxfFile);
 
   // Metrics of the result against INPUT.
   const auto metricsStart = Clock::now();
@@ -143,10 +147,13 @@ int runPipeline(const std::vector<std::string>& arguments)
         stageValue("glued_crack_edges", fieldValue(flat, names::GluedCrackEdges, 0), true) } },
     { "pattern",
       { stageValue("seconds", patternSeconds),
-        stageValue("outlines", static_cast<double>(pattern.outlines), true),
-        stageValue("seam_label_pairs", static_cast<double>(pattern.seamLabelPairs), true),
-        stageValue("glue_tabs", static_cast<double>(pattern.glueTabs), true),
-        stageValue("score_lines", static_cast<double>(pattern.scoreLines), true) } },
+        stageValue("outlines", static_cast<double>(patternDrawn.outlines), true),
+        stageValue("seam_label_pairs", static_cast<double>(patternDrawn.seamLabelPairs), true),
+        stageValue("glue_tabs", static_cast<double>(patternDrawn.glueTabs), true),
+        stageValue("score_lines", static_cast<double>(patternDrawn.scoreLines), true),
+        stageValue("width", patternDrawn.width), stageValue("height", patternDrawn.height),
+        stageValue("scale", patternDrawn.scale),
+        stageValue("small_pieces", static_cast<double>(patternDrawn.smallPieces), true) } },
     { "metrics", { stageValue("seconds", metricsSeconds) } },
   };
   std::ostringstream json;

@@ -216,9 +216,12 @@ for file in flat.vtp flat.layout.vtp; do
     grep -q "Name=\"$name\"" "$work/$file" || fail "$file lacks $name"
   done
 done
-# The SVG: valid XML in the SVG namespace, true scale in mm, one outline and one label per piece,
-# every seam label on exactly two sides.
-"$py" - "$work/pattern.svg" "${flat_pieces:-0}" >"$work/svg-check" 2>&1 <<'PY' || fail "pattern.svg: $(cat "$work/svg-check")"
+# The SVG: valid XML in the SVG namespace, in mm at the default size (the pieces' longest side
+# 300 mm, the scale the summary line reports), one outline and one label per piece, every seam
+# label on exactly two sides.
+pattern_size=$(sed -n 's/^cutting pattern: \([0-9.e+-]*\) x \([0-9.e+-]*\) mm (1 input unit = \([0-9.e+-]*\) mm).*/\1 \2 \3/p' "$work/stdout")
+[ -n "$pattern_size" ] || fail "flatten --svg: no size in the pattern summary: $(cat "$work/stdout")"
+"$py" - "$work/pattern.svg" "${flat_pieces:-0}" $pattern_size >"$work/svg-check" 2>&1 <<'PY' || fail "pattern.svg: $(cat "$work/svg-check")"
 import collections, re, sys
 import xml.etree.ElementTree as E
 root = E.parse(sys.argv[1]).getroot()
@@ -228,7 +231,10 @@ assert root.tag == ns + "svg", root.tag
 width, height = root.get("width"), root.get("height")
 assert re.fullmatch(r"[0-9.e+-]+mm", width) and re.fullmatch(r"[0-9.e+-]+mm", height), (width, height)
 view = [float(v) for v in root.get("viewBox").split()]
-assert abs(view[2] - float(width[:-2])) <= 1e-6 * view[2], (view, width)
+pattern_width, pattern_height, scale = (float(v) for v in sys.argv[3:6])
+assert abs(max(pattern_width, pattern_height) - 300) <= 0.05, (pattern_width, pattern_height)
+# User units are millimetres: the viewBox has the numbers of the width and height.
+assert abs(view[2] - float(width[:-2])) <= 1e-6 * view[2] and abs(view[3] - float(height[:-2])) <= 1e-6 * view[3], (view, width, height)
 outlines = [p for p in root.iter(ns + "path") if p.get("class") == "outline"]
 assert len(outlines) == pieces, "%d outlines for %d pieces" % (len(outlines), pieces)
 for p in outlines:
@@ -278,18 +284,109 @@ expect_status 0 "flatten the layout" "$cli" flatten "$work/flat.layout.vtp"
 max_log=$(sed -n 's/^flatten: .*max |log σ| \([^,]*\),.*/\1/p' "$work/stdout")
 grep -q "flipped 0," "$work/stdout" && awk -v m="$max_log" 'BEGIN { exit !(m < 1e-6) }' ||
   fail "flattening the layout again is not an isometry: $(cat "$work/stdout")"
-# --units: the viewBox stays in input units; the size says what one unit is.
+# --units, --scale, --size: user units are the drawing's unit (mm for m); the default size is
+# 300 mm in any unit; --scale 1 is true scale (one input unit = one unit); --size L makes the
+# longest side L.
 expect_status 0 "flatten --units m" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-m.svg" --units m -q
 expect_status 0 "flatten --units in" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-in.svg" --units in -q
-"$py" - "$work/pattern.svg" "$work/pattern-m.svg" "$work/pattern-in.svg" >"$work/svg-check" 2>&1 <<'PY' || fail "--units: $(cat "$work/svg-check")"
+expect_status 0 "flatten --scale 1" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-true.svg" --scale 1 -q
+expect_status 0 "flatten --units cm --scale 2" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-cm2.svg" --units cm --scale 2 -q
+expect_status 0 "flatten --units in --size 10" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-in10.svg" --units in --size 10
+grep -q "^cutting pattern: 10 x [0-9.e+-]* in\|^cutting pattern: [0-9.e+-]* x 10 in" "$work/stdout" ||
+  fail "flatten --units in --size 10: the longest side is not 10 in: $(cat "$work/stdout")"
+"$py" - "$work/pattern.svg" "$work/pattern-m.svg" "$work/pattern-in.svg" "$work/pattern-true.svg" \
+  "$work/pattern-cm2.svg" $(echo $pattern_size | cut -d' ' -f3) >"$work/svg-check" 2>&1 <<'PY' || fail "--units: $(cat "$work/svg-check")"
 import sys
 import xml.etree.ElementTree as E
-mm, m, inch = (E.parse(f).getroot() for f in sys.argv[1:4])
-assert mm.get("viewBox") == m.get("viewBox") == inch.get("viewBox")
+mm, m, inch, true, cm2 = (E.parse(f).getroot() for f in sys.argv[1:6])
 assert m.get("width").endswith("mm") and inch.get("width").endswith("in"), (m.get("width"), inch.get("width"))
-assert abs(float(m.get("width")[:-2]) - 1000 * float(mm.get("width")[:-2])) <= 1e-6 * float(m.get("width")[:-2])
-assert inch.get("width")[:-2] == mm.get("width")[:-2]
+width = lambda svg: float(svg.get("width")[:-2])
+view = lambda svg: [float(v) for v in svg.get("viewBox").split()]
+for svg in (mm, m, inch, true, cm2):
+    assert abs(view(svg)[2] - width(svg)) <= 1e-6 * width(svg), (view(svg), svg.get("width"))
+assert abs(width(m) - width(mm)) <= 1e-6 * width(mm), (width(m), width(mm))
+assert abs(width(inch) * 25.4 - width(mm)) <= 1e-6 * width(mm), (width(inch), width(mm))
+# True scale: the drawing at one input unit per mm is the default one divided by its scale.
+scale = float(sys.argv[6])
+assert true.get("width").endswith("mm") and abs(width(true) * scale - width(mm)) <= 1e-3 * width(mm), (true.get("width"), scale)
+assert cm2.get("width").endswith("cm") and abs(width(cm2) / 2 - width(true)) <= 1e-6 * width(true), (cm2.get("width"), true.get("width"))
 PY
+# The DXF, read by an independent reader (ezdxf): R2000 with the layers CUT, SCORE, TAB and LABEL,
+# no audit error; per boundary loop of the layout one closed LWPOLYLINE on CUT whose length is the
+# loop's length in the layout times the scale (1e-6); one TEXT per label; a LINE per score line.
+expect_status 0 "flatten --dxf" "$cli" flatten "$work/flowed-cut.vtp" -o "$work/flat-dxf.vtp" \
+  --dxf "$work/pattern.dxf" --svg "$work/pattern-dxf.svg" --units cm --scale 3 --glue-tabs --score-lines
+grep -q "^flatten: .*, wrote $work/flat-dxf.vtp, $work/flat-dxf.layout.vtp, $work/pattern-dxf.svg and $work/pattern.dxf$" "$work/stdout" ||
+  fail "flatten --dxf summary: $(cat "$work/stdout")"
+if "$py" -c "import ezdxf" 2>/dev/null; then
+  "$py" - "$work/pattern.dxf" "$work/flat-dxf.layout.vtp" "$work/pattern-dxf.svg" >"$work/dxf-check" 2>&1 <<'PY' || fail "pattern.dxf: $(cat "$work/dxf-check")"
+import collections, math, sys
+import xml.etree.ElementTree as E
+import ezdxf
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+doc = ezdxf.readfile(sys.argv[1])
+assert doc.dxfversion == "AC1015", doc.dxfversion
+auditor = doc.audit()
+assert not auditor.errors and not auditor.fixes, (auditor.errors[:3], auditor.fixes[:3])
+assert doc.header["$INSUNITS"] == 5, doc.header["$INSUNITS"]
+layers = {layer.dxf.name for layer in doc.layers}
+assert {"CUT", "SCORE", "TAB", "LABEL"} <= layers, layers
+entities = collections.Counter((e.dxftype(), e.dxf.layer) for e in doc.modelspace())
+assert set(entities) <= {("LWPOLYLINE", "CUT"), ("LWPOLYLINE", "TAB"), ("LINE", "SCORE"), ("TEXT", "LABEL")}, entities
+cut = [e for e in doc.modelspace() if e.dxftype() == "LWPOLYLINE" and e.dxf.layer == "CUT"]
+assert all(e.closed for e in cut), "an outline is not closed"
+def perimeter(points):
+    return sum(math.dist(points[k], points[(k + 1) % len(points)]) for k in range(len(points)))
+dxf_lengths = sorted(perimeter([(x, y) for x, y, *_ in e.get_points()]) for e in cut)
+# The layout's boundary loops: edges used by one triangle, chained.
+reader = vtkXMLPolyDataReader()
+reader.SetFileName(sys.argv[2])
+reader.Update()
+layout = reader.GetOutput()
+count = collections.Counter()
+for c in range(layout.GetNumberOfCells()):
+    ids = [layout.GetCell(c).GetPointId(k) for k in range(3)]
+    for k in range(3):
+        count[tuple(sorted((ids[k], ids[(k + 1) % 3])))] += 1
+boundary = [e for e, n in count.items() if n == 1]
+neighbours = collections.defaultdict(list)
+for a, b in boundary:
+    neighbours[a].append(b)
+    neighbours[b].append(a)
+point = lambda p: layout.GetPoint(p)[:2]
+seen, loops = set(), []
+for a, b in boundary:
+    if (a, b) in seen:
+        continue
+    length, previous, current = 0.0, a, b
+    seen.add((a, b))
+    length += math.dist(point(a), point(b))
+    while current != a:
+        step = next(n for n in neighbours[current] if n != previous and tuple(sorted((current, n))) not in seen)
+        seen.add(tuple(sorted((current, step))))
+        length += math.dist(point(current), point(step))
+        previous, current = current, step
+    loops.append(length)
+assert len(loops) == len(dxf_lengths), (len(loops), len(dxf_lengths))
+for ours, theirs in zip(dxf_lengths, sorted(3 * l for l in loops)):
+    assert abs(ours - theirs) <= 1e-6 * theirs, (ours, theirs)
+svg = E.parse(sys.argv[3]).getroot()
+ns = "{http://www.w3.org/2000/svg}"
+texts = [t for t in svg.iter(ns + "text")]
+assert entities[("TEXT", "LABEL")] == len(texts), (entities, len(texts))
+lines = [p for p in svg.iter(ns + "path") if p.get("class") == "score-line"]
+tabs = [p for p in svg.iter(ns + "path") if p.get("class") == "glue-tab"]
+assert entities[("LINE", "SCORE")] == len(lines) and entities[("LWPOLYLINE", "TAB")] == len(tabs), (entities, len(lines), len(tabs))
+print("pattern.dxf: %d outlines (lengths as the layout's boundary loops), %d tabs, %d score lines, %d labels" % (
+    len(cut), len(tabs), len(lines), len(texts)))
+PY
+  cat "$work/dxf-check"
+else
+  echo "ezdxf (python3-ezdxf) is not installed: the DXF is not read back (scripts/setup installs it)"
+fi
+expect_status 0 "flatten --no-labels" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-plain.svg" --no-labels -q
+! grep -q "<text" "$work/pattern-plain.svg" || fail "flatten --no-labels wrote labels"
+grep -q 'class="outline"' "$work/pattern-plain.svg" || fail "flatten --no-labels wrote no outlines"
 # Glue tabs and score lines on the flowed + cut mesh: the counts of the summary are the drawn
 # paths; every tab starts on an outline segment (its fold line) and has no point inside a piece;
 # every score line is dashed and lies inside (or on) the outline of the piece it names; with
@@ -303,7 +400,7 @@ tab_count=$(echo "$pattern_line" | sed -n 's/.* \([0-9]*\) glue tabs (\([0-9]*\)
 score_count=$(echo "$pattern_line" | sed -n 's/.* \([0-9]*\) score lines$/\1/p')
 [ -n "$tab_count" ] && [ -n "$score_count" ] || fail "flatten --glue-tabs --score-lines summary: $(cat "$work/stdout")"
 expect_status 0 "flatten --tab-width" "$cli" flatten "$work/flowed-cut.vtp" --svg "$work/pattern-narrow.svg" \
-  --glue-tabs --tab-width 0.05 -q
+  --glue-tabs --tab-width 0.05 --scale 1 -q
 "$py" - "$work/pattern-tabs.svg" "${tab_count:--1}" "${score_count:--1}" "$work/pattern-narrow.svg" 0.05 \
   >"$work/svg-check" 2>&1 <<'PY' || fail "glue tabs / score lines: $(cat "$work/svg-check")"
 import math, re, sys
@@ -405,14 +502,22 @@ expect_status 2 "flatten missing margin value" "$cli" flatten "$work/two-squares
 expect_status 2 "flatten missing svg value" "$cli" flatten "$work/two-squares.obj" --svg
 expect_status 2 "flatten unknown units" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --units km
 expect_status 2 "flatten units without svg" "$cli" flatten "$work/two-squares.obj" --units cm
+expect_status 2 "flatten scale without svg" "$cli" flatten "$work/two-squares.obj" --scale 2
+expect_status 2 "flatten zero scale" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --scale 0
+grep -q -- "--scale expects a positive number" "$work/stderr" || fail "flatten: --scale 0 not explained: $(cat "$work/stderr")"
+expect_status 2 "flatten negative size" "$cli" flatten "$work/two-squares.obj" --dxf "$work/x.dxf" --size -3
+expect_status 2 "flatten svg not .svg" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.dxf"
+expect_status 2 "flatten dxf not .dxf" "$cli" flatten "$work/two-squares.obj" --dxf "$work/x.svg"
+expect_status 2 "flatten pattern over input" "$cli" flatten "$work/two-squares.obj" --svg "$work/two-squares.obj"
+grep -q "would overwrite INPUT" "$work/stderr" || fail "flatten: --svg naming INPUT not refused: $(cat "$work/stderr")"
 expect_status 2 "flatten glue tabs without svg" "$cli" flatten "$work/two-squares.obj" --glue-tabs
-grep -q -- "--glue-tabs .*needs --svg" "$work/stderr" || fail "flatten: --glue-tabs without --svg not explained: $(cat "$work/stderr")"
+grep -q -- "--glue-tabs.* need --svg" "$work/stderr" || fail "flatten: --glue-tabs without --svg not explained: $(cat "$work/stderr")"
 expect_status 2 "flatten negative tab width" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --glue-tabs --tab-width -1
 grep -q -- "--tab-width" "$work/stderr" || fail "flatten: negative --tab-width not named: $(cat "$work/stderr")"
 expect_status 2 "flatten zero tab width" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --glue-tabs --tab-width 0
 expect_status 2 "flatten tab width without tabs" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --tab-width 1
 expect_status 2 "flatten score lines without svg" "$cli" flatten "$work/two-squares.obj" --score-lines
-grep -q -- "--score-lines .*needs --svg" "$work/stderr" || fail "flatten: --score-lines without --svg not explained: $(cat "$work/stderr")"
+grep -q -- "--score-lines.* need --svg" "$work/stderr" || fail "flatten: --score-lines without --svg not explained: $(cat "$work/stderr")"
 expect_status 1 "flatten score lines without rulings" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --score-lines
 grep -q "RulingDirection" "$work/stderr" || fail "flatten --score-lines on an .obj does not name RulingDirection: $(cat "$work/stderr")"
 expect_status 2 "flatten merge option" "$cli" flatten "$work/two-squares.obj" --merge-coincident-points

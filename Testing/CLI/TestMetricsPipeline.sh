@@ -230,7 +230,7 @@ PY
 
 # --- pipeline: usage -----------------------------------------------------------------------------
 expect_status 0 "pipeline --help" "$cli" pipeline --help
-for option in --output-dir metrics.json seams.vtp layout.vtp pattern.svg '"stages"' '"seconds"'; do
+for option in --output-dir metrics.json seams.vtp layout.vtp pattern.svg pattern.dxf --units --scale --size '"stages"' '"seconds"'; do
   grep -q -- "$option" "$work/stdout" || fail "--help does not document pipeline's $option"
 done
 expect_status 2 "pipeline without input" "$cli" pipeline --output-dir "$work/p"
@@ -253,10 +253,10 @@ out="$work/pipeline"
 rm -rf "$out"
 expect_status 0 "pipeline" "$cli" pipeline "$sphere" --output-dir "$out"
 cat "$work/stdout"
-for file in flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg metrics.json; do
+for file in flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg pattern.dxf metrics.json; do
   [ -s "$out/$file" ] || fail "pipeline did not write $file"
 done
-for stage in "flow: [0-9]* vertices, [0-9]* triangles" "cut: " "flatten: " "cutting pattern: .* glue tabs .* score lines, wrote $out/pattern.svg" "pipeline: .* s in total, wrote $out/metrics.json"; do
+for stage in "flow: [0-9]* vertices, [0-9]* triangles" "cut: " "flatten: " "cutting pattern: .* glue tabs .* score lines, wrote $out/pattern.svg and $out/pattern.dxf" "pipeline: .* s in total, wrote $out/metrics.json"; do
   grep -q "^$stage" "$work/stdout" || fail "pipeline printed no '$stage' line"
 done
 grep -q "^  .*  covariance_energy$" "$work/stdout" || fail "pipeline printed no metrics table"
@@ -360,6 +360,15 @@ for name, key in (("outline", "outlines"), ("glue-tab", "glue_tabs"), ("score-li
     assert classes.count(name) == pattern[key], "pattern.svg: %d %s paths, metrics.json %s %d" % (
         classes.count(name), name, key, pattern[key])
 PY
+# The pattern's size options reach both pattern files.
+rm -rf "$work/pipeline-inch"
+expect_status 0 "pipeline --units in --size 8" "$cli" pipeline "$sphere" --output-dir "$work/pipeline-inch" \
+  --subdivision-levels 0 --maximum-iterations 20 --units in --size 8
+grep -q "^cutting pattern: 8 x [0-9.e+-]* in\|^cutting pattern: [0-9.e+-]* x 8 in" "$work/stdout" ||
+  fail "pipeline --units in --size 8: the longest side is not 8 in: $(cat "$work/stdout")"
+grep -q 'width="[0-9.e+-]*in"' "$work/pipeline-inch/pattern.svg" || fail "pipeline --units in: pattern.svg not in inches"
+[ "$(grep -A2 '^\$INSUNITS$' "$work/pipeline-inch/pattern.dxf" | tail -n 1)" = 1 ] ||
+  fail "pipeline --units in: pattern.dxf's \$INSUNITS is not 1 (inches)"
 # Flow options reach the flow; -q prints nothing.
 rm -rf "$work/pipeline-coarse"
 expect_status 0 "pipeline with flow options" "$cli" pipeline "$sphere" --output-dir "$work/pipeline-coarse" \

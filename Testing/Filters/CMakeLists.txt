@@ -3,11 +3,13 @@ add_executable(DevelopabilityFilterTests
   TestDevelopabilityAlgorithm.cxx
   TestDevelopabilityFlattenFilter.cxx
   TestDevelopabilityFlowFilter.cxx
+  TestDevelopabilityPatternWriter.cxx
   TestDevelopabilitySeamCutFilter.cxx
   TestDevelopabilitySubdivideFilter.cxx)
 target_link_libraries(DevelopabilityFilterTests PRIVATE
-  Developability::Filters GTest::gtest_main
-  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersSources)
+  Developability::Filters Developability::Core GTest::gtest_main
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersSources
+  VTK::IOCore)
 target_compile_options(DevelopabilityFilterTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 gtest_discover_tests(DevelopabilityFilterTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 target_compile_definitions(DevelopabilityFilterTests PRIVATE

@@ -20,6 +20,13 @@ if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
       "${plugin_file}" "${PROJECT_SOURCE_DIR}/Plugin/Developability.xml")
   set_tests_properties(Python.DevelopabilityPluginXml PROPERTIES TIMEOUT 120)
 
+  # The cutting-pattern writer through File -> Save Data (the writer factory and SaveData).
+  add_test(NAME Python.DevelopabilityPatternWriter
+    COMMAND "${DEVELOPABILITY_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityPatternWriter.py" "${plugin_file}"
+      "${PROJECT_SOURCE_DIR}/Data/bumpy_icosphere.obj" "${CMAKE_CURRENT_BINARY_DIR}/pattern-writer-test")
+  set_tests_properties(Python.DevelopabilityPatternWriter PROPERTIES TIMEOUT 180)
+
   # Flow snapshots as time steps, served without running the flow again.
   add_test(NAME Python.DevelopabilityFlowSnapshots
     COMMAND "${DEVELOPABILITY_PVPYTHON}" --force-offscreen-rendering

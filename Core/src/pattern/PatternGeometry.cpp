@@ -38,6 +38,14 @@ void checkInput(const CuttingPatternInput& input, const CuttingPatternOptions& o
   {
     throw InvalidInputError("the glue tab width is not a number");
   }
+  if (!std::isfinite(options.scale) || options.scale < 0.0)
+  {
+    throw InvalidInputError("the cutting pattern's scale must be a finite number >= 0");
+  }
+  if (!std::isfinite(options.targetSize) || options.targetSize < 0.0)
+  {
+    throw InvalidInputError("the cutting pattern's target size must be a finite number >= 0");
+  }
   if (options.scoreLines)
   {
     if (input.rulingDirection.size() != input.layout.size())
@@ -224,8 +232,31 @@ CuttingPattern computeCuttingPattern(
     pattern.labelSize.push_back(
       std::min(0.04 * pattern.diagonal, 0.3 * std::sqrt(pattern.area[piece])));
   }
-  pattern.seamLabels = placeSeamLabels(
-    uv, pattern.edges, pattern.runs, pattern.labelOfRun, pattern.area, pattern.diagonal);
+  if (options.labels)
+  {
+    pattern.seamLabels = placeSeamLabels(
+      uv, pattern.edges, pattern.runs, pattern.labelOfRun, pattern.area, pattern.diagonal);
+  }
+  else
+  {
+    pattern.summary.seamLabelPairs = 0;
+  }
+
+  // The drawing's scale: the given one, or the one that makes the longest side targetSize.
+  const double longestSide = std::max(hi[0] - lo[0], hi[1] - lo[1]);
+  const double targetSize = options.targetSize > 0.0
+    ? options.targetSize
+    : defaultPatternSizeMillimetres / millimetresPerUnit(options.units);
+  pattern.scale = options.scale > 0.0 ? options.scale
+    : longestSide > 0.0               ? targetSize / longestSide
+                                      : 1.0;
+  pattern.summary.scale = pattern.scale;
+  pattern.summary.width = (hi[0] - lo[0]) * pattern.scale;
+  pattern.summary.height = (hi[1] - lo[1]) * pattern.scale;
+  const double largest =
+    pattern.area.empty() ? 0.0 : *std::max_element(pattern.area.begin(), pattern.area.end());
+  pattern.summary.smallPieces = static_cast<int>(std::count_if(pattern.area.begin(),
+    pattern.area.end(), [&](double a) { return a > 0.0 && a < 0.01 * largest; }));
   return pattern;
 }
 

@@ -2,7 +2,8 @@
 /// @file PatternGeometry.h
 /// Everything a cutting pattern draws, computed once from a CuttingPatternInput: the outlines
 /// (boundary loops) of the pieces, their labels, the seam runs and their labels, the glue tabs and
-/// the score lines. The writers (SvgWriter.h) only draw it.
+/// the score lines, and the scale of the drawing. The writers (SvgWriter.h, DxfWriter.h) only draw
+/// it.
 
 #include "pattern/BoundaryLoops.h"
 #include "pattern/GlueTabs.h"
@@ -26,6 +27,7 @@ struct CuttingPattern
   Point lo = { 0.0, 0.0 };
   Point hi = { 0.0, 0.0 };
   double diagonal = 0.0; ///< |hi − lo|, at least 1e-12
+  double scale = 1.0;    ///< drawing units (options.units) per layout unit
   int pieces = 0;        ///< 1 + the largest PatchId
 
   std::vector<BoundaryEdge> edges;            ///< the boundary edges
@@ -41,8 +43,8 @@ struct CuttingPattern
   std::vector<GlueTab> tabs;
   std::vector<ScoreLine> lines;
 
-  /// seamLabelPairs, glueTabs, glueTabsHalved, glueTabsDropped and scoreLines (the outlines and
-  /// boundary loops are counted by the writer that draws them).
+  /// scale, width, height, smallPieces, seamLabelPairs, glueTabs, glueTabsHalved, glueTabsDropped
+  /// and scoreLines (the outlines and boundary loops are counted by the writer that draws them).
   CuttingPatternSummary summary;
 };
 

@@ -1,4 +1,5 @@
 #include "pattern/SvgWriter.h"
+#include "pattern/Units.h"
 
 #include <cmath>
 #include <iomanip>
@@ -30,46 +31,41 @@ std::string number(double value)
   return text.str();
 }
 
-/// The SVG length unit and the factor from input units to it, for an accepted --units value.
-std::pair<std::string, double> svgUnit(const std::string& units)
+/// The page: SVG user units are the drawing's physical unit (PatternUnit::svgUnit), so that text
+/// and line widths have ordinary sizes (renderers lay text out badly at tiny font sizes).
+struct Page
 {
-  if (units == "m")
-  {
-    return { "mm", 1000.0 }; // SVG has no metre unit
-  }
-  return { units == "px" ? "px" : units, 1.0 };
-}
+  double scale = 1.0; ///< SVG user units per layout unit
 
-/// The SVG x of layout point @p p.
-std::string svgX(const Point& p)
-{
-  return number(p[0]);
-}
+  /// The SVG x of layout point @p p.
+  std::string x(const Point& p) const { return number(p[0] * scale); }
+  /// The SVG y of layout point @p p: SVG's y points down, so (u, −v) keeps the pattern unmirrored.
+  std::string y(const Point& p) const { return number(-p[1] * scale); }
+  /// A length of the layout on the page.
+  std::string length(double value) const { return number(value * scale); }
+};
 
-/// The SVG y of layout point @p p: SVG's y points down, so (u, −v) keeps the pattern unmirrored.
-std::string svgY(const Point& p)
-{
-  return number(-p[1]);
-}
-
-/// The XML declaration, the <svg> element (true scale in options.units), title and description.
-void writeHeader(
-  const CuttingPattern& pattern, const CuttingPatternOptions& options, std::ostream& out)
+/// The XML declaration, the <svg> element (pattern.scale options.units per input unit), title and
+/// description.
+void writeHeader(const CuttingPattern& pattern, const CuttingPatternOptions& options,
+  const Page& page, std::ostream& out)
 {
   const Point& lo = pattern.lo;
   const Point& hi = pattern.hi;
   const double margin = 0.02 * pattern.diagonal;
   const double width = hi[0] - lo[0] + 2.0 * margin;
   const double height = hi[1] - lo[1] + 2.0 * margin;
-  const auto [unit, scale] = svgUnit(options.units);
+  const std::string unit = findPatternUnit(options.units)->svgUnit;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\""
-      << number(width * scale) << unit << "\" height=\"" << number(height * scale) << unit
-      << "\" viewBox=\"" << number(lo[0] - margin) << " " << number(-hi[1] - margin) << " "
-      << number(width) << " " << number(height) << "\">\n";
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << page.length(width)
+      << unit << "\" height=\"" << page.length(height) << unit << "\" viewBox=\""
+      << page.length(lo[0] - margin) << " " << page.length(-hi[1] - margin) << " "
+      << page.length(width) << " " << page.length(height) << "\">\n";
   out << "  <title>Developability cutting pattern</title>\n";
-  out << "  <desc>" << pattern.pieces << " pieces at true scale, 1 input unit = 1 " << options.units
-      << ". Cut along the outlines; glue the sides with equal labels (a1 to a1, ...)."
+  out << "  <desc>" << pattern.pieces << " pieces, 1 input unit = " << number(pattern.scale) << " "
+      << options.units << " (pieces " << number(pattern.summary.width) << " x "
+      << number(pattern.summary.height) << " " << options.units
+      << "). Cut along the outlines; glue the sides with equal labels (a1 to a1, ...)."
       << (pattern.tabs.empty() ? "" : " Glue tabs: cut around them, fold them along the outline.")
       << (pattern.lines.empty() ? ""
                                 : " Dashed score lines: score them, bend (do not fold) along them.")
@@ -77,12 +73,12 @@ void writeHeader(
 }
 
 /// Glue tabs under the outlines: each a closed path starting with its fold line.
-void writeGlueTabs(const CuttingPattern& pattern, std::ostream& out)
+void writeGlueTabs(const CuttingPattern& pattern, const Page& page, std::ostream& out)
 {
   if (!pattern.tabs.empty())
   {
     out << "  <g id=\"glue-tabs\" fill=\"#e4e4e4\" stroke=\"#000000\" stroke-width=\""
-        << number(0.0007 * pattern.diagonal) << "\" stroke-linejoin=\"round\">\n";
+        << page.length(0.0007 * pattern.diagonal) << "\" stroke-linejoin=\"round\">\n";
     std::map<int, int> tabsOfLabel; // more than one only where the two sides split differently
     for (const GlueTab& tab : pattern.tabs)
     {
@@ -90,10 +86,10 @@ void writeGlueTabs(const CuttingPattern& pattern, std::ostream& out)
       const int copy = ++tabsOfLabel[tab.label];
       out << "    <path class=\"glue-tab\" id=\"tab-a" << tab.label
           << (copy > 1 ? "-" + std::to_string(copy) : std::string()) << "\" d=\"M"
-          << svgX(polygon.front()) << "," << svgY(polygon.front());
+          << page.x(polygon.front()) << "," << page.y(polygon.front());
       for (size_t k = 1; k < polygon.size(); ++k)
       {
-        out << " L" << svgX(polygon[k]) << "," << svgY(polygon[k]);
+        out << " L" << page.x(polygon[k]) << "," << page.y(polygon[k]);
       }
       out << " Z\"/>\n";
     }
@@ -102,11 +98,11 @@ void writeGlueTabs(const CuttingPattern& pattern, std::ostream& out)
 }
 
 /// Outlines: one path per piece, one closed subpath per boundary loop (counted in @p summary).
-void writeOutlines(const CuttingPattern& pattern, const std::vector<Point>& uv, std::ostream& out,
-  CuttingPatternSummary& summary)
+void writeOutlines(const CuttingPattern& pattern, const std::vector<Point>& uv, const Page& page,
+  std::ostream& out, CuttingPatternSummary& summary)
 {
   out << "  <g id=\"outlines\" fill=\"none\" stroke=\"#000000\" stroke-width=\""
-      << number(0.001 * pattern.diagonal) << "\" stroke-linejoin=\"round\">\n";
+      << page.length(0.001 * pattern.diagonal) << "\" stroke-linejoin=\"round\">\n";
   for (int piece = 0; piece < pattern.pieces; ++piece)
   {
     if (pattern.loopsOfPiece[piece].empty())
@@ -117,11 +113,12 @@ void writeOutlines(const CuttingPattern& pattern, const std::vector<Point>& uv, 
     for (const int l : pattern.loopsOfPiece[piece])
     {
       const std::vector<int>& loop = pattern.loops[l];
-      out << "M" << svgX(uv[pattern.edges[loop.front()].tail]) << ","
-          << svgY(uv[pattern.edges[loop.front()].tail]);
+      out << "M" << page.x(uv[pattern.edges[loop.front()].tail]) << ","
+          << page.y(uv[pattern.edges[loop.front()].tail]);
       for (const int e : loop)
       {
-        out << " L" << svgX(uv[pattern.edges[e].head]) << "," << svgY(uv[pattern.edges[e].head]);
+        out << " L" << page.x(uv[pattern.edges[e].head]) << ","
+            << page.y(uv[pattern.edges[e].head]);
       }
       out << " Z ";
       ++summary.boundaryLoops;
@@ -133,28 +130,28 @@ void writeOutlines(const CuttingPattern& pattern, const std::vector<Point>& uv, 
 }
 
 /// Score lines, numbered per piece.
-void writeScoreLines(const CuttingPattern& pattern, std::ostream& out)
+void writeScoreLines(const CuttingPattern& pattern, const Page& page, std::ostream& out)
 {
   if (!pattern.lines.empty())
   {
     const std::string dashes =
-      number(0.006 * pattern.diagonal) + " " + number(0.004 * pattern.diagonal);
+      page.length(0.006 * pattern.diagonal) + " " + page.length(0.004 * pattern.diagonal);
     out << "  <g id=\"score-lines\" fill=\"none\" stroke=\"#2b8a3e\" stroke-width=\""
-        << number(0.0007 * pattern.diagonal) << "\">\n";
+        << page.length(0.0007 * pattern.diagonal) << "\">\n";
     std::vector<int> linesOfPiece(pattern.pieces, 0);
     for (const ScoreLine& line : pattern.lines)
     {
       out << "    <path class=\"score-line\" id=\"P" << line.piece << "-s"
           << ++linesOfPiece[line.piece] << "\" stroke-dasharray=\"" << dashes << "\" d=\"M"
-          << svgX(line.from) << "," << svgY(line.from) << " L" << svgX(line.to) << ","
-          << svgY(line.to) << "\"/>\n";
+          << page.x(line.from) << "," << page.y(line.from) << " L" << page.x(line.to) << ","
+          << page.y(line.to) << "\"/>\n";
     }
     out << "  </g>\n";
   }
 }
 
 /// Piece labels "P<k>".
-void writePieceLabels(const CuttingPattern& pattern, std::ostream& out)
+void writePieceLabels(const CuttingPattern& pattern, const Page& page, std::ostream& out)
 {
   out << "  <g id=\"piece-labels\" font-family=\"sans-serif\" font-weight=\"bold\" "
          "text-anchor=\"middle\" dominant-baseline=\"central\" fill=\"#b00000\">\n";
@@ -165,25 +162,25 @@ void writePieceLabels(const CuttingPattern& pattern, std::ostream& out)
       continue;
     }
     const double size = pattern.labelSize[piece];
-    out << "    <text class=\"piece-label\" x=\"" << svgX(pattern.labelPoint[piece]) << "\" y=\""
-        << svgY(pattern.labelPoint[piece]) << "\" font-size=\"" << number(size) << "\">P" << piece
-        << "</text>\n";
+    out << "    <text class=\"piece-label\" x=\"" << page.x(pattern.labelPoint[piece]) << "\" y=\""
+        << page.y(pattern.labelPoint[piece]) << "\" font-size=\"" << page.length(size) << "\">P"
+        << piece << "</text>\n";
   }
   out << "  </g>\n";
 }
 
 /// Seam labels "a<n>", placed halfway along each side, inside its piece, along the edge (kept
 /// upright).
-void writeSeamLabels(const CuttingPattern& pattern, std::ostream& out)
+void writeSeamLabels(const CuttingPattern& pattern, const Page& page, std::ostream& out)
 {
   out << "  <g id=\"seam-labels\" font-family=\"sans-serif\" text-anchor=\"middle\" "
          "dominant-baseline=\"central\" fill=\"#1f4e9c\">\n";
   for (const SeamLabel& label : pattern.seamLabels)
   {
     const Point& at = label.at;
-    out << "    <text class=\"seam-label\" x=\"" << svgX(at) << "\" y=\"" << svgY(at)
-        << "\" font-size=\"" << number(label.size) << "\" transform=\"rotate("
-        << number(label.angle) << " " << svgX(at) << " " << svgY(at) << ")\">a" << label.label
+    out << "    <text class=\"seam-label\" x=\"" << page.x(at) << "\" y=\"" << page.y(at)
+        << "\" font-size=\"" << page.length(label.size) << "\" transform=\"rotate("
+        << number(label.angle) << " " << page.x(at) << " " << page.y(at) << ")\">a" << label.label
         << "</text>\n";
   }
   out << "  </g>\n";
@@ -195,12 +192,17 @@ CuttingPatternSummary writeSvg(const CuttingPattern& pattern, const std::vector<
   const CuttingPatternOptions& options, std::ostream& out)
 {
   CuttingPatternSummary summary = pattern.summary;
-  writeHeader(pattern, options, out);
-  writeGlueTabs(pattern, out);
-  writeOutlines(pattern, uv, out, summary);
-  writeScoreLines(pattern, out);
-  writePieceLabels(pattern, out);
-  writeSeamLabels(pattern, out);
+  Page page;
+  page.scale = pattern.scale * findPatternUnit(options.units)->svgUnitsPerUnit;
+  writeHeader(pattern, options, page, out);
+  writeGlueTabs(pattern, page, out);
+  writeOutlines(pattern, uv, page, out, summary);
+  writeScoreLines(pattern, page, out);
+  if (options.labels)
+  {
+    writePieceLabels(pattern, page, out);
+    writeSeamLabels(pattern, page, out);
+  }
   out << "</svg>\n";
   if (!out)
   {

@@ -1,10 +1,11 @@
 #pragma once
 /// @file CuttingPattern.h
-/// The SVG cutting pattern of a flattened, cut mesh (the layout of Developability Flatten): one
-/// closed outline per piece at true scale, a label "P<k>" per piece and matching labels "a<n>" on
-/// the two sides of every seam, so that the printed pieces can be cut out and glued back together.
-/// Optionally a glue tab on one side of every seam and dashed score lines along the rulings of the
-/// bent parts (where the sheet is to be rolled, not folded). No VTK: the CLI passes plain arrays.
+/// The cutting pattern of a flattened, cut mesh (the layout of Developability Flatten), as SVG or
+/// DXF at a chosen physical size: one closed outline per piece, a label "P<k>" per piece and
+/// matching labels "a<n>" on the two sides of every seam, so that the printed pieces can be cut
+/// out and glued back together. Optionally a glue tab on one side of every seam and score lines
+/// along the rulings of the bent parts (where the sheet is to be rolled, not folded). No VTK: the
+/// pattern writer and the CLI pass plain arrays.
 
 #include <array>
 #include <ostream>
@@ -34,11 +35,25 @@ struct CuttingPatternInput
   std::vector<std::array<double, 3>> rulingDirection;
 };
 
+/// The longest side of a pattern drawn at the default size (neither scale nor targetSize set):
+/// 300 mm, a sheet of paper or plywood, whatever the units.
+constexpr double defaultPatternSizeMillimetres = 300.0;
+
 struct CuttingPatternOptions
 {
-  /// What one input length unit is on paper: "mm" (default), "cm", "m", "in" or "px". Sets the
-  /// SVG's width and height; the viewBox stays in input units.
+  /// The physical length unit of the drawing: "mm" (default), "cm", "m", "in" or "px" (1/96 in,
+  /// as CSS). The SVG's width and height and all DXF coordinates are in it (the DXF's $INSUNITS;
+  /// px is written unitless); the SVG's user units are this unit too (mm for "m", which SVG
+  /// lacks), so its viewBox has the same numbers as its width and height.
   std::string units = "mm";
+  /// Drawing units per input length unit (1: one input unit is drawn as one unit, true scale);
+  /// > 0 overrides targetSize; 0: use targetSize. ≥ 0.
+  double scale = 0.0;
+  /// When scale is 0: the longest side of the pieces' extent (the bounding box of all pieces),
+  /// in units; 0: defaultPatternSizeMillimetres converted to units. ≥ 0.
+  double targetSize = 0.0;
+  /// Draw the piece labels "P<k>" and the seam labels "a<n>".
+  bool labels = true;
 
   /// Draw a glue tab on one side of every seam run: the side of the piece with the smaller number
   /// (within one piece: the run found first).
@@ -62,6 +77,10 @@ struct CuttingPatternOptions
 /// What was drawn.
 struct CuttingPatternSummary
 {
+  double scale = 0.0; ///< drawing units per input length unit (options.units)
+  double width = 0.0; ///< the pieces' extent in units (without the drawing's margin)
+  double height = 0.0;
+  int smallPieces = 0;     ///< pieces whose layout area is under 1 % of the largest piece's
   int outlines = 0;        ///< one <path> per piece that has triangles
   int boundaryLoops = 0;   ///< subpaths of the outlines (a disk has one)
   int seamLabelPairs = 0;  ///< pairs of matching seam labels a1, a2, …
@@ -73,6 +92,10 @@ struct CuttingPatternSummary
 
 /// True for the units writeCuttingPatternSvg() accepts.
 bool isCuttingPatternUnit(const std::string& units);
+
+/// The length of one @p units in millimetres (px: 25.4 / 96); throws InvalidInputError for a
+/// unit isCuttingPatternUnit() rejects.
+double millimetresPerUnit(const std::string& units);
 
 /// Writes the cutting pattern of @p input to @p out as a standalone SVG 1.1 document
 /// (xmlns="http://www.w3.org/2000/svg"), y pointing up as in the layout (not mirrored):
@@ -100,11 +123,27 @@ bool isCuttingPatternUnit(const std::string& units);
 ///   rulingAgreement), stopped at the piece's boundary and where those conditions end; seeds
 ///   closer than 0.8 spacings to an earlier line and lines shorter than one spacing are skipped.
 ///   Each line lies inside its piece.
+/// Without labels no <text> is written. The drawing is summary.scale units per input unit (see
+/// scale and targetSize): the <svg>'s width and height are the pieces' extent plus a margin of 2 %
+/// of its diagonal on each side, times that scale, and every coordinate and length of the document
+/// is in those units.
 /// Pre-conditions: patchId has one entry per triangle, ids in range, originalPointIds empty or one
-/// per point, units accepted by isCuttingPatternUnit(), with scoreLines surfacePoints and
-/// rulingDirection one per point; otherwise throws InvalidInputError. A failing stream throws
-/// std::runtime_error.
+/// per point, units accepted by isCuttingPatternUnit(), scale, targetSize finite and ≥ 0, with
+/// scoreLines surfacePoints and rulingDirection one per point; otherwise throws
+/// InvalidInputError. A failing stream throws std::runtime_error.
 CuttingPatternSummary writeCuttingPatternSvg(
+  const CuttingPatternInput& input, const CuttingPatternOptions& options, std::ostream& out);
+
+/// Writes the same cutting pattern to @p out as an ASCII DXF (AutoCAD R2000, AC1015), in
+/// options.units ($INSUNITS) at summary.scale units per input unit, y up as in the layout, on four
+/// layers:
+/// - CUT: per boundary loop of every piece a closed LWPOLYLINE (its points are the loop's layout
+///   points, in order);
+/// - SCORE: per score line a LINE;
+/// - TAB: per glue tab a closed LWPOLYLINE (its first points are its fold line, on the outline);
+/// - LABEL: per piece and seam label a TEXT, centred on the label's point, turned as in the SVG.
+/// The same pre-conditions and errors as writeCuttingPatternSvg().
+CuttingPatternSummary writeCuttingPatternDxf(
   const CuttingPatternInput& input, const CuttingPatternOptions& options, std::ostream& out);
 
 } // namespace developability
