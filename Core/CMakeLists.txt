@@ -46,6 +46,7 @@ add_library(DevelopabilityCore STATIC
   src/pattern/CuttingPattern.cpp
   src/pattern/DxfWriter.cpp
   src/pattern/GlueTabs.cpp
+  src/pattern/LabelPlacement.cpp
   src/pattern/PatternGeometry.cpp
   src/pattern/ScoreLines.cpp
   src/pattern/SeamLabels.cpp

@@ -1,4 +1,4 @@
-#include "DesignMetrics.h"
+#include "vtkDevelopabilityDesignMetrics.h"
 
 #include "vtkDevelopabilityArrayNames.h"
 

@@ -1,13 +1,18 @@
-#pragma once
-/// @file DesignMetrics.h
+/// @file vtkDevelopabilityDesignMetrics.h
 /// The quality metrics for one design — a flow result, a cut mesh or a flattened mesh —
 /// optionally measured against a reference surface (the mesh the design was made from): what
-/// `developability metrics` prints and `developability pipeline` writes to metrics.json.
+/// `developability metrics` prints, `developability pipeline` writes to metrics.json and the
+/// Developability Metrics filter (vtkDevelopabilityMetricsFilter) puts in its table.
 ///
 /// The angle defects and Σλ are computed with the Core on the design with its coincident points
 /// merged (a cut or flattened mesh has a copy of every seam point per side: merged, it is the
 /// closed surface again); the distances with vtkCellLocator (point-to-triangle); the pieces and
 /// the flattening figures are read from the field data Seam Cut and Flatten write.
+
+#ifndef vtkDevelopabilityDesignMetrics_h
+#define vtkDevelopabilityDesignMetrics_h
+
+#include "DevelopabilityFiltersModule.h" // for export macro
 
 #include <optional>
 #include <ostream>
@@ -73,10 +78,11 @@ struct DesignMetrics
 /// against @p reference (nullptr: no distances). Neither input is modified.
 /// Throws std::runtime_error when the design has no triangles or, its coincident points merged, is
 /// not a valid manifold triangle mesh (the message names the problems and their counts).
-DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference);
+DEVELOPABILITYFILTERS_EXPORT DesignMetrics computeDesignMetrics(
+  vtkPolyData* design, vtkPolyData* reference);
 
-/// One reported metric: its JSON key (the names of metrics.json and build/bench.json), a label for the table
-/// and its value.
+/// One reported metric: its JSON key (the names of metrics.json and build/bench.json), a label for
+/// the table and its value.
 struct MetricEntry
 {
   std::string key;
@@ -88,20 +94,23 @@ struct MetricEntry
 };
 
 /// The present metrics of @p metrics in a fixed order (that of the table and the JSON).
-std::vector<MetricEntry> listDesignMetrics(const DesignMetrics& metrics);
+DEVELOPABILITYFILTERS_EXPORT std::vector<MetricEntry> listDesignMetrics(
+  const DesignMetrics& metrics);
 
 /// Prints @p entries as a table: label, value, JSON key; @p title is the first line.
-void printMetricsTable(
+DEVELOPABILITYFILTERS_EXPORT void printMetricsTable(
   const std::string& title, const std::vector<MetricEntry>& entries, std::ostream& out);
 
 /// @p value as a JSON number: an integer for counts, 17 significant digits otherwise (the value
 /// survives the round trip); null when not finite.
-std::string jsonNumber(double value, bool isCount = false);
+DEVELOPABILITYFILTERS_EXPORT std::string jsonNumber(double value, bool isCount = false);
 /// @p text as a JSON string literal (quotes, backslashes and control characters escaped).
-std::string jsonString(const std::string& text);
+DEVELOPABILITYFILTERS_EXPORT std::string jsonString(const std::string& text);
 /// The members `"key": value` of @p entries, one per line, each prefixed with @p indent and
 /// followed by a comma except the last unless @p moreFollow (the caller writes the braces).
-void writeJsonMembers(const std::vector<MetricEntry>& entries, const std::string& indent,
-  std::ostream& out, bool moreFollow = false);
+DEVELOPABILITYFILTERS_EXPORT void writeJsonMembers(const std::vector<MetricEntry>& entries,
+  const std::string& indent, std::ostream& out, bool moreFollow = false);
 
 } // namespace developability
+
+#endif

@@ -168,6 +168,10 @@ void vtkDevelopabilityPatternWriter::WriteData()
   }
   this->NumberOfOutlines = summary.outlines;
   this->NumberOfSeamLabelPairs = summary.seamLabelPairs;
+  this->NumberOfSeamLabelPairsLeftOut = summary.seamLabelPairsLeftOut;
+  this->NumberOfLabelOverlaps = summary.labelOverlaps;
+  this->NumberOfPieceLabelsOutside = summary.pieceLabelsOutside;
+  this->NumberOfSeamLabelsOutside = summary.seamLabelsOutside;
   this->NumberOfGlueTabs = summary.glueTabs;
   this->NumberOfHalvedGlueTabs = summary.glueTabsHalved;
   this->NumberOfDroppedGlueTabs = summary.glueTabsDropped;

@@ -80,19 +80,27 @@ public:
   ///@}
 
   ///@{
-  /// Piece labels P<k> and seam labels a<n> (default on).
+  /// Piece labels P<k>, seam labels a<n> and the legend with a scale bar (default on). Every
+  /// label lies inside its piece, off the outline and off the other labels (shrunk to fit; a
+  /// seam whose labels fit nowhere is left without, counted in NumberOfSeamLabelPairsLeftOut).
   vtkSetMacro(Labels, bool);
   vtkGetMacro(Labels, bool);
   vtkBooleanMacro(Labels, bool);
   ///@}
 
   ///@{
-  /// What the last successful Write() drew: outlines (one per piece), seam label pairs, glue
+  /// What the last successful Write() drew: outlines (one per piece), seam label pairs (and
+  /// those left out for want of room), pairs of overlapping labels (0 unless a piece label fit
+  /// nowhere), piece and seam labels drawn beside their piece (no room inside), glue
   /// tabs (and of them at half width, and seams left without one), score lines, pieces under 1 %
   /// of the largest piece's area; the drawing's scale (units per input unit) and the pieces'
   /// extent in units.
   vtkGetMacro(NumberOfOutlines, int);
   vtkGetMacro(NumberOfSeamLabelPairs, int);
+  vtkGetMacro(NumberOfSeamLabelPairsLeftOut, int);
+  vtkGetMacro(NumberOfLabelOverlaps, int);
+  vtkGetMacro(NumberOfPieceLabelsOutside, int);
+  vtkGetMacro(NumberOfSeamLabelsOutside, int);
   vtkGetMacro(NumberOfGlueTabs, int);
   vtkGetMacro(NumberOfHalvedGlueTabs, int);
   vtkGetMacro(NumberOfDroppedGlueTabs, int);
@@ -124,6 +132,10 @@ protected:
 
   int NumberOfOutlines = 0;
   int NumberOfSeamLabelPairs = 0;
+  int NumberOfSeamLabelPairsLeftOut = 0;
+  int NumberOfLabelOverlaps = 0;
+  int NumberOfPieceLabelsOutside = 0;
+  int NumberOfSeamLabelsOutside = 0;
   int NumberOfGlueTabs = 0;
   int NumberOfHalvedGlueTabs = 0;
   int NumberOfDroppedGlueTabs = 0;

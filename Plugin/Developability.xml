@@ -529,6 +529,50 @@
         <ShowInMenu category="Developability"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="DevelopabilityMetrics" class="vtkDevelopabilityMetricsFilter" label="Developability Metrics">
+      <Documentation
+        short_help="The quality metrics of a design as a table."
+        long_help="The metrics of developability metrics (angle defects, flat share, energy, distances to the reference, pieces, seams, folds, flattening distortion) as a table for the spreadsheet view.">
+        Measures a design (the output of Developability Flow, Seam Cut or Flatten) and, when a
+        Reference is given (the mesh the design was made from), its distance to it. Output: a
+        table with one row per metric, columns Metric (label and unit), Value (as metrics.json
+        has it) and Key (the JSON key of the command line's developability metrics): the angle
+        defects and flat share of the interior vertices, the covariance energy, the smallest
+        angle, the one-sided, mean and symmetric (Hausdorff) distances to the reference, the
+        pieces, seam edges and length, folds inside pieces and pieces under 1 % of the largest,
+        and Flatten's distortion figures where the design carries them. Shown in a spreadsheet
+        view. The inputs are never modified.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection" port_index="0">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The design to measure.</Documentation>
+      </InputProperty>
+      <InputProperty name="Reference" command="SetInputConnection" port_index="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>
+          Optional: the surface the design was made from, for the distances.
+        </Documentation>
+      </InputProperty>
+      <Hints>
+        <ShowInMenu category="Developability"/>
+        <View type="SpreadSheetView"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="writers">
     <WriterProxy name="DevelopabilityPatternWriter" class="vtkDevelopabilityPatternWriter" label="Developability cutting pattern">
@@ -605,7 +649,11 @@
       </IntVectorProperty>
       <IntVectorProperty name="Labels" command="SetLabels" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>The piece labels P&lt;k&gt; and the matching seam labels a&lt;n&gt;.</Documentation>
+        <Documentation>
+          The piece labels P&lt;k&gt;, the matching seam labels a&lt;n&gt; and the legend with a
+          scale bar. Every label lies inside its piece, off the outline and off the other labels
+          (shrunk to fit; a seam whose labels fit nowhere is left without).
+        </Documentation>
       </IntVectorProperty>
       <Hints>
         <Property name="Input" show="0"/>

@@ -1,5 +1,5 @@
 # The `developability` command-line program: a VTK application around the filters, one source file
-# per command. The metrics (DesignMetrics) use the Core directly for the angle defects and Σλ.
+# per command. The metrics are the Filters module's (vtkDevelopabilityDesignMetrics.h).
 # Built as build/bin/developability (the top-level CMAKE_RUNTIME_OUTPUT_DIRECTORY).
 add_executable(developability
   developability.cxx
@@ -10,9 +10,7 @@ add_executable(developability
   CutCommand.cxx
   FlattenCommand.cxx
   PipelineCommand.cxx
-  MetricsCommand.cxx
-  DesignMetrics.cxx
-  DesignMetrics.h)
+  MetricsCommand.cxx)
 target_link_libraries(developability PRIVATE
   Developability::Filters Developability::Core
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore

@@ -4,7 +4,7 @@
 /// option parsing, running a filter with a progress bar, and the summary lines that more than one
 /// command prints. One source file per command (FlowCommand.cxx, …) holds its run function.
 
-#include "DesignMetrics.h"
+#include "vtkDevelopabilityDesignMetrics.h"
 
 #include "developability/Parameters.h"
 #include "developability/pattern/CuttingPattern.h"

@@ -66,6 +66,10 @@ developability::CuttingPatternSummary writeCuttingPattern(vtkPolyData* flattened
   developability::CuttingPatternSummary summary;
   summary.outlines = writer->GetNumberOfOutlines();
   summary.seamLabelPairs = writer->GetNumberOfSeamLabelPairs();
+  summary.seamLabelPairsLeftOut = writer->GetNumberOfSeamLabelPairsLeftOut();
+  summary.labelOverlaps = writer->GetNumberOfLabelOverlaps();
+  summary.pieceLabelsOutside = writer->GetNumberOfPieceLabelsOutside();
+  summary.seamLabelsOutside = writer->GetNumberOfSeamLabelsOutside();
   summary.glueTabs = writer->GetNumberOfGlueTabs();
   summary.glueTabsHalved = writer->GetNumberOfHalvedGlueTabs();
   summary.glueTabsDropped = writer->GetNumberOfDroppedGlueTabs();
@@ -286,6 +290,12 @@ std::string patternSummary(const developability::CuttingPatternSummary& pattern,
           << " (1 input unit = " << pattern.scale << " " << options.units << "), "
           << pattern.outlines << " outlines, " << pattern.smallPieces
           << " under 1 % of the largest, " << pattern.seamLabelPairs << " seam label pairs";
+  if (options.labels)
+  {
+    summary << " (" << pattern.seamLabelPairsLeftOut << " left out for want of room), "
+            << pattern.pieceLabelsOutside + pattern.seamLabelsOutside
+            << " labels beside their piece, " << pattern.labelOverlaps << " overlapping labels";
+  }
   if (options.glueTabs)
   {
     summary << ", " << pattern.glueTabs << " glue tabs (" << pattern.glueTabsHalved

@@ -153,7 +153,13 @@ int runPipeline(const std::vector<std::string>& arguments)
         stageValue("score_lines", static_cast<double>(patternDrawn.scoreLines), true),
         stageValue("width", patternDrawn.width), stageValue("height", patternDrawn.height),
         stageValue("scale", patternDrawn.scale),
-        stageValue("small_pieces", static_cast<double>(patternDrawn.smallPieces), true) } },
+        stageValue("small_pieces", static_cast<double>(patternDrawn.smallPieces), true),
+        stageValue("seam_label_pairs_left_out",
+          static_cast<double>(patternDrawn.seamLabelPairsLeftOut), true),
+        stageValue("labels_beside_pieces",
+          static_cast<double>(patternDrawn.pieceLabelsOutside + patternDrawn.seamLabelsOutside),
+          true),
+        stageValue("label_overlaps", static_cast<double>(patternDrawn.labelOverlaps), true) } },
     { "metrics", { stageValue("seconds", metricsSeconds) } },
   };
   std::ostringstream json;

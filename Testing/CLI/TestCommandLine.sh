@@ -239,15 +239,25 @@ outlines = [p for p in root.iter(ns + "path") if p.get("class") == "outline"]
 assert len(outlines) == pieces, "%d outlines for %d pieces" % (len(outlines), pieces)
 for p in outlines:
     assert p.get("d").strip().endswith("Z"), "an outline is not closed"
-labels = sorted(t.text for t in root.iter(ns + "text") if t.get("class") == "piece-label")
+labels = sorted(t.text for t in root.iter(ns + "text") if "piece-label" in t.get("class").split())
 assert labels == sorted("P%d" % k for k in range(pieces)), labels
-seams = collections.Counter(t.text for t in root.iter(ns + "text") if t.get("class") == "seam-label")
+seams = collections.Counter(t.text for t in root.iter(ns + "text") if "seam-label" in t.get("class").split())
 assert seams, "no seam labels on a cut mesh"
 odd = [label for label, count in seams.items() if count != 2]
 assert not odd, "seam labels not on exactly two sides: %r" % odd[:10]
 print("pattern.svg: %d outlines, %d seam label pairs, %s x %s" % (len(outlines), len(seams), width, height))
 PY
 cat "$work/svg-check"
+# Every label inside its piece, off the outline, off the other labels (checked on the SVG alone).
+"$py" "$source_dir/Testing/CLI/check_pattern_labels.py" "$work/pattern.svg" >"$work/label-check" 2>&1 ||
+  fail "pattern.svg labels: $(cat "$work/label-check")"
+cat "$work/label-check"
+if command -v rsvg-convert >/dev/null; then
+  rsvg-convert --width 1200 --background-color white "$work/pattern.svg" -o "$work/pattern.png" 2>"$work/stderr" ||
+    fail "rsvg-convert cannot render pattern.svg: $(cat "$work/stderr")"
+  [ -s "$work/pattern.png" ] || fail "rsvg-convert wrote no pattern.png"
+  ! grep -q "WARNING" "$work/stderr" || fail "rsvg-convert warns on pattern.svg: $(head -c 300 "$work/stderr")"
+fi
 # Without overlap splitting and piece merging the pieces are the cut's (the overlaps reported,
 # with a warning).
 expect_status 0 "flatten --no-resolve-overlaps" "$cli" flatten "$work/flowed-cut.vtp" --no-resolve-overlaps --no-merge-pieces
@@ -332,7 +342,8 @@ assert doc.header["$INSUNITS"] == 5, doc.header["$INSUNITS"]
 layers = {layer.dxf.name for layer in doc.layers}
 assert {"CUT", "SCORE", "TAB", "LABEL"} <= layers, layers
 entities = collections.Counter((e.dxftype(), e.dxf.layer) for e in doc.modelspace())
-assert set(entities) <= {("LWPOLYLINE", "CUT"), ("LWPOLYLINE", "TAB"), ("LINE", "SCORE"), ("TEXT", "LABEL")}, entities
+assert set(entities) <= {("LWPOLYLINE", "CUT"), ("LWPOLYLINE", "TAB"), ("LINE", "SCORE"), ("TEXT", "LABEL"), ("LINE", "LABEL")}, entities
+assert entities[("LINE", "LABEL")] == 3, "the scale bar: %r" % entities
 cut = [e for e in doc.modelspace() if e.dxftype() == "LWPOLYLINE" and e.dxf.layer == "CUT"]
 assert all(e.closed for e in cut), "an outline is not closed"
 def perimeter(points):
@@ -468,6 +479,9 @@ assert 0.5 * width - tolerance <= reach <= width + tolerance, "--tab-width %g: t
 print("%d glue tabs, %d score lines; --tab-width %g reaches %g" % (len(tabs), len(scores), width, reach))
 PY
 cat "$work/svg-check"
+"$py" "$source_dir/Testing/CLI/check_pattern_labels.py" "$work/pattern-tabs.svg" "$work/pattern-dxf.svg" \
+  >"$work/label-check" 2>&1 || fail "labels with glue tabs and score lines: $(cat "$work/label-check")"
+cat "$work/label-check"
 # .obj output: the texture coordinates go along; the layout still goes to OUT.layout.vtp.
 rm -f "$work/flat.obj" "$work/flat.layout.vtp"
 expect_status 0 "flatten -> .obj" "$cli" flatten "$work/flowed-cut.vtp" -o "$work/flat.obj" --piece-margin 0.2

@@ -356,10 +356,14 @@ assert flipped == 0, "%d of %d triangles flipped in flat.vtp" % (flipped, flat.G
 root = E.parse(out + "/pattern.svg").getroot()
 classes = [p.get("class") for p in root.iter("{http://www.w3.org/2000/svg}path")]
 pattern = json.load(open(out + "/metrics.json"))["stages"]["pattern"]
+assert pattern["label_overlaps"] == 0, pattern
 for name, key in (("outline", "outlines"), ("glue-tab", "glue_tabs"), ("score-line", "score_lines")):
     assert classes.count(name) == pattern[key], "pattern.svg: %d %s paths, metrics.json %s %d" % (
         classes.count(name), name, key, pattern[key])
 PY
+"$py" "$source_dir/Testing/CLI/check_pattern_labels.py" "$out/pattern.svg" >"$work/label-check" 2>&1 ||
+  fail "pipeline pattern.svg labels: $(cat "$work/label-check")"
+cat "$work/label-check"
 # The pattern's size options reach both pattern files.
 rm -rf "$work/pipeline-inch"
 expect_status 0 "pipeline --units in --size 8" "$cli" pipeline "$sphere" --output-dir "$work/pipeline-inch" \

@@ -3,6 +3,7 @@ add_executable(DevelopabilityFilterTests
   TestDevelopabilityAlgorithm.cxx
   TestDevelopabilityFlattenFilter.cxx
   TestDevelopabilityFlowFilter.cxx
+  TestDevelopabilityMetricsFilter.cxx
   TestDevelopabilityPatternWriter.cxx
   TestDevelopabilitySeamCutFilter.cxx
   TestDevelopabilitySubdivideFilter.cxx)

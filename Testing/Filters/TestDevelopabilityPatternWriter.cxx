@@ -126,6 +126,7 @@ TEST(DevelopabilityPatternWriter, SvgAtAScaleInCentimetres)
   writer->SetFileName(path.c_str());
   writer->SetUnits("cm");
   writer->SetScale(10.0);
+  writer->LabelsOff(); // the drawing is the pieces and their margin only
   ASSERT_EQ(writer->Write(), 1) << (messages.Errors.empty() ? "" : messages.Errors.front());
   EXPECT_EQ(writer->GetNumberOfOutlines(), 1);
   EXPECT_DOUBLE_EQ(writer->GetDrawingScale(), 10.0);
@@ -139,7 +140,21 @@ TEST(DevelopabilityPatternWriter, SvgAtAScaleInCentimetres)
     std::regex_search(svg, size, std::regex("width=\"([0-9.e+-]+)cm\" height=\"([0-9.e+-]+)cm\"")));
   EXPECT_NEAR(std::stod(size[1]), 10.0 * (2.0 + 2.0 * margin), 1e-6);
   EXPECT_NEAR(std::stod(size[2]), 10.0 * (1.0 + 2.0 * margin), 1e-6);
-  EXPECT_NE(svg.find("class=\"piece-label\""), std::string::npos);
+  EXPECT_EQ(svg.find("<text"), std::string::npos);
+  // With labels: the piece label and, under the pieces, the legend with a 5 cm scale bar (a
+  // round length near a quarter of the 20 cm width), the drawing as wide and taller.
+  writer->LabelsOn();
+  ASSERT_EQ(writer->Write(), 1);
+  const std::string labelled = ReadFile(path);
+  EXPECT_NE(labelled.find("class=\"piece-label\""), std::string::npos);
+  EXPECT_NE(labelled.find("<g id=\"legend\""), std::string::npos);
+  EXPECT_NE(labelled.find(">5 cm</text>"), std::string::npos);
+  std::smatch labelledSize;
+  ASSERT_TRUE(std::regex_search(
+    labelled, labelledSize, std::regex("width=\"([0-9.e+-]+)cm\" height=\"([0-9.e+-]+)cm\"")));
+  EXPECT_NEAR(std::stod(labelledSize[1]), std::stod(size[1]), 1e-9);
+  EXPECT_GT(std::stod(labelledSize[2]), std::stod(size[2]) + 1.0);
+  EXPECT_EQ(writer->GetNumberOfLabelOverlaps(), 0);
   std::remove(path.c_str());
 }
 

@@ -1,7 +1,8 @@
-"""pvpython test of the cutting-pattern writer as a ParaView user reaches it: the writer factory
+"""pvpython test of the fabrication outputs as a ParaView user reaches them: the writer factory
 offers "Developability cutting pattern (*.dxf *.svg)" for Developability Flatten's output, and
 SaveData writes both formats with the writer's properties (Units, Scale, TargetSize, GlueTabs,
 ScoreLines, Labels); the files are checked here (the SVG's size, the DXF with ezdxf when present).
+Then Developability Metrics gives the metrics table of the flattened mesh against its input.
 
 usage: pvpython TestDevelopabilityPatternWriter.py PLUGIN.so MESH.obj WORK_DIR
 """
@@ -89,6 +90,21 @@ try:
 except Exception as error:  # noqa: BLE001 - any failure is fine, the file must stay
     print("SaveData on a failing input:", error)
 check(open(kept).read() == "keep me", "a failed write changed an existing file")
+
+# Developability Metrics: the same metrics as the command line, as a table.
+metrics = globals()["DevelopabilityMetrics"](Input=flatten, Reference=source)
+metrics.UpdatePipeline()
+table = servermanager.Fetch(metrics)
+check(table.IsA("vtkTable"), "DevelopabilityMetrics does not give a table: %s" % table.GetClassName())
+keys = table.GetColumnByName("Key")
+values = table.GetColumnByName("Value")
+check(keys is not None and values is not None and table.GetColumnByName("Metric") is not None,
+      "the metrics table lacks a column")
+rows = {keys.GetValue(r): values.GetValue(r) for r in range(table.GetNumberOfRows())} if keys else {}
+check(rows.get("pieces") == pieces, "metrics table: pieces %r, Flatten %d" % (rows.get("pieces"), pieces))
+check(0.0 < rows.get("max_distance_sym_pct", -1) < 5.0, "metrics table: symmetric distance %r" % rows.get("max_distance_sym_pct"))
+for key in ("flat_fraction", "covariance_energy", "seam_length", "mean_abs_log_conformal_factor", "tiny_pieces"):
+    check(key in rows, "metrics table lacks %s" % key)
 
 print("pattern writer: %d pieces; %s; %s" % (pieces, os.path.basename(svg_file), os.path.basename(dxf_file)))
 if failures:

@@ -98,7 +98,6 @@ void beginRecord(DxfStream& dxf, const char* type, unsigned handle, unsigned tab
 void writeHeader(DxfStream& dxf, const CuttingPattern& pattern,
   const CuttingPatternOptions& options, unsigned handleSeed)
 {
-  const double margin = 0.02 * pattern.diagonal * pattern.scale;
   dxf.text(0, "SECTION");
   dxf.text(2, "HEADER");
   dxf.text(9, "$ACADVER");
@@ -110,12 +109,12 @@ void writeHeader(DxfStream& dxf, const CuttingPattern& pattern,
   dxf.text(9, "$MEASUREMENT");
   dxf.integer(70, options.units == "in" ? 0 : 1);
   dxf.text(9, "$EXTMIN");
-  dxf.real(10, pattern.lo[0] * pattern.scale - margin);
-  dxf.real(20, pattern.lo[1] * pattern.scale - margin);
+  dxf.real(10, pattern.drawingLo[0] * pattern.scale);
+  dxf.real(20, pattern.drawingLo[1] * pattern.scale);
   dxf.real(30, 0.0);
   dxf.text(9, "$EXTMAX");
-  dxf.real(10, pattern.hi[0] * pattern.scale + margin);
-  dxf.real(20, pattern.hi[1] * pattern.scale + margin);
+  dxf.real(10, pattern.drawingHi[0] * pattern.scale);
+  dxf.real(20, pattern.drawingHi[1] * pattern.scale);
   dxf.real(30, 0.0);
   dxf.text(0, "ENDSEC");
   dxf.text(0, "SECTION");
@@ -250,9 +249,10 @@ void closedPolyline(
   }
 }
 
-/// A TEXT centred on @p at (layout units), @p height and @p degrees (counter-clockwise) drawn.
+/// A TEXT on @p at (layout units), @p height and @p degrees (counter-clockwise) drawn, centred
+/// on it or (@p left) starting there, vertically centred.
 void centredText(DxfStream& dxf, const std::string& value, const Point& at, double height,
-  double degrees, double scale)
+  double degrees, double scale, bool left = false)
 {
   beginEntity(dxf, "TEXT", "LABEL", "AcDbText");
   for (const int code : { 10, 11 })
@@ -266,7 +266,7 @@ void centredText(DxfStream& dxf, const std::string& value, const Point& at, doub
       dxf.text(1, value);
       dxf.real(50, degrees);
       dxf.text(7, "Standard");
-      dxf.integer(72, 1); // horizontally centred …
+      dxf.integer(72, left ? 0 : 1); // horizontally centred (or left-aligned) …
     }
   }
   dxf.text(100, "AcDbText");
@@ -326,6 +326,31 @@ void writeEntities(DxfStream& dxf, const CuttingPattern& pattern, const std::vec
       // The SVG turns the label clockwise by label.angle (its y points down); DXF's y points up.
       centredText(
         dxf, "a" + std::to_string(label.label), label.at, label.size, -label.angle, scale);
+    }
+  }
+  if (pattern.hasLegend)
+  {
+    // The scale bar (with its end ticks) and the legend's lines, left-aligned.
+    const Legend& legend = pattern.legend;
+    const auto line = [&](const Point& a, const Point& b)
+    {
+      beginEntity(dxf, "LINE", "LABEL", "AcDbLine");
+      dxf.real(10, a[0] * scale);
+      dxf.real(20, a[1] * scale);
+      dxf.real(30, 0.0);
+      dxf.real(11, b[0] * scale);
+      dxf.real(21, b[1] * scale);
+      dxf.real(31, 0.0);
+    };
+    line(legend.barFrom, legend.barTo);
+    line(legend.barFrom, { legend.barFrom[0], legend.barFrom[1] + legend.tick });
+    line(legend.barTo, { legend.barTo[0], legend.barTo[1] + legend.tick });
+    centredText(dxf, legend.barText, legend.barTextAt, legend.textSize, 0.0, scale, true);
+    for (size_t k = 0; k < legend.lines.size(); ++k)
+    {
+      centredText(dxf, legend.lines[k],
+        { legend.firstLine[0], legend.firstLine[1] - static_cast<double>(k) * legend.lineSpacing },
+        legend.textSize, 0.0, scale, true);
     }
   }
   dxf.text(0, "ENDSEC");

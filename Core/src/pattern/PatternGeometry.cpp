@@ -1,4 +1,5 @@
 #include "pattern/PatternGeometry.h"
+#include "pattern/LabelPlacement.h"
 #include "pattern/SeamRuns.h"
 #include "pattern/TriangleGrid.h"
 
@@ -6,8 +7,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <limits>
+#include <locale>
 #include <optional>
+#include <sstream>
 #include <string>
 
 namespace developability
@@ -189,6 +193,81 @@ std::vector<Box> measurePieces(const CuttingPatternInput& input, CuttingPattern&
   return pieceBox;
 }
 
+/// @p value with at most 4 significant digits, without trailing zeros.
+std::string shortNumber(double value)
+{
+  std::ostringstream text;
+  text.imbue(std::locale::classic());
+  text << std::setprecision(4) << value;
+  return text.str();
+}
+
+/// The legend under the pieces of @p pattern (whose scale is known): a scale bar about a quarter
+/// of the pieces' width long, of a round length (1, 2 or 5 × 10^k units), and three lines saying
+/// what is drawn; the drawing's extent grows down to hold it.
+void addLegend(CuttingPattern& pattern, const CuttingPatternOptions& options)
+{
+  Legend& legend = pattern.legend;
+  const double width = pattern.hi[0] - pattern.lo[0];
+  const double wanted = std::max(0.25 * width * pattern.scale, 1e-300); // in units
+  const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
+  double bar = decade;
+  for (const double multiple : { 5.0, 2.0, 1.0 })
+  {
+    if (multiple * decade <= wanted)
+    {
+      bar = multiple * decade;
+      break;
+    }
+  }
+  legend.textSize = 0.012 * pattern.diagonal;
+  legend.lineSpacing = 1.5 * legend.textSize;
+  legend.tick = 0.6 * legend.textSize;
+  const double top = pattern.drawingLo[1] - legend.textSize;
+  legend.barFrom = { pattern.lo[0], top - legend.tick };
+  legend.barTo = { pattern.lo[0] + bar / pattern.scale, top - legend.tick };
+  legend.barText = shortNumber(bar) + " " + options.units;
+  legend.barTextAt = { legend.barTo[0] + legend.textSize, legend.barTo[1] };
+  std::ostringstream first;
+  first << pattern.pieces << (pattern.pieces == 1 ? " piece" : " pieces")
+        << ", 1 input unit = " << shortNumber(pattern.scale) << " " << options.units << " (pieces "
+        << shortNumber(pattern.summary.width) << " x " << shortNumber(pattern.summary.height) << " "
+        << options.units << ")";
+  legend.lines.push_back(first.str());
+  legend.lines.push_back("Cut along the black outlines; glue each side labelled a<n> to the other "
+                         "side with the same label.");
+  std::string drawn;
+  if (!pattern.tabs.empty())
+  {
+    drawn += "Grey: glue tabs, fold them along the outline. ";
+  }
+  if (!pattern.lines.empty())
+  {
+    drawn += "Dashed green: score lines, bend (do not fold) along them.";
+  }
+  if (pattern.summary.pieceLabelsOutside > 0)
+  {
+    drawn += std::string(drawn.empty() ? "" : " ") +
+      "A label beside a piece: the piece is too small for it.";
+  }
+  if (!drawn.empty())
+  {
+    legend.lines.push_back(drawn);
+  }
+  legend.firstLine = { pattern.lo[0], legend.barFrom[1] - 2.0 * legend.tick - legend.textSize };
+  const double bottom = legend.firstLine[1] -
+    static_cast<double>(legend.lines.size() - 1) * legend.lineSpacing - legend.textSize;
+  pattern.drawingLo[1] = bottom;
+  size_t longest = legend.barText.size() + 4;
+  for (const std::string& line : legend.lines)
+  {
+    longest = std::max(longest, line.size());
+  }
+  pattern.drawingHi[0] = std::max(pattern.drawingHi[0],
+    pattern.lo[0] + 0.62 * legend.textSize * static_cast<double>(longest) + legend.textSize);
+  pattern.hasLegend = true;
+}
+
 } // namespace
 
 CuttingPattern computeCuttingPattern(
@@ -209,7 +288,7 @@ CuttingPattern computeCuttingPattern(
 
   // Where tabs and score lines look for the triangles at a point.
   std::optional<TriangleGrid> grid;
-  if (options.glueTabs || options.scoreLines)
+  if (options.glueTabs || options.scoreLines || options.labels)
   {
     grid.emplace(uv, input.triangles);
   }
@@ -232,10 +311,29 @@ CuttingPattern computeCuttingPattern(
     pattern.labelSize.push_back(
       std::min(0.04 * pattern.diagonal, 0.3 * std::sqrt(pattern.area[piece])));
   }
+  // The labels, piece labels first: each inside its piece, off the outline, off the others.
   if (options.labels)
   {
-    pattern.seamLabels = placeSeamLabels(
-      uv, pattern.edges, pattern.runs, pattern.labelOfRun, pattern.area, pattern.diagonal);
+    LabelPlacer placer(uv, input, pattern.edges, *grid);
+    std::vector<std::vector<Point>> tabs;
+    for (const GlueTab& tab : pattern.tabs)
+    {
+      tabs.push_back(tab.polygon());
+    }
+    placer.setObstacles(std::move(tabs));
+    Box page;
+    page.add({ lo[0] - 0.02 * pattern.diagonal, lo[1] - 0.02 * pattern.diagonal });
+    page.add({ hi[0] + 0.02 * pattern.diagonal, hi[1] + 0.02 * pattern.diagonal });
+    placer.placePieceLabels(pattern.labelPoint, pattern.labelSize, pattern.labelOutside,
+      pattern.area, 0.012 * pattern.diagonal, page, pattern.summary);
+    std::vector<double> seamLabelSize;
+    for (int piece = 0; piece < pattern.pieces; ++piece)
+    {
+      seamLabelSize.push_back(
+        std::min(0.012 * pattern.diagonal, 0.25 * std::sqrt(pattern.area[piece])));
+    }
+    pattern.seamLabels = placer.placeSeamLabels(
+      pattern.runs, pattern.labelOfRun, seamLabelSize, page, pattern.summary);
   }
   else
   {
@@ -257,6 +355,14 @@ CuttingPattern computeCuttingPattern(
     pattern.area.empty() ? 0.0 : *std::max_element(pattern.area.begin(), pattern.area.end());
   pattern.summary.smallPieces = static_cast<int>(std::count_if(pattern.area.begin(),
     pattern.area.end(), [&](double a) { return a > 0.0 && a < 0.01 * largest; }));
+
+  const double margin = 0.02 * pattern.diagonal;
+  pattern.drawingLo = { lo[0] - margin, lo[1] - margin };
+  pattern.drawingHi = { hi[0] + margin, hi[1] + margin };
+  if (options.labels)
+  {
+    addLegend(pattern, options);
+  }
   return pattern;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 /// @file SeamLabels.h
-/// The seam labels of the cutting pattern: matching labels "a<n>" on the two sides of every seam,
-/// placed halfway along each side, inside its piece.
+/// The seam labels of the cutting pattern: matching labels "a<n>" on the two sides of every seam
+/// (placed by LabelPlacement.h).
 
 #include "pattern/BoundaryLoops.h"
 #include "pattern/PlanarGeometry.h"
@@ -19,22 +19,16 @@ namespace pattern
 struct SeamLabel
 {
   int label = 0;
-  Point at;           ///< its centre, in the layout
-  double size = 0.0;  ///< its font size, in layout units
-  double angle = 0.0; ///< its rotation on the page (y down), in degrees, kept upright
+  Point at;             ///< its centre, in the layout
+  double size = 0.0;    ///< its font size, in layout units
+  double angle = 0.0;   ///< its rotation on the page (y down), in degrees, kept upright
+  bool outside = false; ///< beside its side, outside the piece (no room inside)
 };
 
 /// The seam label of every run, 1, 2, …: a run and its partner run share one; counts the labels
 /// in summary.seamLabelPairs.
 std::vector<int> labelSeamRuns(const std::vector<BoundaryEdge>& edges,
   const std::vector<std::vector<int>>& runs, CuttingPatternSummary& summary);
-
-/// The seam labels of every run with a length, in run order (see writeCuttingPatternSvg()):
-/// halfway along the run, inside its piece, along the edge there; sized by @p diagonal (the
-/// layout's) and the area of the piece (@p area, per piece).
-std::vector<SeamLabel> placeSeamLabels(const std::vector<Point>& uv,
-  const std::vector<BoundaryEdge>& edges, const std::vector<std::vector<int>>& runs,
-  const std::vector<int>& labelOfRun, const std::vector<double>& area, double diagonal);
 
 } // namespace pattern
 } // namespace developability

@@ -50,17 +50,16 @@ struct Page
 void writeHeader(const CuttingPattern& pattern, const CuttingPatternOptions& options,
   const Page& page, std::ostream& out)
 {
-  const Point& lo = pattern.lo;
-  const Point& hi = pattern.hi;
-  const double margin = 0.02 * pattern.diagonal;
-  const double width = hi[0] - lo[0] + 2.0 * margin;
-  const double height = hi[1] - lo[1] + 2.0 * margin;
+  const Point& from = pattern.drawingLo;
+  const Point& to = pattern.drawingHi;
+  const double width = to[0] - from[0];
+  const double height = to[1] - from[1];
   const std::string unit = findPatternUnit(options.units)->svgUnit;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
   out << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << page.length(width)
       << unit << "\" height=\"" << page.length(height) << unit << "\" viewBox=\""
-      << page.length(lo[0] - margin) << " " << page.length(-hi[1] - margin) << " "
-      << page.length(width) << " " << page.length(height) << "\">\n";
+      << page.length(from[0]) << " " << page.length(-to[1]) << " " << page.length(width) << " "
+      << page.length(height) << "\">\n";
   out << "  <title>Developability cutting pattern</title>\n";
   out << "  <desc>" << pattern.pieces << " pieces, 1 input unit = " << number(pattern.scale) << " "
       << options.units << " (pieces " << number(pattern.summary.width) << " x "
@@ -162,7 +161,8 @@ void writePieceLabels(const CuttingPattern& pattern, const Page& page, std::ostr
       continue;
     }
     const double size = pattern.labelSize[piece];
-    out << "    <text class=\"piece-label\" x=\"" << page.x(pattern.labelPoint[piece]) << "\" y=\""
+    out << "    <text class=\"piece-label" << (pattern.labelOutside[piece] ? " outside" : "")
+        << "\" x=\"" << page.x(pattern.labelPoint[piece]) << "\" y=\""
         << page.y(pattern.labelPoint[piece]) << "\" font-size=\"" << page.length(size) << "\">P"
         << piece << "</text>\n";
   }
@@ -178,10 +178,55 @@ void writeSeamLabels(const CuttingPattern& pattern, const Page& page, std::ostre
   for (const SeamLabel& label : pattern.seamLabels)
   {
     const Point& at = label.at;
-    out << "    <text class=\"seam-label\" x=\"" << page.x(at) << "\" y=\"" << page.y(at)
-        << "\" font-size=\"" << page.length(label.size) << "\" transform=\"rotate("
-        << number(label.angle) << " " << page.x(at) << " " << page.y(at) << ")\">a" << label.label
-        << "</text>\n";
+    out << "    <text class=\"seam-label" << (label.outside ? " outside" : "") << "\" x=\""
+        << page.x(at) << "\" y=\"" << page.y(at) << "\" font-size=\"" << page.length(label.size)
+        << "\" transform=\"rotate(" << number(label.angle) << " " << page.x(at) << " " << page.y(at)
+        << ")\">a" << label.label << "</text>\n";
+  }
+  out << "  </g>\n";
+}
+
+/// @p text with the XML special characters escaped.
+std::string escaped(const std::string& text)
+{
+  std::string out;
+  for (const char c : text)
+  {
+    out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  }
+  return out;
+}
+
+/// The legend: the scale bar with its end ticks and length, and the lines saying what is drawn.
+void writeLegend(const CuttingPattern& pattern, const Page& page, std::ostream& out)
+{
+  if (!pattern.hasLegend)
+  {
+    return;
+  }
+  const Legend& legend = pattern.legend;
+  const Point up = { 0.0, legend.tick };
+  const auto shifted = [](const Point& p, const Point& d, double s) {
+    return Point{ p[0] + s * d[0], p[1] + s * d[1] };
+  };
+  out << "  <g id=\"legend\" font-family=\"sans-serif\" fill=\"#000000\" "
+         "dominant-baseline=\"central\" font-size=\""
+      << page.length(legend.textSize) << "\">\n";
+  out << "    <path class=\"scale-bar\" fill=\"none\" stroke=\"#000000\" stroke-width=\""
+      << page.length(0.15 * legend.textSize) << "\" d=\"M"
+      << page.x(shifted(legend.barFrom, up, 1.0)) << "," << page.y(shifted(legend.barFrom, up, 1.0))
+      << " L" << page.x(legend.barFrom) << "," << page.y(legend.barFrom) << " L"
+      << page.x(legend.barTo) << "," << page.y(legend.barTo) << " L"
+      << page.x(shifted(legend.barTo, up, 1.0)) << "," << page.y(shifted(legend.barTo, up, 1.0))
+      << "\"/>\n";
+  out << "    <text class=\"scale-bar-label\" x=\"" << page.x(legend.barTextAt) << "\" y=\""
+      << page.y(legend.barTextAt) << "\">" << escaped(legend.barText) << "</text>\n";
+  for (size_t k = 0; k < legend.lines.size(); ++k)
+  {
+    const Point at = { legend.firstLine[0],
+      legend.firstLine[1] - static_cast<double>(k) * legend.lineSpacing };
+    out << "    <text class=\"legend\" x=\"" << page.x(at) << "\" y=\"" << page.y(at) << "\">"
+        << escaped(legend.lines[k]) << "</text>\n";
   }
   out << "  </g>\n";
 }
@@ -202,6 +247,7 @@ CuttingPatternSummary writeSvg(const CuttingPattern& pattern, const std::vector<
   {
     writePieceLabels(pattern, page, out);
     writeSeamLabels(pattern, page, out);
+    writeLegend(pattern, page, out);
   }
   out << "</svg>\n";
   if (!out)

@@ -52,7 +52,8 @@ struct CuttingPatternOptions
   /// When scale is 0: the longest side of the pieces' extent (the bounding box of all pieces),
   /// in units; 0: defaultPatternSizeMillimetres converted to units. ≥ 0.
   double targetSize = 0.0;
-  /// Draw the piece labels "P<k>" and the seam labels "a<n>".
+  /// Draw the piece labels "P<k>", the seam labels "a<n>" and the legend (a scale bar and what
+  /// the line styles mean) under the pieces.
   bool labels = true;
 
   /// Draw a glue tab on one side of every seam run: the side of the piece with the smaller number
@@ -80,12 +81,17 @@ struct CuttingPatternSummary
   double scale = 0.0; ///< drawing units per input length unit (options.units)
   double width = 0.0; ///< the pieces' extent in units (without the drawing's margin)
   double height = 0.0;
-  int smallPieces = 0;     ///< pieces whose layout area is under 1 % of the largest piece's
-  int outlines = 0;        ///< one <path> per piece that has triangles
-  int boundaryLoops = 0;   ///< subpaths of the outlines (a disk has one)
-  int seamLabelPairs = 0;  ///< pairs of matching seam labels a1, a2, …
-  int glueTabs = 0;        ///< glue tabs drawn (at full or half width)
-  int glueTabsHalved = 0;  ///< of these, drawn at half width (the full one covered something)
+  int smallPieces = 0;           ///< pieces whose layout area is under 1 % of the largest piece's
+  int outlines = 0;              ///< one <path> per piece that has triangles
+  int boundaryLoops = 0;         ///< subpaths of the outlines (a disk has one)
+  int seamLabelPairs = 0;        ///< pairs of matching seam labels a1, a2, … drawn
+  int seamLabelPairsLeftOut = 0; ///< seams whose labels fit nowhere (see labels)
+  int seamLabelsOutside = 0;     ///< seam labels beside their side, outside the piece
+  int pieceLabelsOutside = 0;    ///< piece labels beside their piece (too small for them)
+  int pieceLabelsSqueezed = 0;   ///< piece labels that fit nowhere, drawn small at their point
+  int labelOverlaps = 0;         ///< pairs of drawn labels whose boxes overlap
+  int glueTabs = 0;              ///< glue tabs drawn (at full or half width)
+  int glueTabsHalved = 0;        ///< of these, drawn at half width (the full one covered something)
   int glueTabsDropped = 0; ///< seam runs left without a tab (even the half one covered something)
   int scoreLines = 0;      ///< dashed score lines drawn
 };
@@ -102,11 +108,19 @@ double millimetresPerUnit(const std::string& units);
 /// - per piece a <path class="outline" id="P<k>"> holding its boundary loops (the boundary edges
 ///   of its triangles, chained; fill-rule evenodd);
 /// - per piece a <text class="piece-label"> "P<k>" at its area centroid (or, when that falls
-///   outside the piece, at the centroid of its triangle nearest to it);
+///   outside the piece, at the centroid of its triangle nearest to it) or, where the text does not
+///   fit there, at the nearest triangle centre where it fits, shrunk down to 0.35 of its size
+///   (LabelPlacement.h; a text fits where its box — 0.64 size per character, 0.72 bold, 0.9 size
+///   high — lies inside its piece, crosses no outline and overlaps no label placed before);
 /// - per seam run (a maximal chain of boundary edges whose partner edges, the other side of the
 ///   same 3D edges by originalPointIds, form a chain too, split at seam ends and branch points)
 ///   the same <text class="seam-label"> "a<n>" next to both sides, inside the piece, along the
-///   edge;
+///   edge, halfway along the run or, where it does not fit there, nearer an end, further in or
+///   smaller (down to 0.4 of its size); a seam whose labels fit nowhere on either side gets none
+///   (summary.seamLabelPairsLeftOut);
+/// - a legend under the pieces (<g id="legend">): a scale bar (class scale-bar, a round length
+///   about a quarter of the pieces' width, with its length as text) and lines saying the scale
+///   and what the line styles mean;
 /// - with glueTabs, per pair of seam runs one <path class="glue-tab" id="tab-a<n>"> outside the
 ///   piece on one side (see glueTabs): it starts with the run's outline points (its fold line,
 ///   exactly on the outline edges), then goes back along the run offset outward by the tab width,
@@ -123,10 +137,10 @@ double millimetresPerUnit(const std::string& units);
 ///   rulingAgreement), stopped at the piece's boundary and where those conditions end; seeds
 ///   closer than 0.8 spacings to an earlier line and lines shorter than one spacing are skipped.
 ///   Each line lies inside its piece.
-/// Without labels no <text> is written. The drawing is summary.scale units per input unit (see
-/// scale and targetSize): the <svg>'s width and height are the pieces' extent plus a margin of 2 %
-/// of its diagonal on each side, times that scale, and every coordinate and length of the document
-/// is in those units.
+/// Without labels no <text> and no legend are written. The drawing is summary.scale units per
+/// input unit (see scale and targetSize): the <svg>'s width and height are the pieces' extent
+/// plus a margin of 2 % of its diagonal on each side (and the legend below), times that scale,
+/// and every coordinate and length of the document is in those units.
 /// Pre-conditions: patchId has one entry per triangle, ids in range, originalPointIds empty or one
 /// per point, units accepted by isCuttingPatternUnit(), scale, targetSize finite and ≥ 0, with
 /// scoreLines surfacePoints and rulingDirection one per point; otherwise throws
