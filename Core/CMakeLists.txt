@@ -52,7 +52,8 @@ add_library(DevelopabilityCore STATIC
   src/pattern/SeamLabels.cpp
   src/pattern/SeamRuns.cpp
   src/pattern/SvgWriter.cpp
-  src/pattern/TriangleGrid.cpp)
+  src/pattern/TriangleGrid.cpp
+  src/rulings/Rulings.cpp)
 add_library(Developability::Core ALIAS DevelopabilityCore)
 
 target_include_directories(DevelopabilityCore

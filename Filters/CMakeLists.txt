@@ -5,6 +5,7 @@ set(classes
   vtkDevelopabilityFlowFilter
   vtkDevelopabilityMetricsFilter
   vtkDevelopabilityPatternWriter
+  vtkDevelopabilityRulingsFilter
   vtkDevelopabilitySeamCutFilter
   vtkDevelopabilitySubdivideFilter)
 

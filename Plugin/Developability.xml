@@ -529,6 +529,52 @@
         <ShowInMenu category="Developability"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="DevelopabilityRulings" class="vtkDevelopabilityRulingsFilter" label="Developability Rulings">
+      <Documentation
+        short_help="The rulings of a developable result as straight 3D lines."
+        long_help="Traces the rulings (the straight lines along which a developable piece does not bend) across the flat regions of Developability Flow's result.">
+        A developable piece is swept by straight lines, its rulings, along which the surface does
+        not bend (section 4.1 of the paper: the ruling direction is the eigenvector of the
+        smallest eigenvalue of the normal covariance). This filter traces them across the flat
+        regions of Developability Flow's output, or of Seam Cut's or Flatten's after it: straight
+        segments along the point data RulingDirection, seeded every Spacing, ended at the
+        boundary (the seams of a cut mesh), at points whose DevelopabilityEnergy exceeds
+        EnergyThreshold (the seams of an uncut result), where the rulings of a triangle disagree
+        or turn, and half a spacing from another line. Output: one polyline per ruling, cell data
+        Length and, for a cut or flattened input, PatchId. The input is never modified.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="3"/>
+        <Documentation>
+          The output of Developability Flow (or of Seam Cut or Flatten after it), with the point
+          data RulingDirection and DevelopabilityEnergy.
+        </Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Spacing" command="SetSpacing" number_of_elements="1" default_values="0.02">
+        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
+        <Documentation>
+          Distance between neighbouring ruling lines, as a fraction of the bounding-box diagonal.
+          Default 0.02; range [1e-4, 1].
+        </Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="EnergyThreshold" command="SetEnergyThreshold" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <Documentation>
+          A line ends at points whose DevelopabilityEnergy exceeds this: the seams of the flow's
+          result (as Seam Cut's EnergyThreshold). Default 0.001; range [0, 1e9].
+        </Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <ShowInMenu category="Developability"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="DevelopabilityMetrics" class="vtkDevelopabilityMetricsFilter" label="Developability Metrics">
       <Documentation
         short_help="The quality metrics of a design as a table."

@@ -98,7 +98,8 @@ const char* const kUsageTail = R"(Options of `pipeline` (developability pipeline
   finishes and the metrics table (see `metrics`) at the end, and writes into DIR (created when
   missing): flow.vtp, cut.vtp, seams.vtp, flat.vtp, layout.vtp, the cutting pattern as
   pattern.svg and pattern.dxf (with glue tabs and score lines, as flatten --glue-tabs
-  --score-lines; --units, --scale and --size as for flatten) and metrics.json.
+  --score-lines; --units, --scale and --size as for flatten), the ruling lines of the result
+  rulings.vtp (Developability Rulings with its defaults) and metrics.json.
   --output-dir DIR                the directory of the results (required; -o does not apply)
   The options of `flow` above (--energy-type, --optimizer, --maximum-iterations,
   --gradient-tolerance, --subdivision-levels, --remesh, --no-remesh, --small-angle-threshold,

@@ -11,6 +11,7 @@
 
 #include "vtkDevelopabilityFlattenFilter.h"
 #include "vtkDevelopabilityFlowFilter.h"
+#include "vtkDevelopabilityRulingsFilter.h"
 #include "vtkDevelopabilitySeamCutFilter.h"
 
 #include "vtkAlgorithm.h"
@@ -386,6 +387,13 @@ std::string cutSummary(
 /// The summary line of a finished flatten; @p written names the files written.
 std::string flattenSummary(
   vtkDevelopabilityFlattenFilter* flatten, double seconds, const std::vector<std::string>& written);
+
+/// The median over the polylines of @p rulings of their largest distance from their chord, as a
+/// fraction of their length (0 for straight lines; 0 without lines).
+double medianChordDeviation(vtkPolyData* rulings);
+
+/// The summary line of traced rulings: lines, their median length and straightness.
+std::string rulingsSummary(vtkPolyData* rulings, double seconds);
 
 /// The summary line of a written cutting pattern.
 std::string patternSummary(const developability::CuttingPatternSummary& pattern,

@@ -7,7 +7,11 @@
 
 #include "vtkNew.h"
 
+#include "vtkCellArray.h"
+
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <sstream>
@@ -15,6 +19,66 @@
 
 namespace developability::cli
 {
+
+double medianChordDeviation(vtkPolyData* rulings)
+{
+  std::vector<double> deviations;
+  vtkCellArray* lines = rulings->GetLines();
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
+  {
+    if (count < 2)
+    {
+      continue;
+    }
+    double a[3], b[3], length = 0.0, worst = 0.0;
+    rulings->GetPoint(ids[0], a);
+    rulings->GetPoint(ids[count - 1], b);
+    const double chord[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+    const double chordLength =
+      std::sqrt(chord[0] * chord[0] + chord[1] * chord[1] + chord[2] * chord[2]);
+    double previous[3] = { a[0], a[1], a[2] };
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      double p[3];
+      rulings->GetPoint(ids[k], p);
+      length += std::sqrt((p[0] - previous[0]) * (p[0] - previous[0]) +
+        (p[1] - previous[1]) * (p[1] - previous[1]) + (p[2] - previous[2]) * (p[2] - previous[2]));
+      previous[0] = p[0];
+      previous[1] = p[1];
+      previous[2] = p[2];
+      if (chordLength > 0.0)
+      {
+        const double d[3] = { p[0] - a[0], p[1] - a[1], p[2] - a[2] };
+        const double t = (d[0] * chord[0] + d[1] * chord[1] + d[2] * chord[2]) / chordLength;
+        const double along2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2] - t * t;
+        worst = std::max(worst, std::sqrt(std::max(0.0, along2)));
+      }
+    }
+    if (length > 0.0)
+    {
+      deviations.push_back(worst / length);
+    }
+  }
+  if (deviations.empty())
+  {
+    return 0.0;
+  }
+  std::nth_element(
+    deviations.begin(), deviations.begin() + deviations.size() / 2, deviations.end());
+  return deviations[deviations.size() / 2];
+}
+
+std::string rulingsSummary(vtkPolyData* rulings, double seconds)
+{
+  std::ostringstream summary;
+  summary.precision(3);
+  summary << "rulings: " << rulings->GetNumberOfLines()
+          << " lines, median deviation from the chord " << 100.0 * medianChordDeviation(rulings)
+          << " % of the length, " << seconds << " s";
+  return summary.str();
+}
 
 /// A JSON member of a pipeline stage.
 static developability::MetricEntry stageValue(const char* key, double value, bool isCount = false)
@@ -75,6 +139,7 @@ int runPipeline(const std::vector<std::string>& arguments)
   const std::string layoutFile = inDir("layout.vtp");
   const std::string svgFile = inDir("pattern.svg");
   const std::string dxfFile = inDir("pattern.dxf");
+  const std::string rulingsFile = inDir("rulings.vtp");
   const std::string jsonFile = inDir("metrics.json");
   auto print = [&common](const std::string& line)
   {
@@ -119,6 +184,12 @@ int runPipeline(const std::vector<std::string>& arguments)
   const double patternSeconds = std::chrono::duration<double>(Clock::now() - patternStart).count();
   print(patternSummary(patternDrawn, patternOptions) + ", wrote " + svgFile + " and " + dxfFile);
 
+  // The rulings of the flattened result, its pieces labelling them.
+  vtkNew<vtkDevelopabilityRulingsFilter> rulings;
+  const double rulingsSeconds = updateFilter(rulings, flat, "rulings", common.quiet);
+  writeSurface(rulings->GetOutput(), rulingsFile);
+  print(rulingsSummary(rulings->GetOutput(), rulingsSeconds) + ", wrote " + rulingsFile);
+
   // Metrics of the result against INPUT.
   const auto metricsStart = Clock::now();
   const std::vector<MetricEntry> entries =
@@ -160,6 +231,10 @@ int runPipeline(const std::vector<std::string>& arguments)
           static_cast<double>(patternDrawn.pieceLabelsOutside + patternDrawn.seamLabelsOutside),
           true),
         stageValue("label_overlaps", static_cast<double>(patternDrawn.labelOverlaps), true) } },
+    { "rulings",
+      { stageValue("seconds", rulingsSeconds),
+        stageValue("lines", static_cast<double>(rulings->GetOutput()->GetNumberOfLines()), true),
+        stageValue("median_chord_deviation", medianChordDeviation(rulings->GetOutput())) } },
     { "metrics", { stageValue("seconds", metricsSeconds) } },
   };
   std::ostringstream json;

@@ -4,6 +4,7 @@
 #include "developability/cut/SeamCut.h"
 #include "developability/energy/Energy.h"
 #include "developability/flatten/Flatten.h"
+#include "developability/rulings/Rulings.h"
 #include "developability/flow/DevelopabilityFlow.h"
 #include "developability/optim/Optimizer.h"
 
@@ -90,6 +91,7 @@ std::vector<Parameter> buildParameterTable()
   const DevelopabilityFlowOptions flow;
   const SeamCutOptions cut;
   const FlattenOptions flatten;
+  const RulingsOptions rulings;
   constexpr auto I = ParameterType::Integer;
   constexpr auto R = ParameterType::Real;
   const int energies = static_cast<int>(EnergyType::IntrinsicMaxWidth) + 1;
@@ -99,6 +101,7 @@ std::vector<Parameter> buildParameterTable()
   const char* S = "DevelopabilitySubdivide";
   const char* C = "DevelopabilitySeamCut";
   const char* L = "DevelopabilityFlatten";
+  const char* G = "DevelopabilityRulings";
 
   std::vector<Parameter> table;
   // Developability Flow (§4.1–4.3).
@@ -180,6 +183,13 @@ std::vector<Parameter> buildParameterTable()
   table.push_back(enumeration(L, "BoundaryMode", flatten.boundaryMode, boundaryModes,
     &boundaryModeName,
     "What each piece's boundary keeps: its 3D edge lengths or its 3D corner angles."));
+  // Developability Rulings (no command of its own: the pipeline traces them with the defaults).
+  table.push_back(number(G, "Spacing", R, rulings.spacing, 1e-4, 1.0, "S",
+    "fraction of the diagonal", "Distance between neighbouring ruling lines."));
+  table.back().commandLine = false;
+  table.push_back(number(G, "EnergyThreshold", R, rulings.energyThreshold, 0.0, 1e9, "E", "",
+    "A ruling line ends at vertices whose DevelopabilityEnergy exceeds this (the seams)."));
+  table.back().commandLine = false;
   return table;
 }
 
@@ -237,7 +247,7 @@ std::string parameterReferenceMarkdown()
 {
   std::ostringstream out;
   out << "# Parameters\n\n"
-         "Every property of the four filters: its name (the same in the C++ filter, the "
+         "Every property of the filters: its name (the same in the C++ filter, the "
          "ParaView panel and pvpython), the command-line option, the default, the accepted range "
          "and what it does. Generated from the engine's parameter table "
          "(`Core/include/developability/Parameters.h`); the filters, the plugin and the command "
@@ -285,7 +295,8 @@ std::string parameterReferenceMarkdown()
         range = "an array name";
         break;
     }
-    const std::string option = !p.commandLine && p.name == "SnapshotInterval"
+    // MergeCoincidentPoints is one of every command's options; the others without one have none.
+    const std::string option = !p.commandLine && p.name != "MergeCoincidentPoints"
       ? std::string("(none)")
       : p.type == ParameterType::Boolean
       ? "`" + p.option() + "`, `--no-" + p.option().substr(2) + "`"

@@ -75,7 +75,7 @@ OUTPUTS = {"flow": [".vtp"], "cut": [".vtp", ".seams.vtp"], "flatten": [".vtp", 
 # `pipeline` (flow -> cut -> flatten into a directory) refuses what flow refuses and otherwise
 # writes every file; `subdivide` validates like cut.
 PIPELINE_FILES = ("flow.vtp", "cut.vtp", "seams.vtp", "flat.vtp", "layout.vtp", "pattern.svg",
-                  "pattern.dxf", "metrics.json")
+                  "pattern.dxf", "rulings.vtp", "metrics.json")
 PIPELINE_OPTIONS = ["--maximum-iterations", "20"]
 
 failures = []

@@ -230,7 +230,7 @@ PY
 
 # --- pipeline: usage -----------------------------------------------------------------------------
 expect_status 0 "pipeline --help" "$cli" pipeline --help
-for option in --output-dir metrics.json seams.vtp layout.vtp pattern.svg pattern.dxf --units --scale --size '"stages"' '"seconds"'; do
+for option in --output-dir metrics.json seams.vtp layout.vtp pattern.svg pattern.dxf rulings.vtp --units --scale --size '"stages"' '"seconds"'; do
   grep -q -- "$option" "$work/stdout" || fail "--help does not document pipeline's $option"
 done
 expect_status 2 "pipeline without input" "$cli" pipeline --output-dir "$work/p"
@@ -253,10 +253,10 @@ out="$work/pipeline"
 rm -rf "$out"
 expect_status 0 "pipeline" "$cli" pipeline "$sphere" --output-dir "$out"
 cat "$work/stdout"
-for file in flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg pattern.dxf metrics.json; do
+for file in flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg pattern.dxf rulings.vtp metrics.json; do
   [ -s "$out/$file" ] || fail "pipeline did not write $file"
 done
-for stage in "flow: [0-9]* vertices, [0-9]* triangles" "cut: " "flatten: " "cutting pattern: .* glue tabs .* score lines, wrote $out/pattern.svg and $out/pattern.dxf" "pipeline: .* s in total, wrote $out/metrics.json"; do
+for stage in "flow: [0-9]* vertices, [0-9]* triangles" "cut: " "flatten: " "cutting pattern: .* glue tabs .* score lines, wrote $out/pattern.svg and $out/pattern.dxf" "rulings: [0-9]* lines, median deviation from the chord .* % of the length, .* s, wrote $out/rulings.vtp" "pipeline: .* s in total, wrote $out/metrics.json"; do
   grep -q "^$stage" "$work/stdout" || fail "pipeline printed no '$stage' line"
 done
 grep -q "^  .*  covariance_energy$" "$work/stdout" || fail "pipeline printed no metrics table"

@@ -31,7 +31,7 @@ fail() {
   echo "FAIL: $*"
   failures=$((failures + 1))
 }
-files="flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg pattern.dxf metrics-result.json"
+files="flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg pattern.dxf rulings.vtp metrics-result.json"
 
 run_case() { # run_case NAME INPUT
   local name="$1" input="$2" dir="$work/$1"

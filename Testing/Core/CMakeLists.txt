@@ -15,6 +15,7 @@ add_executable(DevelopabilityCoreTests
   TestProceduralMeshes.cpp
   TestRegressions.cpp
   TestRemeshing.cpp
+  TestRulings.cpp
   TestSeamCut.cpp
   TestSubdivision.cpp
   TestTriangleMesh.cpp)

@@ -4,6 +4,7 @@
 
 #include "developability/Errors.h"
 #include "developability/Parameters.h"
+#include "developability/rulings/Rulings.h"
 #include "developability/cut/SeamCut.h"
 #include "developability/energy/Energy.h"
 #include "developability/flatten/Flatten.h"
@@ -47,7 +48,8 @@ TEST(Parameters, EveryFilterPropertyIsListedOnceWithADefaultInItsRange)
   EXPECT_EQ(count["DevelopabilitySubdivide"], 2);
   EXPECT_EQ(count["DevelopabilitySeamCut"], 7);
   EXPECT_EQ(count["DevelopabilityFlatten"], 7);
-  EXPECT_EQ(parameterTable().size(), 29u);
+  EXPECT_EQ(count["DevelopabilityRulings"], 2);
+  EXPECT_EQ(parameterTable().size(), 31u);
 }
 
 TEST(Parameters, DefaultsAreThoseOfTheOptionStructs)
@@ -77,6 +79,11 @@ TEST(Parameters, DefaultsAreThoseOfTheOptionStructs)
   EXPECT_EQ(findParameter(C, "LengthWeight").defaultValue, cut.lengthWeight);
   EXPECT_EQ(findParameter(C, "RulingWeight").defaultValue, cut.rulingWeight);
   const char* L = "DevelopabilityFlatten";
+  const RulingsOptions rulings;
+  EXPECT_EQ(findParameter("DevelopabilityRulings", "Spacing").defaultValue, rulings.spacing);
+  EXPECT_EQ(
+    findParameter("DevelopabilityRulings", "EnergyThreshold").defaultValue, rulings.energyThreshold);
+  EXPECT_EQ(rulings.energyThreshold, cut.energyThreshold) << "Rulings ends lines at Seam Cut's seams";
   EXPECT_EQ(findParameter(L, "PieceMargin").defaultValue, flatten.pieceMargin);
   EXPECT_EQ(findParameter(L, "ResolveOverlaps").defaultValue, flatten.resolveOverlaps ? 1 : 0);
   EXPECT_EQ(findParameter(L, "GlueCracks").defaultValue, flatten.glueCracks ? 1 : 0);

@@ -5,6 +5,7 @@ add_executable(DevelopabilityFilterTests
   TestDevelopabilityFlowFilter.cxx
   TestDevelopabilityMetricsFilter.cxx
   TestDevelopabilityPatternWriter.cxx
+  TestDevelopabilityRulingsFilter.cxx
   TestDevelopabilitySeamCutFilter.cxx
   TestDevelopabilitySubdivideFilter.cxx)
 target_link_libraries(DevelopabilityFilterTests PRIVATE

@@ -7,6 +7,7 @@
 
 #include "vtkDevelopabilityFlattenFilter.h"
 #include "vtkDevelopabilityFlowFilter.h"
+#include "vtkDevelopabilityRulingsFilter.h"
 #include "vtkDevelopabilitySeamCutFilter.h"
 #include "vtkDevelopabilitySubdivideFilter.h"
 
@@ -71,6 +72,8 @@ std::map<std::string, Accessor> filterProperties()
   using Subdivide = vtkDevelopabilitySubdivideFilter;
   using Cut = vtkDevelopabilitySeamCutFilter;
   using Flatten = vtkDevelopabilityFlattenFilter;
+  using Rulings = vtkDevelopabilityRulingsFilter;
+  const char* G = "DevelopabilityRulings";
   const char* F = "DevelopabilityFlow";
   const char* S = "DevelopabilitySubdivide";
   const char* C = "DevelopabilitySeamCut";
@@ -104,6 +107,8 @@ std::map<std::string, Accessor> filterProperties()
     DEVELOPABILITY_PROPERTY(Flatten, L, DistortionTolerance),
     DEVELOPABILITY_PROPERTY(Flatten, L, MergePieces),
     DEVELOPABILITY_PROPERTY(Flatten, L, BoundaryMode),
+    DEVELOPABILITY_PROPERTY(Rulings, G, Spacing),
+    DEVELOPABILITY_PROPERTY(Rulings, G, EnergyThreshold),
   };
 }
 

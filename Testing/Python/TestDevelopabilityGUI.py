@@ -1,8 +1,8 @@
 """ParaView GUI test, run by RunGuiTest.sh as `paraview --dr --script=THIS --exit` under Xvfb with
-the plugin auto-loaded from PV_PLUGIN_PATH: the plugin is loaded, the four filters exist in the
+the plugin auto-loaded from PV_PLUGIN_PATH: the plugin is loaded, the six filters exist in the
 Developability menu category, Flow -> Seam Cut -> Flatten runs on a sphere and shows with the
-default colouring (GaussianCurvature after Flow), and the flow's snapshots are time steps served
-without running the flow again.
+default colouring (GaussianCurvature after Flow), File -> Save Data offers the cutting pattern for
+Flatten's output, and the flow's snapshots are time steps served without running the flow again.
 
 The script writes its findings to the file named by DEVELOPABILITY_GUI_STATUS, ending with PASSED
 when every check passed. It never processes GUI events (no animation-scene updates, no renders):
@@ -41,7 +41,9 @@ try:
     for name, label in (("DevelopabilityFlow", "Developability Flow"),
                         ("DevelopabilitySubdivide", "Developability Subdivide"),
                         ("DevelopabilitySeamCut", "Developability Seam Cut"),
-                        ("DevelopabilityFlatten", "Developability Flatten")):
+                        ("DevelopabilityFlatten", "Developability Flatten"),
+                        ("DevelopabilityRulings", "Developability Rulings"),
+                        ("DevelopabilityMetrics", "Developability Metrics")):
         prototype = pxm.SMProxyManager.GetPrototypeProxy("filters", name)
         check(prototype is not None, "no filter proxy %s" % name)
         if prototype is None:
@@ -52,7 +54,7 @@ try:
         check(menu is not None and menu.GetAttribute("category") == "Developability",
               "%s is not in the Developability menu category" % name)
         check(hasattr(simple, label.replace(" ", "")), "paraview.simple lacks %s()" % label.replace(" ", ""))
-    log("plugin loaded; filters: Flow, Subdivide, Seam Cut, Flatten")
+    log("plugin loaded; filters: Flow, Subdivide, Seam Cut, Flatten, Rulings, Metrics")
 
     # 2. Flow -> Seam Cut -> Flatten on a sphere, shown in the GUI's render view.
     sphere = simple.Sphere(ThetaResolution=20, PhiResolution=16)
@@ -93,6 +95,13 @@ try:
     check(flat_info.GetNumberOfPoints() >= sphere.GetDataInformation().GetNumberOfPoints(),
           "Flatten has fewer points than the sphere")
     log("Flow -> Seam Cut -> Flatten: %d pieces, %d flipped, mean |log sigma| %.3g" % (pieces, flipped, mean_log))
+    # File -> Save Data offers the cutting pattern for Flatten's output (the writer factory the
+    # dialog lists).
+    factory = servermanager.vtkSMProxyManager.GetProxyManager().GetWriterFactory()
+    types = factory.GetSupportedFileTypes(flat.SMProxy, 0)
+    check("Developability cutting pattern(*.dxf *.svg )" in types,
+          "Save Data does not offer the cutting pattern for Flatten: %s" % types)
+    log("Save Data offers: Developability cutting pattern (*.dxf *.svg)")
 
     # 3. Snapshots: time steps in the time keeper, served without running the flow again.
     flow.UpdatePipelineInformation()

@@ -2,7 +2,8 @@
 offers "Developability cutting pattern (*.dxf *.svg)" for Developability Flatten's output, and
 SaveData writes both formats with the writer's properties (Units, Scale, TargetSize, GlueTabs,
 ScoreLines, Labels); the files are checked here (the SVG's size, the DXF with ezdxf when present).
-Then Developability Metrics gives the metrics table of the flattened mesh against its input.
+Then Developability Metrics gives the metrics table of the flattened mesh against its input, and
+Developability Rulings the ruling lines of the flow's result and of the flattened mesh.
 
 usage: pvpython TestDevelopabilityPatternWriter.py PLUGIN.so MESH.obj WORK_DIR
 """
@@ -105,6 +106,18 @@ check(rows.get("pieces") == pieces, "metrics table: pieces %r, Flatten %d" % (ro
 check(0.0 < rows.get("max_distance_sym_pct", -1) < 5.0, "metrics table: symmetric distance %r" % rows.get("max_distance_sym_pct"))
 for key in ("flat_fraction", "covariance_energy", "seam_length", "mean_abs_log_conformal_factor", "tiny_pieces"):
     check(key in rows, "metrics table lacks %s" % key)
+
+# Developability Rulings on the flow's result: straight lines on the surface.
+rulings = globals()["DevelopabilityRulings"](Input=flow)
+check(abs(rulings.GetPropertyValue("Spacing") - 0.02) < 1e-15, "Rulings' default Spacing")
+rulings.UpdatePipeline()
+lines = servermanager.Fetch(rulings)
+check(lines.GetNumberOfLines() > 0, "DevelopabilityRulings traced no line on the flowed icosphere")
+check(lines.GetCellData().GetArray("Length") is not None, "the rulings lack their cell data Length")
+rulings_on_pieces = globals()["DevelopabilityRulings"](Input=flatten)
+rulings_on_pieces.UpdatePipeline()
+check(servermanager.Fetch(rulings_on_pieces).GetCellData().GetArray("PatchId") is not None,
+      "the rulings of the flattened mesh lack PatchId")
 
 print("pattern writer: %d pieces; %s; %s" % (pieces, os.path.basename(svg_file), os.path.basename(dxf_file)))
 if failures:

@@ -1,6 +1,6 @@
 #pragma once
 /// @file Parameters.h
-/// The one table of the user-facing parameters: for each property of the four filters its name
+/// The one table of the user-facing parameters: for each property of the filters its name
 /// (the C++ ivar, the plugin's XML property and the pvpython property), type, default, accepted
 /// range, unit, enumeration texts and a one-line description. The defaults are read from the
 /// Core's option structs (DevelopabilityFlowOptions, SeamCutOptions, FlattenOptions), so the
@@ -47,7 +47,7 @@ struct Parameter
   std::string defaultText() const;
 };
 
-/// Every parameter, grouped by filter in the order Flow, Subdivide, Seam Cut, Flatten, and within
+/// Every parameter, grouped by filter in the order Flow, Subdivide, Seam Cut, Flatten, Rulings, and within
 /// a filter in the order of its properties panel.
 const std::vector<Parameter>& parameterTable();
 
