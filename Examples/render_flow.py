@@ -6,13 +6,17 @@ usage: pvpython render_flow.py INPUT_MESH FLOW_RESULT.vtp OUTPUT.png
 Left: the input, right: the flowed mesh, both coloured by the angle defect (GaussianCurvature) on
 the same symmetric scale, so that curvature concentrating on seams shows as thin bright curves.
 """
+import os
 import sys
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, OpenDataFile,
+from paraview.simple import (ColorBy, GetColorTransferFunction, OpenDataFile,
                              SaveScreenshot, Show, Transform, Render, LoadPlugin, GetScalarBar)
 from paraview.vtk.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from render_common import white_view  # noqa: E402
 
 input_file, flow_file, png_file = sys.argv[1], sys.argv[2], sys.argv[3]
 plugin = sys.argv[4] if len(sys.argv) > 4 else None
@@ -40,14 +44,7 @@ shift = 1.15 * (bounds[1] - bounds[0])
 moved = Transform(Input=flowed)
 moved.Transform.Translate = [shift, 0.0, 0.0]
 
-view = CreateView("RenderView")
-view.ViewSize = [1200, 600]
-view.OrientationAxesVisibility = 0
-view.Background = [1.0, 1.0, 1.0]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = white_view(1200, 600)
 left = Show(evaluated, view)
 right = Show(moved, view)
 scale = max(1e-3, float(np.percentile(np.abs(omega), 99)))

@@ -8,11 +8,15 @@ pipeline`, or OUT.layout.vtp of `developability flatten -o OUT.vtp`)
 
 Prints the number of pieces and the distortion figures read from the field data.
 """
+import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, CreateView, FeatureEdges, GetColorTransferFunction,
+from paraview.simple import (ColorBy, FeatureEdges, GetColorTransferFunction,
                              GetScalarBar, OpenDataFile, Render, SaveScreenshot, Show)
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from render_common import white_view  # noqa: E402
 
 layout_file, png_file = sys.argv[1], sys.argv[2]
 
@@ -24,14 +28,7 @@ mean_u = field.GetArray("MeanAbsLogConformalFactor").GetValue(0)
 max_u = field.GetArray("MaxAbsLogConformalFactor").GetValue(0)
 flipped = field.GetArray("FlippedTriangles").GetValue(0)
 
-view = CreateView("RenderView")
-view.ViewSize = [1000, 700]
-view.OrientationAxesVisibility = 0
-view.Background = [1.0, 1.0, 1.0]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = white_view(1000, 700)
 view.CameraParallelProjection = 1
 surface = Show(layout, view)
 ColorBy(surface, ("POINTS", "LogConformalFactor"))

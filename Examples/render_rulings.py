@@ -8,11 +8,15 @@ rulings.vtp of `developability pipeline`)
 
 Prints the number of lines read.
 """
+import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction, OpenDataFile, Render,
+from paraview.simple import (ColorBy, GetColorTransferFunction, OpenDataFile, Render,
                              SaveScreenshot, Show, Tube)
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from render_common import frame_obliquely, white_view  # noqa: E402
 
 surface_file, rulings_file, png_file = sys.argv[1], sys.argv[2], sys.argv[3]
 
@@ -23,14 +27,7 @@ lines = servermanager.Fetch(rulings).GetNumberOfLines()
 bounds = surface_data.GetBounds()
 diagonal = sum((bounds[2 * k + 1] - bounds[2 * k]) ** 2 for k in range(3)) ** 0.5
 
-view = CreateView("RenderView")
-view.ViewSize = [800, 600]
-view.OrientationAxesVisibility = 0
-view.Background = [1.0, 1.0, 1.0]
-try:
-    view.UseColorPaletteForBackground = 0
-except AttributeError:
-    pass
+view = white_view(800, 600)
 display = Show(surface, view)
 omega = surface_data.GetPointData().GetArray("GaussianCurvature")
 if omega is not None:
@@ -48,13 +45,7 @@ tube_display.ColorArrayName = ["POINTS", ""]
 tube_display.AmbientColor = [0.1, 0.1, 0.1]
 tube_display.DiffuseColor = [0.1, 0.1, 0.1]
 Render(view)
-centre = [0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])]
-view.CameraFocalPoint = centre
-view.CameraPosition = [centre[0] + 0.4 * diagonal, centre[1] - 0.6 * diagonal, centre[2] + 1.1 * diagonal]
-view.CameraViewUp = [0.0, 1.0, 0.0]
-view.CameraViewAngle = 30.0
-view.ResetCamera()
-view.GetActiveCamera().Dolly(1.25)
+frame_obliquely(view, bounds)
 Render(view)
 SaveScreenshot(png_file, view, ImageResolution=[800, 600])
 print("rulings: %d lines, wrote %s" % (lines, png_file))
