@@ -429,8 +429,10 @@ std::vector<SeamLabel> LabelPlacer::placeSeamLabels(const std::vector<std::vecto
   }
   std::vector<SeamLabel> labels;
   int drawn = 0;
-  for (const auto& [label, sides] : runsOfLabel)
+  for (const auto& entry : runsOfLabel)
   {
+    const int label = entry.first; // a plain variable: the placing lambda captures it
+    const std::vector<int>& sides = entry.second;
     const int characters = 1 + static_cast<int>(std::to_string(label).size());
     const size_t labelsBefore = labels.size();
     const size_t placedBefore = placed_.size();
