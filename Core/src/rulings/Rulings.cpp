@@ -138,19 +138,14 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
   // Per triangle: its unit normal and, where it carries a line, its unit ruling direction.
   std::vector<Eigen::Vector3d> direction(static_cast<size_t>(nF), Eigen::Vector3d::Zero());
   std::vector<std::array<Eigen::Vector3d, 3>> corners(static_cast<size_t>(nF));
-  std::vector<Eigen::Vector3d> normals(static_cast<size_t>(nF), Eigen::Vector3d::Zero());
   std::vector<char> usable(static_cast<size_t>(nF), 0);
   for (Index f = 0; f < nF; ++f)
   {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0));
-    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1));
-    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2));
-    Eigen::Vector3d normal = (b - a).cross(c - a);
-    if (!(normal.norm() > 0.0))
+    const Eigen::Vector3d& normal = faceNormal[f];
+    if (normal.isZero())
     {
-      continue;
+      continue; // a zero-area triangle
     }
-    normal.normalize();
     Eigen::Vector3d r[3];
     bool ok = true;
     for (int k = 0; k < 3; ++k)
@@ -188,7 +183,6 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
     }
     direction[f] = d.normalized();
     corners[f] = { r[0], r[1], r[2] };
-    normals[f] = normal;
     usable[f] = 1;
     ++result.usableTriangles;
   }
@@ -201,7 +195,7 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
     const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(face, 0));
     const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(face, 1));
     const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(face, 2));
-    const Eigen::Vector3d& n = normals[face];
+    const Eigen::Vector3d& n = faceNormal[face];
     const double area = (b - a).cross(c - a).dot(n);
     const double wa = (b - point).cross(c - point).dot(n) / area;
     const double wb = (c - point).cross(a - point).dot(n) / area;
@@ -227,7 +221,7 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
         const Eigen::Vector3d q = mesh.vertices.row(connectivity.head(h));
         // point + s heading = p + t (q − p) in the plane: with the in-plane normal m of the
         // edge, s = m·(p − point) / m·heading.
-        const Eigen::Vector3d m = normals[face].cross(q - p);
+        const Eigen::Vector3d m = faceNormal[face].cross(q - p);
         const double denominator = m.dot(heading);
         if (denominator < -1e-300 || denominator > 1e-300)
         {
