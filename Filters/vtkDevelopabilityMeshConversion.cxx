@@ -364,6 +364,16 @@ developability::CuttingPatternInput extractCuttingPatternInput(
       flattened->GetPoint(p, pattern.surfacePoints[p].data());
       rulings->GetTuple(p, pattern.rulingDirection[p].data());
     }
+    // The energy ends the rulings on seams left inside a piece, as Developability Rulings does.
+    vtkDataArray* energy = flattened->GetPointData()->GetArray(names::DevelopabilityEnergy);
+    if (energy && energy->GetNumberOfComponents() == 1 && energy->GetNumberOfTuples() == nPoints)
+    {
+      pattern.energy.resize(static_cast<size_t>(nPoints));
+      for (vtkIdType p = 0; p < nPoints; ++p)
+      {
+        pattern.energy[p] = energy->GetComponent(p, 0);
+      }
+    }
   }
   return pattern;
 }

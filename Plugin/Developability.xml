@@ -689,8 +689,9 @@
       <IntVectorProperty name="ScoreLines" command="SetScoreLines" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Score lines along the rulings of the bent parts (to bend, not fold, the sheet along);
-          needs the point data RulingDirection of Developability Flow.
+          Score lines along the rulings of the bent parts (to bend, not fold, the sheet along):
+          the lines of Developability Rulings on the same mesh, mapped into the layout; needs
+          the point data RulingDirection of Developability Flow.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Labels" command="SetLabels" number_of_elements="1" default_values="1">

@@ -84,9 +84,9 @@ const char* const kFlattenPattern = R"(  --svg FILE                      also wr
   --tab-width W                   width of the glue tabs in input length units (default 2 % of
                                   the largest piece's extent; needs --glue-tabs)
   --score-lines                   add score lines (class score-line, layer SCORE) along the
-                                  rulings of the bent parts, about every 5 % of a piece's extent,
-                                  to bend the sheet along; needs the point data RulingDirection
-                                  of `flow` in INPUT (kept by `cut`)
+                                  rulings of the bent parts (the lines of Developability Rulings
+                                  mapped into the layout), to bend the sheet along; needs the
+                                  point data RulingDirection of `flow` in INPUT (kept by `cut`)
   --no-labels                     leave out the piece and seam labels
   The pattern options need --svg or --dxf.
   With -o OUT.vtp (or .obj, .ply) the 3D mesh with its texture coordinates goes to OUT.vtp and

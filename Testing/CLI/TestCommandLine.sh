@@ -323,7 +323,7 @@ assert cm2.get("width").endswith("cm") and abs(width(cm2) / 2 - width(true)) <= 
 PY
 # The DXF, read by an independent reader (ezdxf): R2000 with the layers CUT, SCORE, TAB and LABEL,
 # no audit error; per boundary loop of the layout one closed LWPOLYLINE on CUT whose length is the
-# loop's length in the layout times the scale (1e-6); one TEXT per label; a LINE per score line.
+# loop's length in the layout times the scale (1e-6); one TEXT per label; a LINE per segment of a score line.
 expect_status 0 "flatten --dxf" "$cli" flatten "$work/flowed-cut.vtp" -o "$work/flat-dxf.vtp" \
   --dxf "$work/pattern.dxf" --svg "$work/pattern-dxf.svg" --units cm --scale 3 --glue-tabs --score-lines
 grep -q "^flatten: .*, wrote $work/flat-dxf.vtp, $work/flat-dxf.layout.vtp, $work/pattern-dxf.svg and $work/pattern.dxf$" "$work/stdout" ||
@@ -387,7 +387,9 @@ texts = [t for t in svg.iter(ns + "text")]
 assert entities[("TEXT", "LABEL")] == len(texts), (entities, len(texts))
 lines = [p for p in svg.iter(ns + "path") if p.get("class") == "score-line"]
 tabs = [p for p in svg.iter(ns + "path") if p.get("class") == "glue-tab"]
-assert entities[("LINE", "SCORE")] == len(lines) and entities[("LWPOLYLINE", "TAB")] == len(tabs), (entities, len(lines), len(tabs))
+# One LINE per segment of each score line's path (M x,y L x,y …).
+segments = sum(p.get("d").count("L") for p in lines)
+assert entities[("LINE", "SCORE")] == segments and entities[("LWPOLYLINE", "TAB")] == len(tabs), (entities, segments, len(tabs))
 print("pattern.dxf: %d outlines (lengths as the layout's boundary loops), %d tabs, %d score lines, %d labels" % (
     len(cut), len(tabs), len(lines), len(texts)))
 PY
@@ -467,7 +469,7 @@ for line in scores:
     assert line.get("stroke-dasharray"), "score line %s is not dashed" % line.get("id")
     piece = pieces[line.get("id").split("-")[0]]
     points = loops(line.get("d"))[0]
-    assert len(points) == 2, line.get("d")
+    assert len(points) >= 2, line.get("d")
     for p in points:
         assert inside(p, piece) or outline_distance(p, segments) <= tolerance, \
             "score line %s leaves its piece at %r" % (line.get("id"), p)

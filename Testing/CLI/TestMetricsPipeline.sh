@@ -360,6 +360,31 @@ assert pattern["label_overlaps"] == 0, pattern
 for name, key in (("outline", "outlines"), ("glue-tab", "glue_tabs"), ("score-line", "score_lines")):
     assert classes.count(name) == pattern[key], "pattern.svg: %d %s paths, metrics.json %s %d" % (
         classes.count(name), name, key, pattern[key])
+# The score lines are the lines of rulings.vtp (traced on flat.vtp) mapped into the layout: line by
+# line the same piece, and the same length up to the drawing's scale (the pieces are near-isometric).
+reader = vtkXMLPolyDataReader()
+reader.SetFileName(out + "/rulings.vtp")
+reader.Update()
+rulings = reader.GetOutput()
+scores = [p for p in root.iter("{http://www.w3.org/2000/svg}path") if p.get("class") == "score-line"]
+assert len(scores) == rulings.GetNumberOfLines() > 0, (len(scores), rulings.GetNumberOfLines())
+ids = rulings.GetLines()
+ids.InitTraversal()
+from vtkmodules.vtkCommonCore import vtkIdList
+line_ids = vtkIdList()
+ratios = []
+for k, score in enumerate(scores):
+    ids.GetNextCell(line_ids)
+    assert score.get("id").startswith("P%d-" % rulings.GetCellData().GetArray("PatchId").GetValue(k)), score.get("id")
+    points = [tuple(map(float, c.split(","))) for c in score.get("d").replace("M", " ").replace("L", " ").split()]
+    drawn = sum(((b[0] - a[0]) ** 2 + (b[1] - a[1]) ** 2) ** 0.5 for a, b in zip(points, points[1:]))
+    traced = rulings.GetCellData().GetArray("Length").GetValue(k)
+    ratios.append(drawn / traced)
+ratios.sort()
+scale = ratios[len(ratios) // 2]
+assert all(abs(r / scale - 1.0) <= 0.03 for r in ratios), (ratios[0] / scale, ratios[-1] / scale)
+print("pattern.svg: %d score lines, the lines of rulings.vtp at %.4g drawing units per unit (within %.2g %%)" % (
+    len(scores), scale, 100 * max(abs(r / scale - 1.0) for r in ratios)))
 PY
 "$py" "$source_dir/Testing/CLI/check_pattern_labels.py" "$out/pattern.svg" >"$work/label-check" 2>&1 ||
   fail "pipeline pattern.svg labels: $(cat "$work/label-check")"

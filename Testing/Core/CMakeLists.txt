@@ -3,6 +3,7 @@ add_executable(DevelopabilityCoreTests
   TestCombinatorialEnergy.cpp
   TestCovarianceEnergy.cpp
   TestCovarianceMaxEnergy.cpp
+  TestCuttingPattern.cpp
   TestDevelopabilityFlow.cpp
   TestEnergyAssembly.cpp
   TestEvaluateDevelopability.cpp

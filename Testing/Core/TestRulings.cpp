@@ -1,8 +1,7 @@
 // The rulings tracer on developable surfaces whose rulings are known: on an open cylinder every
 // traced line is an axis-parallel generator spanning the whole height (direction error < 1e-6);
-// on a cone frustum every segment points at the apex, within an error that falls with the
-// resolution; a seam (high energy) ends the lines, disagreeing rulings carry none, and bad input
-// is refused.
+// on a cone frustum every segment points at the apex (< 1e-6) at every resolution; a seam (high
+// energy) ends the lines, disagreeing rulings carry none, and bad input is refused.
 
 #include "developability/Errors.h"
 #include "developability/mesh/ProceduralMeshes.h"
@@ -60,6 +59,22 @@ TEST(Rulings, CylinderLinesAreTheGeneratorsAcrossTheWholeHeight)
   {
     EXPECT_NEAR(line.length, 2.0, 1e-9) << "from one boundary circle to the other";
     EXPECT_LT(line.chordDeviation, 1e-9);
+    ASSERT_EQ(line.faces.size() + 1, line.points.size()) << "one triangle per segment";
+    for (size_t k = 0; k < line.faces.size(); ++k)
+    {
+      // The segment's midpoint lies in its triangle's plane and within the triangle's bounds.
+      const Eigen::Vector3d mid = 0.5 * (line.points[k] + line.points[k + 1]);
+      Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+      for (int c = 0; c < 3; ++c)
+      {
+        const Eigen::Vector3d x = cylinder.vertices.row(cylinder.faces(line.faces[k], c));
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
+      }
+      EXPECT_TRUE(
+        (mid.array() >= lo.array() - 1e-9).all() && (mid.array() <= hi.array() + 1e-9).all())
+        << "segment " << k << " is not in triangle " << line.faces[k];
+    }
   }
   EXPECT_LT(
     worstDirectionError(result, [](const Eigen::Vector3d&) { return Eigen::Vector3d(0, 0, 1); }),
@@ -77,13 +92,12 @@ TEST(Rulings, CylinderLinesAreTheGeneratorsAcrossTheWholeHeight)
   }
 }
 
-TEST(Rulings, ConeLinesPointAtTheApexBetterWithFinerMeshes)
+TEST(Rulings, ConeLinesAreTheGeneratorsThroughTheApex)
 {
   // The frustum from radius 1 at z = 0 to 0.4 at z = 1.5: its apex is at z = 1.5 / 0.6 = 2.5.
   const Eigen::Vector3d apex(0.0, 0.0, 2.5);
   const auto generator = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(p - apex); };
-  double previous = 1.0;
-  for (const int segments : { 64, 128, 256 })
+  for (const int segments : { 32, 64, 256 })
   {
     const TriangleMesh cone = makeOpenCone(segments, 12);
     Eigen::MatrixX3d rulings(cone.numberOfVertices(), 3);
@@ -104,9 +118,8 @@ TEST(Rulings, ConeLinesPointAtTheApexBetterWithFinerMeshes)
     std::printf("cone, %d segments: %zu lines, direction error %.3g rad, chord deviation %.3g, "
                 "shortest %.3g\n",
       segments, result.lines.size(), error, deviation, shortest);
-    EXPECT_LT(error, 2e-3);
-    EXPECT_LT(error, 0.6 * previous) << "the error falls with the resolution";
-    previous = error;
+    EXPECT_LT(error, 1e-6);
+    EXPECT_LT(deviation, 1e-9) << "straight: the segments of one line are on one generator";
   }
 }
 

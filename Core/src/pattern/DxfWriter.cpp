@@ -303,13 +303,16 @@ void writeEntities(DxfStream& dxf, const CuttingPattern& pattern, const std::vec
   }
   for (const ScoreLine& line : pattern.lines)
   {
-    beginEntity(dxf, "LINE", "SCORE", "AcDbLine");
-    dxf.real(10, line.from[0] * scale);
-    dxf.real(20, line.from[1] * scale);
-    dxf.real(30, 0.0);
-    dxf.real(11, line.to[0] * scale);
-    dxf.real(21, line.to[1] * scale);
-    dxf.real(31, 0.0);
+    for (size_t k = 1; k < line.points.size(); ++k)
+    {
+      beginEntity(dxf, "LINE", "SCORE", "AcDbLine");
+      dxf.real(10, line.points[k - 1][0] * scale);
+      dxf.real(20, line.points[k - 1][1] * scale);
+      dxf.real(30, 0.0);
+      dxf.real(11, line.points[k][0] * scale);
+      dxf.real(21, line.points[k][1] * scale);
+      dxf.real(31, 0.0);
+    }
   }
   if (options.labels)
   {

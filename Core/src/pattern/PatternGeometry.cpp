@@ -61,6 +61,10 @@ void checkInput(const CuttingPatternInput& input, const CuttingPatternOptions& o
     {
       throw InvalidInputError("score lines need the 3D position of every point");
     }
+    if (!input.energy.empty() && input.energy.size() != input.layout.size())
+    {
+      throw InvalidInputError("score lines need no energy or one per point");
+    }
   }
   const long long nPoints = static_cast<long long>(input.layout.size());
   for (const auto& triangle : input.triangles)
@@ -286,9 +290,9 @@ CuttingPattern computeCuttingPattern(
   const std::vector<Box> pieceBox = measurePieces(input, pattern);
   pattern.labelOfRun = labelSeamRuns(pattern.edges, pattern.runs, pattern.summary);
 
-  // Where tabs and score lines look for the triangles at a point.
+  // Where tabs and labels look for the triangles at a point.
   std::optional<TriangleGrid> grid;
-  if (options.glueTabs || options.scoreLines || options.labels)
+  if (options.glueTabs || options.labels)
   {
     grid.emplace(uv, input.triangles);
   }
@@ -302,7 +306,7 @@ CuttingPattern computeCuttingPattern(
 
   if (options.scoreLines)
   {
-    pattern.lines = scoreLines(input, options, pieceBox, *grid);
+    pattern.lines = scoreLines(input, options, 2e-4 * pattern.diagonal);
     pattern.summary.scoreLines = static_cast<int>(pattern.lines.size());
   }
 

@@ -141,9 +141,12 @@ void writeScoreLines(const CuttingPattern& pattern, const Page& page, std::ostre
     for (const ScoreLine& line : pattern.lines)
     {
       out << "    <path class=\"score-line\" id=\"P" << line.piece << "-s"
-          << ++linesOfPiece[line.piece] << "\" stroke-dasharray=\"" << dashes << "\" d=\"M"
-          << page.x(line.from) << "," << page.y(line.from) << " L" << page.x(line.to) << ","
-          << page.y(line.to) << "\"/>\n";
+          << ++linesOfPiece[line.piece] << "\" stroke-dasharray=\"" << dashes << "\" d=\"";
+      for (size_t k = 0; k < line.points.size(); ++k)
+      {
+        out << (k == 0 ? "M" : " L") << page.x(line.points[k]) << "," << page.y(line.points[k]);
+      }
+      out << "\"/>\n";
     }
     out << "  </g>\n";
   }

@@ -3,6 +3,7 @@
 #include "developability/Errors.h"
 #include "developability/mesh/HalfedgeMesh.h"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -135,9 +136,23 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
     }
   }
 
-  // Per triangle: its unit normal and, where it carries a line, its unit ruling direction.
+  // Per triangle that carries a line: its pencil of rulings. In the triangle's plane (a frame
+  // centred at its centroid, scaled by its longest edge) each corner's ruling is a line
+  // L_k = (m_k, −m_k·q_k) in homogeneous coordinates (m_k its normal, q_k the corner); the pencil
+  // is the point F (homogeneous, |F| = 1) nearest to lying on all three, the eigenvector of the
+  // smallest eigenvalue of Σ L_k L_kᵀ. The ruling at a point q of the triangle is the line through
+  // q and F: towards a finite F where the rulings meet (a cone's apex), along F's direction where
+  // they are parallel (F at infinity, a cylinder). So a line crosses each triangle in one straight
+  // segment, and on a cone or a cylinder, whose corner rulings meet in one point or are parallel,
+  // that segment is the generator itself.
+  struct Pencil
+  {
+    Eigen::Vector3d origin, first, second; // the frame: centroid, in-plane unit axes
+    double scale = 1.0;                    // its unit length: the longest edge
+    Eigen::Vector3d focus;                 // F = (x, y, w) in the frame
+  };
   std::vector<Eigen::Vector3d> direction(static_cast<size_t>(nF), Eigen::Vector3d::Zero());
-  std::vector<std::array<Eigen::Vector3d, 3>> corners(static_cast<size_t>(nF));
+  std::vector<Pencil> pencil(static_cast<size_t>(nF));
   std::vector<char> usable(static_cast<size_t>(nF), 0);
   for (Index f = 0; f < nF; ++f)
   {
@@ -181,28 +196,48 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
     {
       continue;
     }
+    Pencil& p = pencil[f];
+    const Eigen::Vector3d x[3] = { mesh.vertices.row(mesh.faces(f, 0)).transpose(),
+      mesh.vertices.row(mesh.faces(f, 1)).transpose(),
+      mesh.vertices.row(mesh.faces(f, 2)).transpose() };
+    p.origin = (x[0] + x[1] + x[2]) / 3.0;
+    p.first = (x[1] - x[0]).normalized();
+    p.second = normal.cross(p.first);
+    p.scale = std::max({ (x[1] - x[0]).norm(), (x[2] - x[1]).norm(), (x[0] - x[2]).norm() });
+    Eigen::Matrix3d lines = Eigen::Matrix3d::Zero();
+    bool inPlane = true;
+    for (int k = 0; k < 3 && inPlane; ++k)
+    {
+      const Eigen::Vector2d along(r[k].dot(p.first), r[k].dot(p.second));
+      inPlane = along.norm() > 0.5; // within 60° of the plane
+      const Eigen::Vector2d m = Eigen::Vector2d(-along.y(), along.x()).normalized();
+      const Eigen::Vector2d q(
+        (x[k] - p.origin).dot(p.first) / p.scale, (x[k] - p.origin).dot(p.second) / p.scale);
+      const Eigen::Vector3d line(m.x(), m.y(), -m.dot(q));
+      lines += line * line.transpose();
+    }
+    if (!inPlane)
+    {
+      continue;
+    }
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(lines);
+    p.focus = eigen.eigenvectors().col(0);
     direction[f] = d.normalized();
-    corners[f] = { r[0], r[1], r[2] };
     usable[f] = 1;
     ++result.usableTriangles;
   }
 
-  // The ruling at @p point of @p face: its corner rulings interpolated (barycentric), in its
-  // plane, unit, on the side of @p reference.
+  // The ruling at @p point of @p face: the line of its pencil through the point, unit, on the
+  // side of @p reference (the triangle's mean corner ruling where the point is the pencil's focus).
   const auto rulingAt =
     [&](Index face, const Eigen::Vector3d& point, const Eigen::Vector3d& reference)
   {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(face, 0));
-    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(face, 1));
-    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(face, 2));
-    const Eigen::Vector3d& n = faceNormal[face];
-    const double area = (b - a).cross(c - a).dot(n);
-    const double wa = (b - point).cross(c - point).dot(n) / area;
-    const double wb = (c - point).cross(a - point).dot(n) / area;
-    Eigen::Vector3d d =
-      wa * corners[face][0] + wb * corners[face][1] + (1.0 - wa - wb) * corners[face][2];
-    d -= d.dot(n) * n;
-    d = d.norm() > 1e-12 ? Eigen::Vector3d(d.normalized()) : direction[face];
+    const Pencil& p = pencil[face];
+    const Eigen::Vector3d offset = (point - p.origin) / p.scale;
+    const double u = offset.dot(p.first), v = offset.dot(p.second);
+    const Eigen::Vector3d& F = p.focus;
+    Eigen::Vector3d d = (F.x() - u * F.z()) * p.first + (F.y() - v * F.z()) * p.second;
+    d = d.norm() > 1e-9 ? Eigen::Vector3d(d.normalized()) : direction[face];
     return d.dot(reference) < 0.0 ? Eigen::Vector3d(-d) : d;
   };
   // Where the ray point + s heading leaves @p face (in its plane), not by @p entered: the
@@ -238,28 +273,27 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
   };
 
   SampleGrid samples(spacing);
-  // Walks from @p point in triangle @p face along @p heading; returns the points after it. In
-  // each triangle the segment follows the ruling at its own midpoint (found from the ruling at
-  // its start), so that it stays a straight line where the surface's rulings are.
-  const auto walk = [&](Eigen::Vector3d point, Index face, Eigen::Vector3d heading, Index line)
+  // Walks from @p point in triangle @p face along @p heading; returns the points after it and
+  // the triangle of each segment up to it. In each triangle the segment is the line of its pencil
+  // through the point where it enters.
+  struct Walk
   {
     std::vector<Eigen::Vector3d> points;
+    std::vector<Index> faces;
+  };
+  const auto walk = [&](Eigen::Vector3d point, Index face, Eigen::Vector3d heading, Index line)
+  {
+    Walk walked;
+    std::vector<Eigen::Vector3d>& points = walked.points;
     double length = 0.0;
     Index entered = -1; // the halfedge we came in by (in this face)
     for (Index steps = 0; steps <= 4 * nF && length <= 2.0 * diagonal; ++steps)
     {
-      const Eigen::Vector3d start = rulingAt(face, point, heading);
-      const auto first = exitAlong(face, point, start, entered);
-      if (first.second < 0 || !std::isfinite(first.first))
-      {
-        break;
-      }
-      Eigen::Vector3d along = rulingAt(face, point + 0.5 * first.first * start, heading);
-      auto exit = exitAlong(face, point, along, entered);
+      const Eigen::Vector3d along = rulingAt(face, point, heading);
+      const auto exit = exitAlong(face, point, along, entered);
       if (exit.second < 0 || !std::isfinite(exit.first))
       {
-        along = start;
-        exit = first;
+        break;
       }
       if (steps > 0 && along.dot(heading) < options.agreement)
       {
@@ -271,6 +305,7 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
         break; // too close to another line: end here
       }
       points.push_back(exitPoint);
+      walked.faces.push_back(face);
       length += exit.first;
       point = exitPoint;
       heading = along;
@@ -283,7 +318,7 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
       face = next;
       entered = across;
     }
-    return points;
+    return walked;
   };
 
   for (Index f = 0; f < nF; ++f)
@@ -304,12 +339,14 @@ RulingsResult traceRulings(const TriangleMesh& mesh, const Eigen::MatrixX3d& rul
     }
     ++result.seeds;
     const Eigen::Vector3d seedDirection = rulingAt(f, centre, direction[f]);
-    const std::vector<Eigen::Vector3d> forward = walk(centre, f, seedDirection, line);
-    const std::vector<Eigen::Vector3d> backward = walk(centre, f, -seedDirection, line);
+    const Walk forward = walk(centre, f, seedDirection, line);
+    const Walk backward = walk(centre, f, -seedDirection, line);
     RulingLine traced;
-    traced.points.assign(backward.rbegin(), backward.rend());
+    traced.points.assign(backward.points.rbegin(), backward.points.rend());
     traced.points.push_back(centre);
-    traced.points.insert(traced.points.end(), forward.begin(), forward.end());
+    traced.points.insert(traced.points.end(), forward.points.begin(), forward.points.end());
+    traced.faces.assign(backward.faces.rbegin(), backward.faces.rend());
+    traced.faces.insert(traced.faces.end(), forward.faces.begin(), forward.faces.end());
     for (size_t k = 1; k < traced.points.size(); ++k)
     {
       traced.length += (traced.points[k] - traced.points[k - 1]).norm();

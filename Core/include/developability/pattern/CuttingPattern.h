@@ -7,6 +7,8 @@
 /// along the rulings of the bent parts (where the sheet is to be rolled, not folded). No VTK: the
 /// pattern writer and the CLI pass plain arrays.
 
+#include "developability/rulings/Rulings.h"
+
 #include <array>
 #include <ostream>
 #include <string>
@@ -33,6 +35,9 @@ struct CuttingPatternInput
   /// Needed for score lines only, per point: the unit ruling direction of the flow
   /// (RulingDirection, sign arbitrary; (0, 0, 0) where there is none, as at boundary points).
   std::vector<std::array<double, 3>> rulingDirection;
+  /// Optional, for score lines, per point: the flow's DevelopabilityEnergy (a ruling stops where
+  /// it exceeds rulings.energyThreshold); empty: 0 everywhere.
+  std::vector<double> energy;
 };
 
 /// The longest side of a pattern drawn at the default size (neither scale nor targetSize set):
@@ -66,13 +71,10 @@ struct CuttingPatternOptions
   /// Draw dashed score lines along the rulings of the bent parts; needs surfacePoints and
   /// rulingDirection.
   bool scoreLines = false;
-  /// Spacing of the score lines, as a fraction of their piece's extent.
-  double scoreLineSpacing = 0.05;
-  /// A triangle is bent when the normal of a triangle sharing one of its corners (across seams
-  /// too) differs from its own by more than this angle, in degrees.
-  double bentAngle = 2.0;
-  /// The rulings of a triangle's three corners agree when every pair has |cos| above this.
-  double rulingAgreement = 0.95;
+  /// How the score lines are traced on the surface: the options of traceRulings() (Rulings.h),
+  /// whose defaults are those of Developability Rulings, so that the score lines are that
+  /// filter's lines of the same (flattened) mesh, mapped into the layout.
+  RulingsOptions rulings;
 };
 
 /// What was drawn.
@@ -128,15 +130,12 @@ double millimetresPerUnit(const std::string& units);
 ///   half the run's length). Tested by sampling points of the tab against the triangles of all
 ///   pieces (a uniform grid) and against the tabs placed before it: a tab that covers something,
 ///   or whose outer side folds back on itself, is tried at half width, then dropped;
-/// - with scoreLines, <path class="score-line" id="P<k>-s<n>" stroke-dasharray="…"> segments:
-///   straight lines in the layout along the rulings, which a developable surface keeps straight.
-///   Per triangle the rulings of its corners (sign-aligned, averaged) are mapped into the layout
-///   by the triangle's affine 3D → 2D map; lines are seeded on a regular grid of
-///   scoreLineSpacing × the piece's extent, traced across triangles that are bent, whose corner
-///   rulings agree and whose mapped ruling is parallel to the line (|cos| above
-///   rulingAgreement), stopped at the piece's boundary and where those conditions end; seeds
-///   closer than 0.8 spacings to an earlier line and lines shorter than one spacing are skipped.
-///   Each line lies inside its piece.
+/// - with scoreLines, <path class="score-line" id="P<k>-s<n>" stroke-dasharray="…"> lines: the
+///   rulings that traceRulings() (with options.rulings) traces on the surface (surfacePoints, the
+///   triangles, patchId, rulingDirection, energy; a line ends at its piece's boundary), each
+///   point mapped into the layout by the affine map of its triangle, then simplified to the
+///   fewest points within 0.02 % of the pattern's diagonal of the mapped line (on a developable
+///   piece a ruling flattens to a straight line: two points). Each line lies inside its piece.
 /// Without labels no <text> and no legend are written. The drawing is summary.scale units per
 /// input unit (see scale and targetSize): the <svg>'s width and height are the pieces' extent
 /// plus a margin of 2 % of its diagonal on each side (and the legend below), times that scale,
@@ -153,7 +152,7 @@ CuttingPatternSummary writeCuttingPatternSvg(
 /// layers:
 /// - CUT: per boundary loop of every piece a closed LWPOLYLINE (its points are the loop's layout
 ///   points, in order);
-/// - SCORE: per score line a LINE;
+/// - SCORE: per segment of every score line a LINE (one per line where it is straight);
 /// - TAB: per glue tab a closed LWPOLYLINE (its first points are its fold line, on the outline);
 /// - LABEL: per piece and seam label a TEXT, centred on the label's point, turned as in the SVG.
 /// The same pre-conditions and errors as writeCuttingPatternSvg().

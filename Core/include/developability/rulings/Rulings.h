@@ -36,9 +36,11 @@ struct RulingsOptions
 struct RulingLine
 {
   std::vector<Eigen::Vector3d> points; ///< the polyline, ≥ 2 points, on the surface
-  Index piece = -1;                    ///< the piece (patchId) of its triangles, −1 without
-  double length = 0.0;                 ///< its length along the polyline
-  double chordDeviation = 0.0;         ///< the largest distance of a point from the chord
+  /// Per segment (points[k] to points[k + 1]): the triangle it crosses, in which it is straight.
+  std::vector<Index> faces;
+  Index piece = -1;            ///< the piece (patchId) of its triangles, −1 without
+  double length = 0.0;         ///< its length along the polyline
+  double chordDeviation = 0.0; ///< the largest distance of a point from the chord
 };
 
 struct RulingsResult
@@ -52,11 +54,14 @@ struct RulingsResult
 /// per vertex @p rulingDirection (sign arbitrary; zero where there is none, as on the boundary)
 /// and the per-vertex @p energy (the line stops where it exceeds options.energyThreshold).
 /// A triangle carries a line when it is bent (options.bentAngle), its three corners have a
-/// ruling, energies within the threshold and pairwise |cos| ≥ options.agreement; its direction is
-/// the sign-aligned mean of the corner rulings projected into its plane. Seeds: the centres of such
-/// triangles in index order, each at least one spacing from every line traced so far. From a seed
-/// the line goes both ways, in a straight segment across each triangle to the edge it leaves by,
-/// then on in the neighbour (the direction sign-aligned), and ends at a boundary edge, at a
+/// ruling, energies within the threshold and pairwise |cos| ≥ options.agreement. Its rulings are a
+/// pencil: the three corner rulings, as lines in the triangle's plane, are taken to meet in one
+/// point (the least-squares point, possibly at infinity), and the ruling at a point of the
+/// triangle is the line through it and that point, so that it is straight across the triangle and
+/// exact on a cone (the rulings meet at the apex) and a cylinder (parallel). Seeds: the centres of
+/// such triangles in index order, each at least one spacing from every line traced so far. From a
+/// seed the line goes both ways, in a straight segment across each triangle to the edge it leaves
+/// by, then on in the neighbour (the direction sign-aligned), and ends at a boundary edge, at a
 /// triangle that carries no line, where the direction turns by more than acos(agreement), within
 /// half a spacing of another line, or when it is longer than twice the diagonal. Lines shorter than
 /// one spacing are dropped.
