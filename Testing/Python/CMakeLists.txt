@@ -54,6 +54,11 @@ if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
         "${plugin_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityGUI.py"
         "${CMAKE_CURRENT_BINARY_DIR}/gui-test")
     set_tests_properties(GUI.DevelopabilityPlugin PROPERTIES TIMEOUT 300)
+    # The demo's screenshot of the GUI (Examples/screenshot_gui.sh, needs xdotool and import).
+    add_test(NAME GUI.MetricsScreenshot
+      COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/TestMetricsScreenshot.sh" "${PROJECT_SOURCE_DIR}"
+        "${plugin_dir}" "${CMAKE_CURRENT_BINARY_DIR}/metrics-screenshot")
+    set_tests_properties(GUI.MetricsScreenshot PROPERTIES TIMEOUT 200)
   else()
     add_test(NAME GUI.SkippedWithoutParaViewGUI
       COMMAND sh -c "echo 'GUI test skipped: paraview or xvfb-run not found (packages paraview, xvfb).'; exit 77")
