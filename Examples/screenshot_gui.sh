@@ -9,7 +9,7 @@
 # ImageMagick's `import` and ParaView is closed. Fails when SCRIPT fails or its scene is not ready
 # in 120 s.
 set -euo pipefail
-[ $# -ge 3 ] || { sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
+[ $# -ge 3 ] || { sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 plugin_dir=$(cd "$1" && pwd)
 script=$(cd "$(dirname "$2")" && pwd)/$(basename "$2")
 output=$3
