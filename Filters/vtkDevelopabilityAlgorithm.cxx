@@ -4,14 +4,16 @@
 #include "vtkDevelopabilityDistributedInput.h"
 
 #include "developability/Errors.h"
-#include "developability/energy/Energy.h"
 #include "developability/Parameters.h"
+#include "developability/energy/Energy.h"
 
 #include "vtkInformationVector.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <cctype>
 #include <exception>
+#include <string>
 
 //------------------------------------------------------------------------------
 vtkDevelopabilityAlgorithm::vtkDevelopabilityAlgorithm() = default;
@@ -83,6 +85,9 @@ int vtkDevelopabilityAlgorithm::ExecuteOnWholeSurface(
     {
       return 1; // empty input gives empty outputs
     }
+    // ParaView's progress bar shows this text ("Developability Flow (40%)"; the flow adds its
+    // stage).
+    this->SetProgressText(vtkDevelopabilityAlgorithmInternals::FilterLabel(this).c_str());
     status = this->RequestSurfaceData(surface, inputVector, outputVector);
   }
   catch (const developability::TopologyError& error)
@@ -177,7 +182,34 @@ developability::Progress vtkDevelopabilityAlgorithmInternals::MakeProgress(
   progress.report = [self, start, end](double fraction)
   { self->UpdateProgress(start + (end - start) * fraction); };
   progress.shouldAbort = [self]() { return self->GetAbortExecute() != 0; };
+  progress.stage = [self](const std::string& stage)
+  { self->SetProgressText((FilterLabel(self) + ": " + stage).c_str()); };
   return progress;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkDevelopabilityAlgorithmInternals::FilterLabel(vtkObject* self)
+{
+  // vtkDevelopabilitySeamCutFilter → "Developability Seam Cut".
+  std::string name = self->GetClassName();
+  if (name.rfind("vtk", 0) == 0)
+  {
+    name = name.substr(3);
+  }
+  if (name.size() > 6 && name.compare(name.size() - 6, 6, "Filter") == 0)
+  {
+    name.resize(name.size() - 6);
+  }
+  std::string label;
+  for (size_t k = 0; k < name.size(); ++k)
+  {
+    if (k > 0 && std::isupper(static_cast<unsigned char>(name[k])))
+    {
+      label += ' ';
+    }
+    label += name[k];
+  }
+  return label;
 }
 
 //------------------------------------------------------------------------------

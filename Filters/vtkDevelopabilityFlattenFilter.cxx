@@ -18,6 +18,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <cstring>
 #include <stdexcept>
 #include <unordered_map>
@@ -141,8 +142,7 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
   conversion::setFieldArray(
     mesh, names::OverlappingPieces, static_cast<int>(result.overlappingPieces));
   conversion::setFieldArray(mesh, names::OverlapSplits, static_cast<int>(result.overlapSplits));
-  conversion::setFieldArray(
-    mesh, names::DistortionSlits, static_cast<int>(result.distortionSlits));
+  conversion::setFieldArray(mesh, names::DistortionSlits, static_cast<int>(result.distortionSlits));
   conversion::setFieldArray(mesh, names::MergedPieces, static_cast<int>(result.mergedPieces));
   conversion::setFieldArray(mesh, names::GluedCrackEdges, static_cast<int>(result.gluedCrackEdges));
   conversion::setFieldArray(
@@ -290,6 +290,55 @@ int vtkDevelopabilityFlattenFilter::RequestSurfaceData(vtkPolyData* input,
                     << " itself in the layout"
                     << (this->ResolveOverlaps ? " after splitting" : " (ResolveOverlaps is off)")
                     << ".");
+  }
+  // A mesh whose triangles share no points (an OBJ read with texture seams, an STL, a mesh never
+  // cut by Seam Cut) falls apart into one-triangle pieces: a layout (piece merging may join many of
+  // them again), but not a pattern anyone wants. Its pieces: the components of the input's
+  // triangles by shared points.
+  const developability::Index nInputVertices = source.mesh.numberOfVertices();
+  std::vector<developability::Index> parent(static_cast<size_t>(nInputVertices));
+  for (developability::Index v = 0; v < nInputVertices; ++v)
+  {
+    parent[v] = v;
+  }
+  const auto root = [&parent](developability::Index v)
+  {
+    while (parent[v] != v)
+    {
+      v = parent[v] = parent[parent[v]];
+    }
+    return v;
+  };
+  for (Eigen::Index f = 0; f < nF; ++f)
+  {
+    for (int k = 1; k < 3; ++k)
+    {
+      parent[root(source.mesh.faces(f, k))] = root(source.mesh.faces(f, 0));
+    }
+  }
+  std::unordered_map<developability::Index, int> trianglesOfPiece;
+  for (Eigen::Index f = 0; f < nF; ++f)
+  {
+    ++trianglesOfPiece[root(source.mesh.faces(f, 0))];
+  }
+  long singleTrianglePieces = 0;
+  for (const auto& entry : trianglesOfPiece)
+  {
+    singleTrianglePieces += entry.second == 1 ? 1 : 0;
+  }
+  const long inputPieces = static_cast<long>(trianglesOfPiece.size());
+  // (Seam Cut's output, with its vtkOriginalPointIds, is cut on purpose, whatever its pieces.)
+  if (!input->GetPointData()->GetArray(names::vtkOriginalPointIds) && singleTrianglePieces >= 2 &&
+    10 * singleTrianglePieces >= inputPieces)
+  {
+    vtkWarningMacro(<< "Developability Flatten: the input falls apart into " << inputPieces
+                    << " pieces, " << singleTrianglePieces
+                    << " of them a single triangle: its triangles share few points (Flatten "
+                       "never merges coincident points, and the input is not Seam Cut's output)"
+                    << "; the layout has " << result.numberOfPieces
+                    << (result.numberOfPieces == 1 ? " piece" : " pieces")
+                    << ". Cut the mesh into disks with Developability Seam Cut first (it merges "
+                       "coincident points) and flatten its output.");
   }
   this->UpdateProgress(0.9);
 

@@ -335,7 +335,11 @@ int vtkDevelopabilityFlowFilter::RequestSurfaceData(vtkPolyData* input,
   options.remeshMinimumAngle = vtkMath::RadiansFromDegrees(this->SmallAngleThreshold);
   options.fidelityWeight = this->FidelityWeight;
   options.maximumDisplacement = this->MaximumDisplacement;
-  if (!this->FixedPointsArray.empty())
+  // "None" is the array chooser's entry for no array (unless the input has an array so named).
+  const bool noFixedPoints = this->FixedPointsArray.empty() ||
+    (this->FixedPointsArray == NoFixedPointsArray &&
+      !input->GetPointData()->GetArray(NoFixedPointsArray));
+  if (!noFixedPoints)
   {
     options.fixedVertices = conversion::markedVertices(source, this->FixedPointsArray);
   }

@@ -61,6 +61,9 @@ public:
   vtkTypeMacro(vtkDevelopabilityFlowFilter, vtkDevelopabilityAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The FixedPointsArray that means none: the "None" entry of ParaView's array chooser.
+  static constexpr const char* NoFixedPointsArray = "None";
+
   ///@{
   /**
    * The energy to minimize (see EnergyTypes and the plugin documentation). The output array
@@ -132,9 +135,9 @@ public:
   /**
    * 0: no subdivision. L > 0: the coarse-to-fine schedule (paper §4.2, §5.2): optimize until
    * the gradient tolerance, stagnation or MaximumIterations, 4-1 subdivide, continue — L times.
-   * Default 2 (measured, see docs/benchmarks.md: two levels leave 83–94 % of the interior vertices of the
-   * test meshes flat and lower their energy 13–68×; one level 61–82 % and 6.6–43×, the torus below
-   * tenfold, in about a fifth of the time); range [0, 4].
+   * Default 2 (measured, see docs/benchmarks.md: two levels leave 83–94 % of the interior vertices
+   * of the test meshes flat and lower their energy 13–68×; one level 61–82 % and 6.6–43×, the torus
+   * below tenfold, in about a fifth of the time); range [0, 4].
    */
   vtkSetClampMacro(SubdivisionLevels, int, 0, 4);
   vtkGetMacro(SubdivisionLevels, int);
@@ -189,7 +192,9 @@ public:
   ///@{
   /**
    * Name of an input point-data array whose non-zero entries mark points that must not move
-   * (e.g. a boundary or a mounting face). Empty (default): no fixed points.
+   * (e.g. a boundary or a mounting face). Empty (default) or NoFixedPointsArray ("None", the
+   * entry of ParaView's array chooser, unless the input has a point array of that name): no
+   * fixed points.
    */
   vtkSetStdStringFromCharMacro(FixedPointsArray);
   vtkGetCharFromStdStringMacro(FixedPointsArray);

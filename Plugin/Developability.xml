@@ -20,6 +20,59 @@
         SnapshotInterval, the evolution is recorded and exposed as time steps (time = iteration),
         to be scrubbed with the animation controls without running the flow again. The input is
         never modified; interrupting the filter returns the best mesh reached so far.
+
+        EnergyType: each energy is a sum over vertices of a term E_i that is zero exactly when the
+        vertex star is a hinge or flat. Boundary vertices and vertices with fewer than four faces
+        (triple points) have no term of their own. Covariance: lambda_i, the smallest eigenvalue of
+        A_i = sum of theta N N^T over the star (paper eq. 3-4). CovarianceMax: min over unit u of
+        the max over the star of (u.N)^2 (eq. 6), evaluated at the spherical circumcentres of
+        triples of the normals and their antipodes (App. B.4). Combinatorial: the minimum over the
+        bipartitions of the cyclic star into two contiguous arcs of the normals' deviation from
+        their arc means (eq. 1-2, first line of eq. 1). CombinatorialMax: the same bipartitions with
+        the largest squared distance of two normals within an arc (eq. 5). IntrinsicCovariance: the
+        smallest eigenvalue of the 2x2 matrix of the normals log-mapped at the area-weighted vertex
+        normal (App. B.5). IntrinsicMaxWidth: the squared minimum width of the convex hull of those
+        log-mapped normals (App. B.5.1). The max and combinatorial energies are only piecewise
+        smooth; the flow then follows a subgradient. The default, Covariance, was chosen by
+        measurement: after 200 iterations on the bunny, spot and hand meshes it leaves the largest
+        share of vertices with an angle defect below 1e-3 rad of all six energies.
+
+        Optimizer: LBFGS is limited-memory BFGS (memory 8) with the Lewis-Overton weak-Wolfe line
+        search, which the paper recommends for these nonsmooth energies; a failed line search
+        returns to the best point and resets the memory. GradientDescent: steepest descent with
+        Armijo backtracking. FixedStep: steepest descent with the step StepSize.
+
+        MaximumIterations: 0 evaluates only: no iteration, no remeshing, no subdivision; the output
+        points are the input points (triangulated and merged), with the energy arrays computed.
+
+        SubdivisionLevels: 0: no subdivision. L greater than 0: the coarse-to-fine schedule of the
+        paper (sections 4.2, 5.2): optimize until the gradient tolerance, stagnation or
+        MaximumIterations, apply regular 4-1 subdivision, continue, L times. Each level multiplies
+        the triangle count by 4. The default 2 was measured (see the README): two levels leave
+        83-94 % of the interior vertices of the test meshes flat and lower their energy 13-68 times;
+        one level 61-82 % and 6.6-43 times, the torus below tenfold, in about a fifth of the time.
+
+        Remesh: flips the longest edge of triangles with two small angles and collapses the short
+        edge of triangles with one (paper section 4.3) whenever a corner falls below
+        SmallAngleThreshold. Boundaries stay boundaries and fixed points stay.
+
+        SmallAngleThreshold: the optimizer stops for a repair when a corner falls below half of it,
+        and each repair (and the one at the end of every level) fixes every corner below it.
+
+        FidelityWeight: the penalty measures lengths in units of the bounding-box diagonal, weights
+        each vertex by its area relative to the mean and is summed over vertices like the energy.
+
+        MaximumDisplacement: a stiff penalty beyond the limit keeps the result within about this
+        distance of the input surface (the pure flow grows needle-like SPIKE vertices at horns, fins
+        and fingertips, 4-7 % of the diagonal away on real meshes). A point that remeshing removes
+        hands its start position to the point it merged into, so the input's tips and corners too
+        stay within the limit of the result. 0 turns the limit off (the paper's pure flow).
+
+        SnapshotInterval: the iterations are counted across the whole schedule (time 0 is the input,
+        then N, 2N, ... up to MaximumIterations x (SubdivisionLevels + 1)). A time gets the latest
+        record at or before it, times after the last iteration get the result (the animation starts
+        at time 0, the input: Last Frame shows the result). Changing only the time never runs the
+        flow again; the time is not passed on to the input. Each record keeps a copy of the mesh.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -29,6 +82,7 @@
         <DataTypeDomain name="input_type">
           <DataType value="vtkPolyData"/>
         </DataTypeDomain>
+        <InputArrayDomain name="fixed_points_arrays" attribute_type="point" number_of_components="1" optional="1"/>
         <Documentation>A surface mesh (vtkPolyData with triangles, polygons or strips).</Documentation>
       </InputProperty>
       <IntVectorProperty name="EnergyType" command="SetEnergyType" number_of_elements="1" default_values="0">
@@ -41,23 +95,9 @@
           <Entry value="5" text="IntrinsicMaxWidth"/>
         </EnumerationDomain>
         <Documentation>
-          The developability energy to minimize; each is a sum over vertices of a term E_i that is
-          zero exactly when the vertex star is a hinge or flat. Boundary vertices and vertices with
-          fewer than four faces (triple points) have no term of their own.
-          Covariance: lambda_i, the smallest eigenvalue of A_i = sum of theta N N^T over the star
-          (paper eq. 3-4). CovarianceMax: min over unit u of the max over the star of (u.N)^2
-          (eq. 6), evaluated at the spherical circumcentres of triples of the normals and their
-          antipodes (App. B.4). Combinatorial: the minimum over the bipartitions of the cyclic star
-          into two contiguous arcs of the normals' deviation from their arc means (eq. 1-2, first
-          line of eq. 1). CombinatorialMax: the same bipartitions with the largest squared distance
-          of two normals within an arc (eq. 5). IntrinsicCovariance: the smallest eigenvalue of the
-          2x2 matrix of the normals log-mapped at the area-weighted vertex normal (App. B.5).
-          IntrinsicMaxWidth: the squared minimum width of the convex hull of those log-mapped
-          normals (App. B.5.1). The max and combinatorial energies are only piecewise smooth; the
-          flow then follows a subgradient. Default Covariance, chosen by measurement: after 200
-          iterations on the bunny, spot and hand meshes it leaves the largest share of vertices
-          with an angle defect below 1e-3 rad of all six energies. Values: the six entries
-          (0 to 5).
+          The developability energy to minimize: Covariance (eq. 3-4), CovarianceMax (eq. 6),
+          Combinatorial (eq. 1-2), CombinatorialMax (eq. 5), IntrinsicCovariance (App. B.5),
+          IntrinsicMaxWidth (App. B.5.1). Default Covariance. Values: the six entries (0 to 5).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Optimizer" command="SetOptimizer" number_of_elements="1" default_values="0">
@@ -67,30 +107,27 @@
           <Entry value="2" text="FixedStep"/>
         </EnumerationDomain>
         <Documentation>
-          The descent method. LBFGS: limited-memory BFGS (memory 8) with the Lewis-Overton
-          weak-Wolfe line search, which the paper recommends for these nonsmooth energies; a failed
-          line search returns to the best point and resets the memory. GradientDescent: steepest
-          descent with Armijo backtracking. FixedStep: steepest descent with the step StepSize.
-          Default LBFGS; values: the three entries (0 to 2).
+          The descent method: LBFGS (limited-memory BFGS, which the paper recommends),
+          GradientDescent (steepest descent with backtracking) or FixedStep (steepest descent with
+          the step StepSize). Default LBFGS; values: the three entries (0 to 2).
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="200">
-        <IntRangeDomain name="range" min="0" max="100000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>
-          Number of accepted steps per resolution level. 0 evaluates only: no iteration, no
-          remeshing, no subdivision; the output points are the input points (triangulated and
-          merged), with the energy arrays computed. Default 200; range [0, 100000].
+          Number of accepted steps per resolution level (0: evaluate the energy only). Default 200;
+          range [0, 100000].
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="GradientTolerance" command="SetGradientTolerance" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Stop a level when the norm of the energy gradient falls below this fraction of its
           value at the start of the level. Default 0.001; range [0, 1].
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="StepSize" command="SetStepSize" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="1e-06" max="0.1"/>
+        <DoubleRangeDomain name="range" min="1e-06"/>
         <Documentation>
           FixedStep only (shown when Optimizer is FixedStep): how far the fastest-moving vertex
           coordinate moves per step, as a fraction of the bounding-box diagonal. Default 0.001;
@@ -103,56 +140,52 @@
       <IntVectorProperty name="SubdivisionLevels" command="SetSubdivisionLevels" number_of_elements="1" default_values="2">
         <IntRangeDomain name="range" min="0" max="4"/>
         <Documentation>
-          0: no subdivision. L greater than 0: the coarse-to-fine schedule of the paper (sections
-          4.2, 5.2): optimize until the gradient tolerance, stagnation or MaximumIterations, apply
-          regular 4-1 subdivision, continue, L times. Each level multiplies the triangle count by 4.
-          Default 2 (measured in the README: two levels leave 83-94 % of the interior vertices of
-          the test meshes flat and lower their energy 13-68 times; one level 61-82 % and 6.6-43
-          times, the torus below tenfold, in about a fifth of the time); range [0, 4].
+          Number of coarse-to-fine levels (paper §4.2, §5.2): optimize, apply regular 4-1
+          subdivision (4 times the triangles) and continue, L times; 0: no subdivision. Default 2;
+          range [0, 4].
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Remesh" command="SetRemesh" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Flip the longest edge of triangles with two small angles and collapse the short edge of
-          triangles with one (paper section 4.3) whenever a corner falls below SmallAngleThreshold.
-          Boundaries stay boundaries and fixed points stay. Default on.
+          Flip or collapse triangles whenever a corner falls below SmallAngleThreshold (paper §4.3).
+          Default on.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SmallAngleThreshold" command="SetSmallAngleThreshold" number_of_elements="1" default_values="2" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0.01" max="20"/>
+        <DoubleRangeDomain name="range" min="0.01"/>
         <Documentation>
-          The corner angle, in degrees, below which Remesh flips or collapses: the optimizer
-          stops for a repair when a corner falls below half of it, and each repair (and the one
-          at the end of every level) fixes every corner below it. Default 2; range [0.01, 20].
+          The corner angle, in degrees, below which Remesh flips or collapses triangles. Default 2;
+          range [0.01, 20].
         </Documentation>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Remesh" value="1"/>
         </Hints>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="FidelityWeight" command="SetFidelityWeight" number_of_elements="1" default_values="0">
-        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Weight of a penalty on the squared distance of each vertex to its start position
-          (lengths in units of the bounding-box diagonal, weighted by the vertex's area relative
-          to the mean, summed over vertices like the energy), to trade developability for
-          fidelity to the design. Default 0 (the paper's pure flow); range [0, 1e9]; about 10-100
-          visibly holds the shape.
+          Weight of a penalty on the squared distance of each vertex to its start position, to trade
+          developability for fidelity to the design. Default 0 (the paper's pure flow);
+          range [0, 1e9]; about 10-100 visibly holds the shape.
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="MaximumDisplacement" command="SetMaximumDisplacement" number_of_elements="1" default_values="0.02">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Largest distance a point may move from its start position, as a fraction of the input's
-          bounding-box diagonal: a stiff penalty beyond it keeps the result within about this
-          distance of the input surface (the pure flow grows needle-like SPIKE vertices at horns,
-          fins and fingertips, 4-7 % of the diagonal away on real meshes). A point that remeshing
-          removes hands its start position to the point it merged into, so the input's tips and
-          corners too stay within the limit of the result. 0 turns the limit off (the paper's
-          pure flow). Default 0.02; range [0, 1].
+          bounding-box diagonal (0: no limit). Default 0.02; range [0, 1].
         </Documentation>
       </DoubleVectorProperty>
       <StringVectorProperty name="FixedPointsArray" command="SetFixedPointsArray" number_of_elements="1" default_values="">
+        <ArrayListDomain name="array_list" input_domain_name="fixed_points_arrays" none_string="None">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Hints>
+          <NoDefault/>
+        </Hints>
         <Documentation>
           Name of an input point-data array whose non-zero entries mark points that must not move
           (a boundary, a mounting face). Default empty (no fixed points); any numeric point-data
@@ -167,16 +200,11 @@
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SnapshotInterval" command="SetSnapshotInterval" number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="100000"/>
+        <IntRangeDomain name="range" min="0"/>
         <Documentation>
-          Record the mesh every N accepted iterations, counted across the whole schedule, and
-          expose the records as time steps (time = iteration: 0 is the input, then N, 2N, ... up
-          to MaximumIterations x (SubdivisionLevels + 1)), so that the animation controls scrub
-          through the evolution. A time gets the latest record at or before it, times after the
-          last iteration get the result (the animation starts at time 0, the input: Last Frame
-          shows the result). Changing only the time never runs the flow again; the time is not
-          passed on to the input. Each record keeps a copy of the mesh. Default 0 (off: no time
-          steps); range [0, 100000].
+          Record the mesh every N accepted iterations and expose the records as time steps
+          (time = iteration), so that the animation controls scrub through the evolution. Default 0
+          (off: no time steps); range [0, 100000].
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
@@ -230,6 +258,9 @@
         four children of each triangle, field data are passed, and point and cell normals are
         dropped. The input is never modified; interrupting the filter returns the last completed
         level.
+
+        NumberOfSubdivisions: the output has 4^n times as many triangles as the triangulated input;
+        0 returns the triangulated, merged input.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -244,8 +275,8 @@
       <IntVectorProperty name="NumberOfSubdivisions" command="SetNumberOfSubdivisions" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>
-          Number of regular 4-1 subdivisions: the output has 4^n times as many triangles as the
-          triangulated input. 0 returns the triangulated, merged input. Default 1; range [0, 8].
+          Number of regular 4-1 subdivisions, each multiplying the triangle count by 4 (0 returns
+          the triangulated, merged input). Default 1; range [0, 8].
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="MergeCoincidentPoints" command="SetMergeCoincidentPoints" number_of_elements="1" default_values="1" panel_visibility="advanced">
@@ -290,6 +321,25 @@
         points, end points and boundary points (every cut edge exactly once), at the input
         positions, with point data vtkOriginalPointIds and cell data Length. The input is never
         modified.
+
+        CutMode: Seams (default): the closed seam curves through the curved points (angle defect
+        above AngleDefectThreshold), where the flow has gathered the curvature, are cut first and in
+        full, thinned to one edge wide (regions under 1 % of their component's area join their
+        largest neighbour), so that every piece is one developable patch, and so is every edge
+        across which the surface folds back onto itself (neighbouring normals N·N below -0.9: a fold
+        no sheet can make inside a piece); the remaining punctures, boundaries and handles are then
+        joined as in Punctures. Punctures: one cut graph through the punctures alone (a Steiner tree
+        on a sphere).
+
+        EnergyThreshold: boundary points are never punctures. The paper's Fig. 20 uses 0.01 to
+        0.001.
+
+        AngleDefectThreshold: a point with nonzero angle defect left inside a piece forces scale
+        distortion into its flattening, and the covariance energy misses spike-like vertices (paper
+        section 4.1, Fig. 9). The default 0.003 was measured: mean |log scale| of the flattened
+        bunny 0.0043 against 0.021 at 0.05.
+
+        LengthWeight: LengthWeight and RulingWeight may not both be 0.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -309,33 +359,24 @@
           <Entry value="1" text="Punctures"/>
         </EnumerationDomain>
         <Documentation>
-          Seams (default): the closed seam curves through the curved points (angle defect above
-          AngleDefectThreshold), where the flow has gathered the curvature, are cut first and in
-          full, thinned to one edge wide (regions under 1 % of their component's area join their
-          largest neighbour), so that every piece is one developable patch, and so is every edge
-          across which the surface folds back onto itself (neighbouring normals N·N below -0.9:
-          a fold no sheet can make inside a piece); the remaining punctures, boundaries and
-          handles are then joined as in Punctures. Punctures: one cut
-          graph through the punctures alone (a Steiner tree on a sphere). Default Seams.
+          How the cut is made: Seams cuts the closed seam curves through the curved points (and the
+          folds) first, then joins the rest; Punctures makes one cut graph through the punctures
+          alone. Default Seams.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="EnergyThreshold" command="SetEnergyThreshold" number_of_elements="1" default_values="0.001">
-        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          The paper's epsilon (section 4.4): interior points whose DevelopabilityEnergy exceeds it
-          are punctures that the cut passes through; boundary points never are. The paper's
-          Fig. 20 uses 0.01 to 0.001. Default 0.001; range [0, 1e9].
+          The paper's epsilon (§4.4): interior points whose DevelopabilityEnergy exceeds it are
+          punctures that the cut passes through. Default 0.001; range [0, 1e9].
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="AngleDefectThreshold" command="SetAngleDefectThreshold" number_of_elements="1" default_values="0.003">
-        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Interior points whose angle defect |GaussianCurvature| (radians) exceeds it are
-          punctures too (in Seams mode: the curved points the seam curves run through): a point
-          with nonzero angle defect left inside a piece forces scale distortion into its
-          flattening, and the covariance energy misses spike-like vertices (paper section 4.1,
-          Fig. 9). Default 0.003 (measured: mean |log scale| of the flattened bunny 0.0043
-          against 0.021 at 0.05); range [0, 1e9] (a large value disables the test).
+          Interior points whose angle defect |GaussianCurvature| (radians) exceeds it are punctures
+          too (in Seams mode: the curved points the seam curves run through). Default 0.003;
+          range [0, 1e9] (a large value disables the test).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="EnergyType" command="SetEnergyType" number_of_elements="1" default_values="0" panel_visibility="advanced">
@@ -354,14 +395,14 @@
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight" number_of_elements="1" default_values="1" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Weight of the edge length in the cut's edge weight |e| (LengthWeight + RulingWeight
-          (1 - a_e)). LengthWeight and RulingWeight may not both be 0. Default 1; range [0, 1e9].
+          (1 - a_e)). Default 1; range [0, 1e9].
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="RulingWeight" command="SetRulingWeight" number_of_elements="1" default_values="1">
-        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Weight of the misalignment 1 - a_e of an edge with the ruling directions at its two ends
           (times its length) in the cut's edge weight: larger values make the seams follow the
@@ -423,6 +464,41 @@
         that split overlapping pieces are duplicated (with vtkOriginalPointIds, the input point of
         each point, when the input has none). Output port 1 (Layout): the same triangles and
         arrays with the points at (u, v, 0); normals are dropped. The input is never modified.
+
+        ResolveOverlaps: a piece whose layout overlaps itself (two boundary segments cross) is split
+        along a short interior path between the crossing segments and the parts are flattened again,
+        until none overlaps (the paper split such layouts by hand). Off: such pieces stay whole and
+        are counted in OverlappingPieces, with a warning.
+
+        GlueCracks: seam branches that end inside a piece (paper section 4.4) are zipped closed from
+        their end while their two sides lie within CrackTolerance of each other in the layout, and
+        the piece is flattened again, round after round; a gluing that would flip a triangle, add an
+        overlap or break the disk is not done. The two sides are found by vtkOriginalPointIds (Seam
+        Cut's output has it) or by equal coordinates; a glued point becomes one point. Counted in
+        GluedCrackEdges and GluedCrackLength.
+
+        DistortionTolerance: while a piece flattens with a mean |log scale| (over its points) above
+        this, it is slit from its interior point of largest |log scale| to its boundary along the
+        most curved path (the curvature below Seam Cut's threshold left inside it) and flattened
+        again, at most 20 slits per piece; a slit that does not lower the mean is undone. 0 turns
+        slitting off.
+
+        MergePieces: two neighbouring pieces are joined along their common seam when their layouts
+        already fit together there: smallest pieces first, the smaller piece is moved rigidly onto
+        the larger one along the longest stretch of their seam whose layout angles add up to a full
+        turn, the seam points there become one point, and the merge is kept when no triangle beside
+        the seam flips or distorts beyond the worse of the two pieces (or DistortionTolerance) and
+        the merged piece does not overlap itself. Then a piece that found no such fit (smallest
+        first) is welded to a neighbour along their whole seam and the union flattened again, kept
+        when its mean |log scale| stays within 0.003 (max 0.03) without overlap or flip. Counted in
+        MergedPieces.
+
+        BoundaryMode: the two boundary problems of boundary first flattening. BoundaryLengths
+        (default): zero log scale factor on the boundary, every boundary edge keeps its 3D length
+        and the boundary curvature follows (the paper's choice: the least area distortion, isometric
+        on developable pieces). BoundaryAngles: the layout's boundary turns by the 3D geodesic
+        curvature at every boundary point (plus the piece's interior angle defect spread by length,
+        so that the curve closes) and the lengths follow.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -437,7 +513,7 @@
       <OutputPort name="Flattened Mesh" index="0"/>
       <OutputPort name="Layout" index="1"/>
       <DoubleVectorProperty name="PieceMargin" command="SetPieceMargin" number_of_elements="1" default_values="0.05">
-        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           Gap between neighbouring pieces in the layout, as a fraction of the largest piece's
           extent. Default 0.05; range [0, 10].
@@ -446,26 +522,19 @@
       <IntVectorProperty name="ResolveOverlaps" command="SetResolveOverlaps" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Split pieces whose layout overlaps itself (two boundary segments cross) along a short
-          interior path between the crossing segments and flatten the parts again, until none
-          overlaps (the paper split such layouts by hand). Off: such pieces stay whole and are
-          counted in OverlappingPieces, with a warning. Default on.
+          Split pieces whose layout overlaps itself and flatten the parts again, until none overlaps
+          (off: such pieces stay whole, with a warning). Default on.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="GlueCracks" command="SetGlueCracks" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Glue cracks (paper section 4.4): seam branches that end inside a piece are zipped closed
-          from their end while their two sides lie within CrackTolerance of each other in the
-          layout, and the piece is flattened again, round after round; a gluing that would flip a
-          triangle, add an overlap or break the disk is not done. Fewer, larger pieces. The two
-          sides are found by vtkOriginalPointIds (Seam Cut's output has it) or by equal
-          coordinates; a glued point becomes one point. Counted in GluedCrackEdges and
-          GluedCrackLength. Default on.
+          Zip closed the seam branches that end inside a piece while their two sides lie within
+          CrackTolerance in the layout (paper §4.4): fewer, larger pieces. Default on.
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="CrackTolerance" command="SetCrackTolerance" number_of_elements="1" default_values="0.02" panel_visibility="advanced">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           How close the two sides of a crack must lie in the layout to be glued, as a fraction of
           the length of the seam edge they end (0: only exactly coinciding sides).
@@ -473,28 +542,18 @@
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="DistortionTolerance" command="SetDistortionTolerance" number_of_elements="1" default_values="0.001">
-        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          While a piece flattens with a mean |log scale| (over its points) above this, it is slit
-          from its interior point of largest |log scale| to its boundary along the most curved
-          path (the curvature below Seam Cut's threshold left inside it) and flattened again, at
-          most 20 slits per piece; a slit that does not lower the mean is undone. 0 turns
-          slitting off. Default 0.001; range [0, 1].
+          Slit a piece whose mean |log scale| exceeds this along its most curved path and flatten it
+          again (0: no slitting). Default 0.001; range [0, 1].
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="MergePieces" command="SetMergePieces" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Join two neighbouring pieces along their common seam when their layouts already fit
-          together there: smallest pieces first, the smaller piece is moved rigidly onto the
-          larger one along the longest stretch of their seam whose layout angles add up to a full
-          turn, the seam points there become one point, and the merge is kept when no triangle
-          beside the seam flips or distorts beyond the worse of the two pieces (or
-          DistortionTolerance) and the merged piece does not overlap itself. Then a piece that
-          found no such fit (smallest first) is welded to a neighbour along their whole
-          seam and the union flattened again, kept when its mean |log scale| stays within 0.003
-          (max 0.03) without overlap or flip. Fewer pieces, shorter seams. Counted in
-          MergedPieces. Default on.
+          Join neighbouring pieces along their common seam where their layouts fit together, or
+          where their union flattens again with little distortion: fewer pieces, shorter seams.
+          Default on.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="BoundaryMode" command="SetBoundaryMode" number_of_elements="1" default_values="0" panel_visibility="advanced">
@@ -503,13 +562,9 @@
           <Entry value="1" text="BoundaryAngles"/>
         </EnumerationDomain>
         <Documentation>
-          What the boundary of each piece keeps (the two boundary problems of boundary first
-          flattening). BoundaryLengths (default): zero log scale factor on the boundary, every
-          boundary edge keeps its 3D length and the boundary curvature follows (the paper's choice:
-          the least area distortion, isometric on developable pieces). BoundaryAngles: the
-          layout's boundary turns by the 3D geodesic curvature at every boundary point (plus the
-          piece's interior angle defect spread by length, so that the curve closes) and the
-          lengths follow. Default BoundaryLengths; values: the two entries (0, 1).
+          What the boundary of each piece keeps in boundary first flattening: BoundaryLengths (its
+          3D edge lengths, the paper's choice) or BoundaryAngles (its 3D geodesic curvature).
+          Default BoundaryLengths; values: the two entries (0, 1).
         </Documentation>
       </IntVectorProperty>
       <PropertyGroup label="Flattening">
@@ -558,14 +613,14 @@
         </Documentation>
       </InputProperty>
       <DoubleVectorProperty name="Spacing" command="SetSpacing" number_of_elements="1" default_values="0.02">
-        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
+        <DoubleRangeDomain name="range" min="0.0001"/>
         <Documentation>
           Distance between neighbouring ruling lines, as a fraction of the bounding-box diagonal.
           Default 0.02; range [1e-4, 1].
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="EnergyThreshold" command="SetEnergyThreshold" number_of_elements="1" default_values="0.001">
-        <DoubleRangeDomain name="range" min="0" max="1e+09"/>
+        <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
           A line ends at points whose DevelopabilityEnergy exceeds this: the seams of the flow's
           result (as Seam Cut's EnergyThreshold). Default 0.001; range [0, 1e9].
@@ -633,6 +688,12 @@
         0 it is sized so that the longest side of the pieces is TargetSize units (300 mm when
         TargetSize is 0). The file is written in full beside its name and then renamed, so a
         failed write leaves an existing file untouched.
+
+        ScoreLines: the score lines are the lines of Developability Rulings on the same mesh, mapped
+        into the layout.
+
+        Labels: every label lies inside its piece, off the outline and off the other labels (shrunk
+        to fit; a seam whose labels fit nowhere is left without).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -655,22 +716,22 @@
           <String value="px"/>
         </StringListDomain>
         <Documentation>
-          The length unit of the drawing (px: 1/96 inch). The SVG's width and height and the DXF's
-          coordinates are in it.
+          The length unit of the drawing (px: 1/96 inch), in which the SVG's width and height and
+          the DXF's coordinates are given.
         </Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="Scale" command="SetScale" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          Drawing units per input length unit: 1 draws one input unit as one unit (true scale).
-          0 sizes the pattern by TargetSize instead.
+          Drawing units per input length unit (1: one input unit as one unit, true scale; 0: size
+          the pattern by TargetSize instead).
         </Documentation>
       </DoubleVectorProperty>
       <DoubleVectorProperty name="TargetSize" command="SetTargetSize" number_of_elements="1" default_values="0">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>
-          With Scale 0: the longest side of the pattern's pieces, in Units. 0 gives 300 mm (a sheet
-          of paper or plywood), whatever the Units.
+          With Scale 0, the longest side of the pattern's pieces in Units (0: 300 mm, a sheet of
+          paper or plywood, whatever the Units).
         </Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="GlueTabs" command="SetGlueTabs" number_of_elements="1" default_values="0">
@@ -689,17 +750,15 @@
       <IntVectorProperty name="ScoreLines" command="SetScoreLines" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>
-          Score lines along the rulings of the bent parts (to bend, not fold, the sheet along):
-          the lines of Developability Rulings on the same mesh, mapped into the layout; needs
-          the point data RulingDirection of Developability Flow.
+          Score lines along the rulings of the bent parts (to bend, not fold, the sheet along);
+          needs the point data RulingDirection of Developability Flow.
         </Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Labels" command="SetLabels" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>
           The piece labels P&lt;k&gt;, the matching seam labels a&lt;n&gt; and the legend with a
-          scale bar. Every label lies inside its piece, off the outline and off the other labels
-          (shrunk to fit; a seam whose labels fit nowhere is left without).
+          scale bar.
         </Documentation>
       </IntVectorProperty>
       <Hints>

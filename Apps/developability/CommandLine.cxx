@@ -24,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 namespace developability::cli
 {
@@ -33,40 +34,49 @@ namespace
 
 /// The fixed parts of the help text; the options of the filters' parameters come from the
 /// parameter table (parameterHelp()).
-const char* const kUsageHead = R"(usage: developability <command> INPUT [options]
+const char* const kUsageLine = R"(usage: developability <command> INPUT [options]
 
 Commands:
-  flow        evolve the mesh toward a piecewise developable surface (Developability Flow)
-  subdivide   regular 4-1 midpoint subdivision, no smoothing (Developability Subdivide)
-  cut         cut the mesh open along its seams into disk-like pieces (Developability Seam Cut)
-  flatten     flatten disk-like pieces into a true-scale layout (Developability Flatten)
-  pipeline    flow -> cut -> flatten in one go, every result and metrics.json into a directory
-  metrics     the quality metrics of a design, optionally against a reference surface
-
+)";
+/// One line per command: its name, what it does.
+const std::pair<const char*, const char*> kCommands[] = {
+  { "flow", "evolve the mesh toward a piecewise developable surface (Developability Flow)" },
+  { "subdivide", "regular 4-1 midpoint subdivision, no smoothing (Developability Subdivide)" },
+  { "cut", "cut the mesh open along its seams into disk-like pieces (Developability Seam Cut)" },
+  { "flatten", "flatten disk-like pieces into a true-scale layout (Developability Flatten)" },
+  { "pipeline",
+    "flow -> cut -> flatten in one go, every result and metrics.json into a directory" },
+  { "metrics", "the quality metrics of a design, optionally against a reference surface" },
+};
+const char* const kInput = R"(
 INPUT: a surface mesh (.obj .ply .stl .vtp .vtk). Coincident points split by the reader (e.g. at
 OBJ texture seams) are merged unless --no-merge-coincident-points is given (flow, subdivide,
 cut); flatten never merges them.
 
-Options of every command:
+)";
+const char* const kCommonOptions = R"(Options of every command:
   -o, --output FILE               write the result (.vtp .obj .ply); without it only the summary
                                   is printed (not pipeline, metrics)
   --merge-coincident-points       merge points with identical coordinates (default; not flatten,
                                   metrics)
   --no-merge-coincident-points    keep coincident points apart (not flatten, metrics)
   -q, --quiet                     no progress bar, no summary
-  -h, --help                      show this help
+  -h, --help                      show this help (developability CMD --help: CMD's part only)
 
 )";
-const char* const kCutNote = R"(  With -o OUT.vtp (or .obj, .ply) the cut mesh goes to OUT.vtp and the seam polylines to
+const char* const kCutNote =
+  R"(  With -o OUT.vtp (or .obj, .ply) the cut mesh goes to OUT.vtp and the seam polylines to
   OUT.seams.vtp (always .vtp).
 
 )";
-const char* const kFlattenIntro = R"(  INPUT is a mesh whose connected components are topological disks, typically the output of
+const char* const kFlattenIntro =
+  R"(  INPUT is a mesh whose connected components are topological disks, typically the output of
   `cut` (.vtp keeps its vtkOriginalPointIds). Coincident points are never merged: the duplicated
   points along the seams are the cut (an .stl stores every triangle apart and flattens triangle
   by triangle). A piece that is not a disk is an error naming the piece.
 )";
-const char* const kFlattenPattern = R"(  --svg FILE                      also write the cutting pattern as SVG: one outline per piece,
+const char* const kFlattenPattern =
+  R"(  --svg FILE                      also write the cutting pattern as SVG: one outline per piece,
                                   a label P<k> per piece, the same label a<n> on both sides of
                                   every seam (sides found by vtkOriginalPointIds, or by equal 3D
                                   positions when INPUT lacks that array)
@@ -93,7 +103,8 @@ const char* const kFlattenPattern = R"(  --svg FILE                      also wr
   the flat layout (z = 0) to OUT.layout.vtp (always .vtp).
 
 )";
-const char* const kUsageTail = R"(Options of `pipeline` (developability pipeline INPUT --output-dir DIR [options]):
+const char* const kPipelineOptions =
+  R"(Options of `pipeline` (developability pipeline INPUT --output-dir DIR [options]):
   Runs flow -> cut -> flatten with the filters' defaults, printing each stage's summary as it
   finishes and the metrics table (see `metrics`) at the end, and writes into DIR (created when
   missing): flow.vtp, cut.vtp, seams.vtp, flat.vtp, layout.vtp, the cutting pattern as
@@ -115,7 +126,9 @@ const char* const kUsageTail = R"(Options of `pipeline` (developability pipeline
   "pattern" ("outlines", "seam_label_pairs", "glue_tabs", "score_lines"), "metrics" — and
   "seconds", the wall time of the whole pipeline (reading and writing included).
 
-Options of `metrics` (developability metrics INPUT [REFERENCE] [options]):
+)";
+const char* const kMetricsOptions =
+  R"(Options of `metrics` (developability metrics INPUT [REFERENCE] [options]):
   Prints the metrics of INPUT (a flow, cut or flattened mesh; with REFERENCE, e.g. the mesh the
   design was made from, also its distance to that surface) as a table: label, value, JSON key.
   The angle defects and Σλ are those of INPUT with its coincident points merged (a cut or
@@ -163,7 +176,9 @@ Options of `metrics` (developability metrics INPUT [REFERENCE] [options]):
   flipped_triangles               FlippedTriangles
   overlapping_pieces              OverlappingPieces: pieces whose layout overlaps itself
 
-The flow output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and
+)";
+const char* const kOutputArrays =
+  R"(The flow output carries point data DevelopabilityEnergy, GaussianCurvature, RulingDirection and
 field data TotalEnergy, EnergyHistory, Iterations (.vtp keeps them all). The cut mesh carries
 point data vtkOriginalPointIds, cell data PatchId and field data NumberOfPieces, SeamLength,
 NumberOfPunctures, PieceCurvature (per piece, Σ|Ω| of the points inside it); the
@@ -174,7 +189,9 @@ MaxAbsLogConformalFactor, MaxQuasiConformalDistortion, FlippedTriangles, NumberO
 OverlappingPieces, OverlapSplits.
 OMP_NUM_THREADS sets the number of threads; results do not depend on it.
 
-Exit status: 0 on success, 1 when reading, validating, computing or writing fails, 2 on usage
+)";
+const char* const kExitStatus =
+  R"(Exit status: 0 on success, 1 when reading, validating, computing or writing fails, 2 on usage
 errors.
 )";
 
@@ -293,24 +310,93 @@ int parseEnumerationParameter(const developability::Parameter& parameter, const 
     ")" };
 }
 
-std::string usageText()
+std::string usageText(const std::string& command)
 {
-  std::string text = kUsageHead;
-  text += "Options of `flow` (defaults equal those of the Developability Flow filter):\n";
-  text += parameterHelp("DevelopabilityFlow");
-  text += "\nOptions of `subdivide`:\n";
-  text += parameterHelp("DevelopabilitySubdivide");
-  text += "\nOptions of `cut` (defaults equal those of the Developability Seam Cut filter):\n";
-  text += parameterHelp("DevelopabilitySeamCut");
-  text += kCutNote;
-  text += "Options of `flatten` (defaults equal those of the Developability Flatten filter):\n";
-  text += kFlattenIntro;
-  text += parameterHelp("DevelopabilityFlatten");
-  text += kFlattenPattern;
-  text += kUsageTail;
+  // Each command's part: its options, what it writes.
+  auto part = [](const std::string& name)
+  {
+    std::string text;
+    if (name == "flow")
+    {
+      text += "Options of `flow` (defaults equal those of the Developability Flow filter):\n";
+      text += parameterHelp("DevelopabilityFlow");
+      text += "\n";
+    }
+    else if (name == "subdivide")
+    {
+      text += "Options of `subdivide`:\n";
+      text += parameterHelp("DevelopabilitySubdivide");
+      text += "\n";
+    }
+    else if (name == "cut")
+    {
+      text += "Options of `cut` (defaults equal those of the Developability Seam Cut filter):\n";
+      text += parameterHelp("DevelopabilitySeamCut");
+      text += kCutNote;
+    }
+    else if (name == "flatten")
+    {
+      text += "Options of `flatten` (defaults equal those of the Developability Flatten filter):\n";
+      text += kFlattenIntro;
+      text += parameterHelp("DevelopabilityFlatten");
+      text += kFlattenPattern;
+    }
+    else if (name == "pipeline")
+    {
+      text += kPipelineOptions;
+    }
+    else if (name == "metrics")
+    {
+      text += kMetricsOptions;
+    }
+    return text;
+  };
+  std::string text;
+  if (command.empty())
+  {
+    text += kUsageLine;
+    for (const auto& [name, summary] : kCommands)
+    {
+      std::string line = "  " + std::string(name);
+      line.resize(14, ' ');
+      text += line + summary + "\n";
+    }
+    text += kInput;
+    text += kCommonOptions;
+    for (const auto& entry : kCommands)
+    {
+      text += part(entry.first);
+    }
+  }
+  else
+  {
+    const char* summary = "";
+    for (const auto& [name, what] : kCommands)
+    {
+      summary = command == name ? what : summary;
+    }
+    text += "usage: developability " + command +
+      (command == "pipeline"     ? " INPUT --output-dir DIR [options]"
+          : command == "metrics" ? " INPUT [REFERENCE] [options]"
+                                 : " INPUT [options]") +
+      "\n\n  " + summary + "\n" + kInput;
+    if (command != "metrics")
+    {
+      text += kCommonOptions;
+    }
+    text += part(command);
+  }
+  if (command != "metrics")
+  {
+    text += kOutputArrays;
+  }
+  text += kExitStatus;
+  if (!command.empty())
+  {
+    text += "\n(developability --help shows every command)\n";
+  }
   return text;
 }
-
 
 std::string lowerExtension(const std::string& path)
 {

@@ -23,8 +23,10 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -44,9 +46,11 @@ struct RunError
   std::string message;
 };
 
-/// The text of `developability --help`; the options of the filters' parameters, their defaults
-/// and ranges come from the parameter table (developability/Parameters.h).
-std::string usageText();
+/// The text of `developability --help` (every command) or, for @p command ("flow", …), of
+/// `developability COMMAND --help` (its usage, the shared options and its own); the options of
+/// the filters' parameters, their defaults and ranges come from the parameter table
+/// (developability/Parameters.h).
+std::string usageText(const std::string& command = "");
 
 /// The help lines of the command-line options of @p algorithm's parameters ("DevelopabilityFlow",
 /// …): one entry per parameter with its option, value name, description, default and range.
@@ -136,20 +140,35 @@ public:
   }
 
 private:
-  static void onProgress(vtkObject*, unsigned long, void* clientData, void* callData)
+  static void onProgress(vtkObject* caller, unsigned long, void* clientData, void* callData)
   {
     auto* self = static_cast<ProgressBar*>(clientData);
     const double fraction = *static_cast<double*>(callData);
     const int percent = static_cast<int>(100.0 * fraction);
-    if (percent == self->lastPercent_)
+    // The filter's stage, from its progress text "<label>: <stage>" (the flow's levels).
+    std::string stage;
+    auto* algorithm = vtkAlgorithm::SafeDownCast(caller);
+    const char* text = algorithm ? algorithm->GetProgressText() : nullptr;
+    if (text && std::strstr(text, ": "))
+    {
+      stage = std::strstr(text, ": ") + 2;
+    }
+    if (percent == self->lastPercent_ && stage == self->lastStage_)
     {
       return;
     }
     self->lastPercent_ = percent;
+    self->lastStage_ = stage;
     const int width = 40;
     const int filled = width * percent / 100;
-    std::fprintf(stderr, "\r%s [%s%s] %3d%%", self->label_.c_str(),
-      std::string(filled, '#').c_str(), std::string(width - filled, ' ').c_str(), percent);
+    std::string line = self->label_ + " [" + std::string(filled, '#') +
+      std::string(width - filled, ' ') + "] " + std::to_string(percent) + "%" +
+      (stage.empty() ? "" : ", " + stage);
+    // Blank out what a longer earlier line left.
+    const size_t shown = line.size();
+    line.resize(std::max(shown, self->drawnLength_), ' ');
+    self->drawnLength_ = shown;
+    std::fprintf(stderr, "\r%s", line.c_str());
     std::fflush(stderr);
     self->drawn_ = true;
   }
@@ -157,6 +176,8 @@ private:
   bool enabled_;
   bool drawn_ = false;
   int lastPercent_ = -1;
+  std::string lastStage_;
+  size_t drawnLength_ = 0;
 };
 
 /// Reads the surface of @p path (.obj .ply .stl .vtp .vtk); failures are RunErrors.
@@ -170,7 +191,6 @@ int parseInteger(const std::string& option, const std::string& text, long lo, lo
 
 /// The number @p text of @p option, in [@p lo, @p hi]; otherwise a UsageError.
 double parseNumber(const std::string& option, const std::string& text, double lo, double hi);
-
 
 /// Component 0 of tuple @p tuple of the field-data array @p name of @p data (0 when absent).
 double fieldValue(vtkPolyData* data, const char* name, vtkIdType tuple);
@@ -269,7 +289,8 @@ CommonArguments parseArguments(const std::string& command,
 
 /// Runs @p filter on @p input with a progress bar (unless @p quiet), reports its warnings and
 /// turns its errors into RunError. Returns the wall time in seconds.
-double updateFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char* label, bool quiet);
+double updateFilter(
+  vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char* label, bool quiet);
 
 /// Reads the input, runs @p filter on it (updateFilter()) and writes the output. Returns the wall
 /// time of the filter in seconds.

@@ -36,7 +36,7 @@ int runCut(const std::vector<std::string>& arguments)
     });
   if (common.help)
   {
-    std::cout << usageText();
+    std::cout << usageText("cut");
     return 0;
   }
   if (cut->GetLengthWeight() == 0.0 && cut->GetRulingWeight() == 0.0)

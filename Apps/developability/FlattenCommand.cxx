@@ -160,7 +160,7 @@ int runFlatten(const std::vector<std::string>& arguments)
     });
   if (common.help)
   {
-    std::cout << usageText();
+    std::cout << usageText("flatten");
     return 0;
   }
   const bool writesPattern = !svgFile.empty() || !dxfFile.empty();

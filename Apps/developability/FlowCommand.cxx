@@ -50,7 +50,7 @@ int runFlow(const std::vector<std::string>& arguments)
     { return parseFlowOption(flow.Get(), a, value); });
   if (common.help)
   {
-    std::cout << usageText();
+    std::cout << usageText("flow");
     return 0;
   }
   const double seconds = runFilter(flow, common, "flow");

@@ -18,7 +18,7 @@ int runMetrics(const std::vector<std::string>& arguments)
     const std::string& a = arguments[k];
     if (a == "-h" || a == "--help")
     {
-      std::cout << usageText();
+      std::cout << usageText("metrics");
       return 0;
     }
     else if (a == "--metrics-json")

@@ -112,7 +112,7 @@ int runPipeline(const std::vector<std::string>& arguments)
     });
   if (common.help)
   {
-    std::cout << usageText();
+    std::cout << usageText("pipeline");
     return 0;
   }
   if (!common.output.empty())

@@ -28,7 +28,7 @@ int runSubdivide(const std::vector<std::string>& arguments)
     });
   if (common.help)
   {
-    std::cout << usageText();
+    std::cout << usageText("subdivide");
     return 0;
   }
   const double seconds = runFilter(subdivide, common, "subdivide");

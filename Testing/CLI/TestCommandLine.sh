@@ -29,6 +29,22 @@ energy_drop_percent() { # prints the relative change (percent) from the summary 
 expect_status 0 "--help" "$cli" --help
 grep -q -- "--maximum-iterations" "$work/stdout" || fail "--help does not document --maximum-iterations"
 grep -q -- "--gradient-tolerance" "$work/stdout" || fail "--help does not document --gradient-tolerance"
+full_help_lines=$(wc -l <"$work/stdout")
+# CMD --help: that command's usage, the shared options and its own, not the others'.
+for command in flow subdivide cut flatten pipeline metrics; do
+  expect_status 0 "$command --help" "$cli" "$command" --help
+  head -n 1 "$work/stdout" | grep -q "^usage: developability $command " ||
+    fail "$command --help does not start with its usage: $(head -n 1 "$work/stdout")"
+  lines=$(wc -l <"$work/stdout")
+  [ "$lines" -lt "$full_help_lines" ] || fail "$command --help prints $lines lines, as many as --help ($full_help_lines)"
+  for other in flow subdivide cut flatten pipeline metrics; do
+    [ "$other" = "$command" ] && continue
+    ! grep -q "^Options of \`$other\`" "$work/stdout" || fail "$command --help prints the options of $other"
+  done
+done
+expect_status 0 "flow --help" "$cli" flow --help
+grep -q -- "--maximum-iterations" "$work/stdout" || fail "flow --help does not document --maximum-iterations"
+! grep -q -- "--piece-margin" "$work/stdout" || fail "flow --help documents flatten's --piece-margin"
 expect_status 2 "no arguments" "$cli"
 expect_status 2 "unknown command" "$cli" frobnicate x.obj
 grep -q "unknown command 'frobnicate'" "$work/stderr" || fail "unknown command not named"

@@ -46,6 +46,7 @@ expect_status 0 "metrics --help" "$cli" metrics --help
 for key in $metrics_keys --metrics-json; do
   grep -q -- "^  $key \|  $key  " "$work/stdout" || fail "metrics --help does not document $key"
 done
+expect_status 0 "--help" "$cli" --help
 grep -q "^  metrics " "$work/stdout" || fail "--help does not list the metrics command"
 grep -q "^  pipeline " "$work/stdout" || fail "--help does not list the pipeline command"
 expect_status 2 "metrics without input" "$cli" metrics

@@ -1,9 +1,9 @@
-#include "developability/flow/DevelopabilityFlow.h"
 #include "developability/Errors.h"
+#include "developability/flow/DevelopabilityFlow.h"
 #include "developability/mesh/HalfedgeMesh.h"
 #include "developability/mesh/MeshGeometry.h"
-#include "developability/optim/Optimizer.h"
 #include "developability/mesh/ProceduralMeshes.h"
+#include "developability/optim/Optimizer.h"
 
 #include "TestUtilities.h"
 
@@ -193,6 +193,29 @@ TEST(DevelopabilityFlow, ReportsProgressUpToOne)
   runDevelopabilityFlow(makeNoisyDevelopableSheet(6, 6, 1.0, 0.2, 1), options, progress);
   EXPECT_TRUE(monotone);
   EXPECT_EQ(last, 1.0);
+
+  // Across remeshing restarts (a run that stops for remeshing reports 1 for itself, while its
+  // level goes on) and two levels, each level announced as a stage.
+  TriangleMesh mesh = perturbVertices(makeIcosphere(1), 0.01, 8);
+  const Index neighbour = mesh.faces(0, 1) == 0 ? mesh.faces(0, 2) : mesh.faces(0, 1);
+  mesh.vertices.row(0) =
+    mesh.vertices.row(neighbour) + 1e-3 * (mesh.vertices.row(0) - mesh.vertices.row(neighbour));
+  options.maximumIterations = 40;
+  options.subdivisionLevels = 1;
+  options.gradientTolerance = 0.0;
+  std::vector<double> fractions;
+  std::vector<std::string> stages;
+  progress.report = [&](double f) { fractions.push_back(f); };
+  progress.stage = [&](const std::string& name) { stages.push_back(name); };
+  const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options, progress);
+  ASSERT_GE(r.collapses + r.flips, 1) << "the flow should remesh";
+  ASSERT_FALSE(fractions.empty());
+  for (size_t k = 1; k < fractions.size(); ++k)
+  {
+    EXPECT_GE(fractions[k], fractions[k - 1]) << "the progress goes back at report " << k;
+  }
+  EXPECT_EQ(fractions.back(), 1.0);
+  EXPECT_EQ(stages, (std::vector<std::string>{ "level 1 of 2", "level 2 of 2" }));
 }
 
 TEST(DevelopabilityFlow, EmptyInputGivesEmptyOutput)
@@ -406,10 +429,10 @@ TEST(DevelopabilityFlow, InheritedAnchorsOfTheDisplacementLimitMatchFiniteDiffer
   const double value =
     displacementLimitPenalty(positions, anchor, inherited, owner, limit, &gradient);
   EXPECT_GT(value, displacementLimitPenalty(positions, anchor, limit, nullptr));
-  const Eigen::MatrixX3d reference = developability::testing::finiteDifferenceGradient(
-    [&](const Eigen::MatrixX3d& x)
-    { return displacementLimitPenalty(x, anchor, inherited, owner, limit, nullptr); },
-    positions, 1e-7);
+  const Eigen::MatrixX3d reference =
+    developability::testing::finiteDifferenceGradient([&](const Eigen::MatrixX3d& x)
+      { return displacementLimitPenalty(x, anchor, inherited, owner, limit, nullptr); },
+      positions, 1e-7);
   EXPECT_LT(developability::testing::relativeError(gradient, reference), 1e-6);
   // Without inherited anchors it is the plain penalty.
   EXPECT_EQ(displacementLimitPenalty(positions, anchor, Eigen::MatrixX3d(0, 3), {}, limit, nullptr),
@@ -435,8 +458,8 @@ TEST(DevelopabilityFlow, MaximumDisplacementBoundsHowFarVerticesMove)
   const double heldMove = (held.mesh.vertices - mesh.vertices).rowwise().norm().maxCoeff();
   std::printf("largest move: free %.4f, limited to %.4f: %.4f (diagonals)\n", freeMove / diagonal,
     limit, heldMove / diagonal);
-  EXPECT_LT(heldMove / diagonal, 1.1 * limit); // a stiff penalty: barely beyond
-  EXPECT_GT(heldMove / diagonal, 0.5 * limit); // and it is reached
+  EXPECT_LT(heldMove / diagonal, 1.1 * limit);                   // a stiff penalty: barely beyond
+  EXPECT_GT(heldMove / diagonal, 0.5 * limit);                   // and it is reached
   EXPECT_LT(held.totalEnergy, 0.7 * held.energyHistory.front()); // still more developable
   options.maximumDisplacement = -0.1;
   EXPECT_THROW(runDevelopabilityFlow(mesh, options), InvalidInputError);
@@ -451,7 +474,8 @@ TEST(DevelopabilityFlow, DisplacementLimitHoldsForVerticesThatRemeshingRemoves)
   for (Index f = 0; f < mesh.numberOfFaces(); f += 40) // needles: b pulled next to a
   {
     const Index a = mesh.faces(f, 0), b = mesh.faces(f, 1);
-    mesh.vertices.row(b) = mesh.vertices.row(a) + 0.05 * (mesh.vertices.row(b) - mesh.vertices.row(a));
+    mesh.vertices.row(b) =
+      mesh.vertices.row(a) + 0.05 * (mesh.vertices.row(b) - mesh.vertices.row(a));
   }
   DevelopabilityFlowOptions options;
   options.maximumIterations = 80;

@@ -377,8 +377,7 @@ TEST(DevelopabilityFlattenFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   vtkNew<vtkDevelopabilityFlattenFilter> filter;
   EXPECT_DOUBLE_EQ(std::stod(match[1].str()), filter->GetPieceMargin());
   const std::string body = match[2].str();
-  EXPECT_NE(
-    body.find("<DoubleRangeDomain name=\"range\" min=\"0\" max=\"10\"/>"), std::string::npos);
+  EXPECT_NE(body.find("<DoubleRangeDomain name=\"range\" min=\"0\"/>"), std::string::npos);
   EXPECT_NE(body.find("Default 0.05; range [0, 10]"), std::string::npos);
   const std::regex resolve("<IntVectorProperty name=\"ResolveOverlaps\" "
                            "command=\"SetResolveOverlaps\"[^>]*default_values=\"([^\"]*)\"[^>]*>"
@@ -389,8 +388,8 @@ TEST(DevelopabilityFlattenFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
   EXPECT_NE(match[2].str().find("Default on."), std::string::npos);
   // No MergeCoincidentPoints: Flatten never merges (SPEC §3).
   const std::regex glue("<IntVectorProperty name=\"GlueCracks\" "
-                         "command=\"SetGlueCracks\"[^>]*default_values=\"([^\"]*)\"[^>]*>"
-                         "([\\s\\S]*?)</IntVectorProperty>");
+                        "command=\"SetGlueCracks\"[^>]*default_values=\"([^\"]*)\"[^>]*>"
+                        "([\\s\\S]*?)</IntVectorProperty>");
   ASSERT_TRUE(std::regex_search(xml, match, glue));
   EXPECT_EQ(std::stoi(match[1].str()), filter->GetGlueCracks() ? 1 : 0);
   EXPECT_NE(match[2].str().find("Default on."), std::string::npos);
@@ -399,8 +398,8 @@ TEST(DevelopabilityFlattenFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
                              "[^>]*>([\\s\\S]*?)</DoubleVectorProperty>");
   ASSERT_TRUE(std::regex_search(xml, match, tolerance));
   EXPECT_DOUBLE_EQ(std::stod(match[1].str()), filter->GetCrackTolerance());
-  EXPECT_NE(match[2].str().find("<DoubleRangeDomain name=\"range\" min=\"0\" max=\"1\"/>"),
-    std::string::npos);
+  EXPECT_NE(
+    match[2].str().find("<DoubleRangeDomain name=\"range\" min=\"0\"/>"), std::string::npos);
   EXPECT_NE(match[2].str().find("Default 0.02; range [0, 1]"), std::string::npos);
   const std::regex mode("<IntVectorProperty name=\"BoundaryMode\" "
                         "command=\"SetBoundaryMode\"[^>]*default_values=\"([^\"]*)\"[^>]*>"
@@ -659,6 +658,56 @@ TEST(DevelopabilityFlattenFilter, CoincidentPointsAreNeverMerged)
   EXPECT_GT(Distance2D(run.Mesh, 0, 3), 0.0);
 }
 
+TEST(DevelopabilityFlattenFilter, ATriangleSoupIsLaidOutWithAWarningThatSuggestsSeamCut)
+{
+  // A sphere whose triangles share no points (as an STL, or an OBJ with texture seams, reads):
+  // every triangle is a piece of its own (piece merging joins many again). The layout is made,
+  // with one warning that counts the pieces and suggests Seam Cut; Seam Cut's output of the same
+  // sphere (which cuts it into many single triangles on purpose) gets none.
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(8);
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::vector<vtkIdType>> triangles;
+  const vtkIdType* ids = nullptr;
+  vtkIdType count = 0;
+  vtkCellArray* polys = sphere->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    std::vector<vtkIdType> triangle(3);
+    for (int k = 0; k < 3; ++k)
+    {
+      std::array<double, 3> x;
+      sphere->GetPoint(ids[k], x.data());
+      triangle[k] = static_cast<vtkIdType>(points.size());
+      points.push_back(x);
+    }
+    triangles.push_back(triangle);
+  }
+  auto soup = MakePolyData(points, triangles);
+  vtkNew<vtkDevelopabilityFlattenFilter> flatten;
+  flatten->SetInputData(soup);
+  MessageObserver messages(flatten);
+  ASSERT_EQ(flatten->GetExecutive()->Update(), 1);
+  ASSERT_TRUE(messages.Errors.empty()) << messages.Errors[0];
+  const std::string pieces = std::to_string(triangles.size());
+  ASSERT_EQ(messages.Warnings.size(), 1u);
+  EXPECT_NE(messages.Warnings[0].find(
+              "falls apart into " + pieces + " pieces, " + pieces + " of them a single triangle"),
+    std::string::npos)
+    << messages.Warnings[0];
+  EXPECT_NE(messages.Warnings[0].find("Seam Cut"), std::string::npos) << messages.Warnings[0];
+
+  vtkNew<vtkDevelopabilitySeamCutFilter> cut;
+  cut->SetInputData(sphere);
+  vtkNew<vtkDevelopabilityFlattenFilter> flattenCut;
+  flattenCut->SetInputConnection(cut->GetOutputPort(0));
+  MessageObserver cutMessages(flattenCut);
+  ASSERT_EQ(flattenCut->GetExecutive()->Update(), 1);
+  for (const std::string& warning : cutMessages.Warnings)
+  {
+    EXPECT_EQ(warning.find("single triangle"), std::string::npos) << warning;
+  }
+}
+
 TEST(DevelopabilityFlattenFilter, MergePiecesJoinsASeamWhoseLayoutsFit)
 {
   // The same two triangles with piece merging (the default): their layouts fit along the
@@ -746,7 +795,8 @@ TEST(DevelopabilityFlattenFilter, CracksAreGluedByOriginalPointIds)
   ExpectFlattenArrays(run.Mesh);
   ExpectLayoutMatchesMesh(run.Mesh, run.Layout);
   EXPECT_EQ(FieldValue(run.Mesh, names::GluedCrackEdges), tipRow);
-  EXPECT_NEAR(FieldValue(run.Mesh, names::GluedCrackLength), static_cast<double>(tipRow) / n, 1e-6); // float points
+  EXPECT_NEAR(FieldValue(run.Mesh, names::GluedCrackLength), static_cast<double>(tipRow) / n,
+    1e-6); // float points
   EXPECT_EQ(FieldValue(run.Mesh, names::NumberOfPieces), 1);
   EXPECT_EQ(FieldValue(run.Mesh, names::FlippedTriangles), 0);
   // The copies became their original points: the uncut grid's points, in order, ids kept.

@@ -48,9 +48,10 @@ TEST(DevelopabilityFlowFilter, PrintSelfMentionsEveryParameter)
   vtkNew<vtkDevelopabilityFlowFilter> filter;
   std::ostringstream out;
   filter->Print(out);
-  for (const char* name : { "EnergyType", "Optimizer", "MaximumIterations", "GradientTolerance",
-         "StepSize", "SubdivisionLevels", "Remesh", "SmallAngleThreshold", "FidelityWeight",
-         "MaximumDisplacement", "FixedPointsArray", "MergeCoincidentPoints", "SnapshotInterval", "NumberOfFlowRuns" })
+  for (const char* name :
+    { "EnergyType", "Optimizer", "MaximumIterations", "GradientTolerance", "StepSize",
+      "SubdivisionLevels", "Remesh", "SmallAngleThreshold", "FidelityWeight", "MaximumDisplacement",
+      "FixedPointsArray", "MergeCoincidentPoints", "SnapshotInterval", "NumberOfFlowRuns" })
   {
     EXPECT_NE(out.str().find(name), std::string::npos) << name;
   }
@@ -399,22 +400,20 @@ TEST(DevelopabilityFlowFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
     std::stod(property("SmallAngleThreshold").first), filter->GetSmallAngleThreshold());
   EXPECT_DOUBLE_EQ(std::stod(property("FidelityWeight").first), filter->GetFidelityWeight());
   EXPECT_EQ(std::stoi(property("SnapshotInterval").first), filter->GetSnapshotInterval());
-  EXPECT_NE(
-    property("SnapshotInterval").second.find("min=\"0\" max=\"100000\""), std::string::npos);
-  EXPECT_NE(property("StepSize").second.find("min=\"1e-06\" max=\"0.1\""), std::string::npos);
+  EXPECT_NE(property("SnapshotInterval").second.find("min=\"0\"/>"), std::string::npos);
+  EXPECT_NE(property("StepSize").second.find("min=\"1e-06\"/>"), std::string::npos);
   EXPECT_NE(property("SubdivisionLevels").second.find("min=\"0\" max=\"4\""), std::string::npos);
-  EXPECT_NE(
-    property("SmallAngleThreshold").second.find("min=\"0.01\" max=\"20\""), std::string::npos);
-  EXPECT_NE(property("FidelityWeight").second.find("min=\"0\" max=\"1e+09\""), std::string::npos);
+  EXPECT_NE(property("SmallAngleThreshold").second.find("min=\"0.01\"/>"), std::string::npos);
+  EXPECT_NE(property("FidelityWeight").second.find("min=\"0\"/>"), std::string::npos);
   EXPECT_DOUBLE_EQ(
     std::stod(property("MaximumDisplacement").first), filter->GetMaximumDisplacement());
-  EXPECT_NE(property("MaximumDisplacement").second.find("min=\"0\" max=\"1\""), std::string::npos);
-  EXPECT_NE(property("MaximumDisplacement").second.find("Default 0.02; range [0, 1]"),
-    std::string::npos);
-  // Ranges equal the clamp ranges of the setters.
+  EXPECT_NE(property("MaximumDisplacement").second.find("min=\"0\"/>"), std::string::npos);
   EXPECT_NE(
-    property("MaximumIterations").second.find("min=\"0\" max=\"100000\""), std::string::npos);
-  EXPECT_NE(property("GradientTolerance").second.find("min=\"0\" max=\"1\""), std::string::npos);
+    property("MaximumDisplacement").second.find("Default 0.02; range [0, 1]"), std::string::npos);
+  // Minimums equal the clamp ranges' (entry fields: no slider over a wide range; the setters
+  // still clamp to the documented range).
+  EXPECT_NE(property("MaximumIterations").second.find("min=\"0\"/>"), std::string::npos);
+  EXPECT_NE(property("GradientTolerance").second.find("min=\"0\"/>"), std::string::npos);
   filter->SetMaximumIterations(100001);
   EXPECT_EQ(filter->GetMaximumIterations(), 100000);
   EXPECT_NE(xml.find("label=\"Developability Flow\""), std::string::npos);
@@ -461,6 +460,36 @@ TEST(DevelopabilityFlowFilter, FixedPointsArrayHoldsPointsInPlace)
   filter->SetFixedPointsArray("NoSuchArray");
   filter->Update();
   EXPECT_TRUE(messages.ErrorContains("no numeric point-data array named 'NoSuchArray'"));
+
+  // "None" (the array chooser's entry) fixes nothing; an array named "None" is still used.
+  messages.Errors.clear();
+  filter->SetFixedPointsArray(vtkDevelopabilityFlowFilter::NoFixedPointsArray);
+  filter->Update();
+  ASSERT_TRUE(messages.Errors.empty()) << messages.Errors[0];
+  double movedFixed = 0.0;
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    filter->GetOutput()->GetPoint(p, a);
+    sphere->GetPoint(p, b);
+    movedFixed = std::max(
+      movedFixed, fixed->GetValue(p) ? std::sqrt(vtkMath::Distance2BetweenPoints(a, b)) : 0.0);
+  }
+  EXPECT_GT(movedFixed, 1e-4) << "\"None\" held the Mount points";
+  fixed->SetName("None");
+  filter->Modified();
+  filter->Update();
+  ASSERT_TRUE(messages.Errors.empty()) << messages.Errors[0];
+  for (vtkIdType p = 0; p < sphere->GetNumberOfPoints(); ++p)
+  {
+    double a[3], b[3];
+    filter->GetOutput()->GetPoint(p, a);
+    sphere->GetPoint(p, b);
+    if (fixed->GetValue(p))
+    {
+      EXPECT_LT(std::sqrt(vtkMath::Distance2BetweenPoints(a, b)), 1e-12) << p;
+    }
+  }
 }
 
 TEST(DevelopabilityFlowFilter, SubdivisionLevelsRefineAndMapAttributes)

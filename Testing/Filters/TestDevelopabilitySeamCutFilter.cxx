@@ -468,7 +468,7 @@ TEST(DevelopabilitySeamCutFilter, PluginXmlDefaultsAndRangesEqualTheCxxOnes)
     { "EnergyThreshold", "AngleDefectThreshold", "LengthWeight", "RulingWeight" })
   {
     EXPECT_NE(
-      property(name).second.find("<DoubleRangeDomain name=\"range\" min=\"0\" max=\"1e+09\"/>"),
+      property(name).second.find("<DoubleRangeDomain name=\"range\" min=\"0\"/>"),
       std::string::npos)
       << name;
     // Every property's documentation states its default.

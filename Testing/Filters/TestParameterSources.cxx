@@ -60,10 +60,9 @@ Accessor accessor(Get get, Set set)
     } };
 }
 
-#define DEVELOPABILITY_PROPERTY(FILTER, ALGORITHM, NAME)                                          \
-  {                                                                                               \
-    std::string(ALGORITHM) + "." #NAME,                                                           \
-      accessor<FILTER>(&FILTER::Get##NAME, &FILTER::Set##NAME)                                    \
+#define DEVELOPABILITY_PROPERTY(FILTER, ALGORITHM, NAME)                                           \
+  {                                                                                                \
+    std::string(ALGORITHM) + "." #NAME, accessor<FILTER>(&FILTER::Get##NAME, &FILTER::Set##NAME)   \
   }
 
 std::map<std::string, Accessor> filterProperties()
@@ -176,11 +175,11 @@ TEST(ParameterSources, PluginXmlDefaultsRangesAndEntriesAreTheTables)
     const std::string key = p.algorithm + "." + p.name;
     vtkXMLDataElement* proxy = proxyOf(root, p.algorithm);
     ASSERT_NE(proxy, nullptr) << p.algorithm;
-    vtkXMLDataElement* property = proxy->FindNestedElementWithNameAndAttribute(
-      p.type == ParameterType::Real
-        ? "DoubleVectorProperty"
-        : (p.type == ParameterType::Text ? "StringVectorProperty" : "IntVectorProperty"),
-      "name", p.name.c_str());
+    vtkXMLDataElement* property =
+      proxy->FindNestedElementWithNameAndAttribute(p.type == ParameterType::Real
+          ? "DoubleVectorProperty"
+          : (p.type == ParameterType::Text ? "StringVectorProperty" : "IntVectorProperty"),
+        "name", p.name.c_str());
     ASSERT_NE(property, nullptr) << key << " is not in the plugin XML (or has another type)";
     EXPECT_EQ(std::string(property->GetAttribute("command")), "Set" + p.name) << key;
     const char* defaults = property->GetAttribute("default_values");
@@ -197,14 +196,25 @@ TEST(ParameterSources, PluginXmlDefaultsRangesAndEntriesAreTheTables)
         p.type == ParameterType::Real ? "DoubleRangeDomain" : "IntRangeDomain");
       ASSERT_NE(range, nullptr) << key << " has no range domain";
       EXPECT_EQ(std::strtod(range->GetAttribute("min"), nullptr), p.minimum) << key << " min";
-      EXPECT_EQ(std::strtod(range->GetAttribute("max"), nullptr), p.maximum) << key << " max";
+      // A slider only over a short integer range (levels); everything else is an entry field
+      // (no max: ParaView draws no slider over 0 … 1e9), the filter still refusing values above
+      // the table's maximum.
+      if (p.type == ParameterType::Integer && p.maximum - p.minimum <= 100)
+      {
+        ASSERT_NE(range->GetAttribute("max"), nullptr) << key << " has no slider";
+        EXPECT_EQ(std::strtod(range->GetAttribute("max"), nullptr), p.maximum) << key << " max";
+      }
+      else
+      {
+        EXPECT_EQ(range->GetAttribute("max"), nullptr)
+          << key << ": a slider over [" << p.minimum << ", " << p.maximum << "]";
+      }
     }
     if (p.type == ParameterType::Enumeration)
     {
       vtkXMLDataElement* domain = property->FindNestedElementWithName("EnumerationDomain");
       ASSERT_NE(domain, nullptr) << key;
-      ASSERT_EQ(static_cast<size_t>(domain->GetNumberOfNestedElements()), p.entries.size())
-        << key;
+      ASSERT_EQ(static_cast<size_t>(domain->GetNumberOfNestedElements()), p.entries.size()) << key;
       for (int k = 0; k < domain->GetNumberOfNestedElements(); ++k)
       {
         vtkXMLDataElement* entry = domain->GetNestedElement(k);
@@ -284,9 +294,8 @@ TEST(ParameterSources, CommandLineHelpAndRangesAreTheTables)
       std::ostringstream beyond;
       beyond.precision(17);
       beyond << p.maximum + (p.maximum - p.minimum + 1.0);
-      const auto [status, output] =
-        runCommandLine(command.at(p.algorithm) + " \"" + mesh + "\" " + p.option() + " " +
-          beyond.str() + " -q");
+      const auto [status, output] = runCommandLine(
+        command.at(p.algorithm) + " \"" + mesh + "\" " + p.option() + " " + beyond.str() + " -q");
       EXPECT_EQ(status, 2) << key << ": " << output;
       std::ostringstream range;
       range << "[" << p.minimum << ", " << p.maximum << "]";

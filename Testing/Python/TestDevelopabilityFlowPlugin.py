@@ -442,8 +442,8 @@ for name, value in expected_flatten.items():
     xml_property = flatten_xml.find(".//*[@name='%s']" % name)
     check(float(xml_property.get("default_values")) == value,
           "Flatten XML default of %s is %s, expected %r" % (name, xml_property.get("default_values"), value))
-check(flatten_xml.find(".//DoubleVectorProperty[@name='PieceMargin']/DoubleRangeDomain[@min='0'][@max='10']") is not None,
-      "Flatten XML range of PieceMargin is not [0, 10]")
+check(flatten_xml.find(".//DoubleVectorProperty[@name='PieceMargin']/DoubleRangeDomain[@min='0']") is not None,
+      "Flatten XML range of PieceMargin does not start at 0")
 check(flatten_xml.find(".//IntVectorProperty[@name='ResolveOverlaps']/BooleanDomain") is not None,
       "Flatten XML ResolveOverlaps is not a boolean")
 check(flattened.GetProperty("MergeCoincidentPoints") is None, "Flatten has a MergeCoincidentPoints property")

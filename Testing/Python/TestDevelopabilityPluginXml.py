@@ -2,7 +2,9 @@
 plugin by their pvpython names), the property groups cover every property exactly once, every
 property's documentation names its default (and its range where it has one), the expert
 properties are panel_visibility="advanced", and the XML defaults and ranges equal the C++ ivar
-initializers and clamp ranges of the filter headers.
+initializers and clamp ranges of the filter headers. Every property tooltip of every proxy in the
+file (the writer's too) is short: at most 60 words, and at most two sentences before its "Default"
+sentence; the long explanations belong in the proxy's help text.
 
 usage: pvpython TestDevelopabilityPluginXml.py PLUGIN.so Developability.xml
 """
@@ -69,6 +71,31 @@ def documented_default(doc):
     """The token after the first 'Default' ('0.001', 'on', 'Covariance', 'empty'), or None."""
     match = re.search(r"Default:? (\S+?)[;.,:)]?(?:\s|$)", doc)
     return match.group(1) if match else None
+
+
+# A property's documentation is its tooltip: at most this many words in all, and at most this many
+# sentences before the "Default" sentence (the explanations go into the proxy's help text).
+TOOLTIP_MAX_WORDS = 60
+TOOLTIP_MAX_SENTENCES = 2
+ABBREVIATIONS = {"eq", "eqs", "app", "fig", "figs", "sec", "e.g", "i.e", "cf", "vs"}
+
+
+def sentence_ends(text):
+    """The number of sentence-ending periods of text: a period before whitespace or the end, not
+    the one of an abbreviation ('eq. 3', 'App. B.5', 'e.g.') nor one inside a number ('0.02')."""
+    count = 0
+    for match in re.finditer(r"\.(?=\s|$)", text):
+        word = re.search(r"[\w.]*$", text[:match.start()]).group(0)
+        if word.lower() not in ABBREVIATIONS:
+            count += 1
+    return count
+
+
+def sentences_before_default(doc):
+    """The number of sentences of doc (whitespace collapsed) before its "Default" sentence (all of
+    doc when it names no default)."""
+    default = re.search(r"\bDefault\b", doc)
+    return sentence_ends(doc[:default.start()] if default else doc)
 
 
 def header_facts(path):
@@ -179,12 +206,20 @@ for proxy_name, expected in EXPECTED.items():
                   "%s.%s: documented default %r, XML default %s" % (proxy_name, name, token, default_text))
             match = re.search(r"range \[([^,\]]+), ([^\]]+)\]", doc)
             check(match is not None, "%s.%s: the documentation does not name the range" % (proxy_name, name))
-            xml_range = (number(rng.get("min")), number(rng.get("max")))
-            if match:
-                check((number(match.group(1)), number(match.group(2))) == xml_range,
-                      "%s.%s: documented range %s, XML %r" % (proxy_name, name, match.group(0), xml_range))
-            check(clamps.get(name) is not None and tuple(map(float, clamps[name])) == xml_range,
-                  "%s.%s: XML range %r, C++ clamp %r" % (proxy_name, name, xml_range, clamps.get(name)))
+            # The XML's minimum is the clamp's; a maximum (a slider) only over a short integer
+            # range, else an entry field; the documentation names the clamp range.
+            clamp = tuple(map(float, clamps[name])) if clamps.get(name) is not None else None
+            check(clamp is not None and number(rng.get("min")) == clamp[0],
+                  "%s.%s: XML min %s, C++ clamp %r" % (proxy_name, name, rng.get("min"), clamps.get(name)))
+            slider = rng.tag == "IntRangeDomain" and clamp is not None and clamp[1] - clamp[0] <= 100
+            if slider:
+                check(rng.get("max") is not None and number(rng.get("max")) == clamp[1],
+                      "%s.%s: XML max %s, C++ clamp %r" % (proxy_name, name, rng.get("max"), clamps.get(name)))
+            else:
+                check(rng.get("max") is None, "%s.%s: a slider over %r" % (proxy_name, name, clamp))
+            if match and clamp is not None:
+                check((number(match.group(1)), number(match.group(2))) == clamp,
+                      "%s.%s: documented range %s, C++ clamp %r" % (proxy_name, name, match.group(0), clamp))
             check(number(default_text) == cxx_default, "%s.%s: XML default %s, C++ %r" % (proxy_name, name, default_text, cxx_default))
         elif p.tag == "StringVectorProperty":
             check(default_text == cxx_default, "%s.%s: XML default %r, C++ %r" % (proxy_name, name, default_text, cxx_default))
@@ -212,6 +247,26 @@ check(timesteps is not None and timesteps.get("information_only") == "1"
 runs = flow_xml.find("./IntVectorProperty[@name='NumberOfFlowRuns']")
 check(runs is not None and runs.get("information_only") == "1", "DevelopabilityFlow: no NumberOfFlowRuns information property")
 Delete(sphere)
+
+# 5. Every property tooltip of every proxy of the file (the Rulings filter's and the writer's too)
+# is short: one sentence or two, then the Default sentence; the long explanations are paragraphs of
+# the proxy's help text (its Documentation body).
+for proxy_xml in root.iter():
+    if proxy_xml.tag not in ("SourceProxy", "WriterProxy"):
+        continue
+    proxy_name = proxy_xml.get("name")
+    for p in proxy_xml:
+        if p.tag not in PROPERTY_TAGS:
+            continue
+        name = p.get("name")
+        doc = " ".join((p.findtext("Documentation") or "").split())
+        words = len(doc.split())
+        check(words <= TOOLTIP_MAX_WORDS, "%s.%s: the documentation (the tooltip) has %d words, at most %d"
+              % (proxy_name, name, words, TOOLTIP_MAX_WORDS))
+        sentences = sentences_before_default(doc)
+        check(sentences <= TOOLTIP_MAX_SENTENCES,
+              "%s.%s: the documentation (the tooltip) has %d sentences before the Default sentence, at most %d"
+              % (proxy_name, name, sentences, TOOLTIP_MAX_SENTENCES))
 
 if failures:
     print("%d failure(s)" % len(failures))

@@ -4,6 +4,7 @@
 /// the caller wants them to stop (TTK's split, without its base-class inheritance).
 
 #include <functional>
+#include <string>
 
 namespace developability
 {
@@ -16,6 +17,9 @@ struct Progress
   /// Polled at safe points (at least once per iteration); returning true asks the algorithm to stop
   /// and return the best result reached so far.
   std::function<bool()> shouldAbort;
+  /// Called with the name of the stage the work enters (e.g. "level 2 of 3"), for a progress
+  /// text.
+  std::function<void(const std::string& stage)> stage;
 
   void reportFraction(double fraction) const
   {
@@ -25,6 +29,13 @@ struct Progress
     }
   }
   bool abortRequested() const { return shouldAbort ? shouldAbort() : false; }
+  void reportStage(const std::string& name) const
+  {
+    if (stage)
+    {
+      stage(name);
+    }
+  }
 };
 
 } // namespace developability

@@ -304,6 +304,12 @@ void FlowRun::runLevel(int level)
   LevelState schedule;
   schedule.level = level;
   schedule.remaining = options.maximumIterations;
+  if (options.subdivisionLevels > 0)
+  {
+    progress.reportStage("level " + std::to_string(level + 1) + " of " +
+      std::to_string(options.subdivisionLevels + 1));
+  }
+  progress.reportFraction(static_cast<double>(level) / (options.subdivisionLevels + 1));
   while (schedule.remaining > 0)
   {
     if (!optimizeOnce(schedule))
@@ -319,6 +325,10 @@ void FlowRun::runLevel(int level)
     // Small angles made by the level's last steps: fix them before subdividing or returning.
     remesh();
   }
+  if (!result.aborted)
+  {
+    progress.reportFraction(static_cast<double>(level + 1) / (options.subdivisionLevels + 1));
+  }
 }
 
 bool FlowRun::optimizeOnce(LevelState& level)
@@ -328,9 +338,8 @@ bool FlowRun::optimizeOnce(LevelState& level)
   Eigen::MatrixX3d positions(nV, 3);
   // Objective: E(f) + displacement limit + w Σ a_i |f_i − f_i⁰|², fixed rows of the gradient
   // zeroed.
-  FlowObjective flowObjective(
-    topology, state.anchor, state.inheritedAnchor, state.inheritedOwner, state.fixed,
-    options.fidelityWeight, options.maximumDisplacement);
+  FlowObjective flowObjective(topology, state.anchor, state.inheritedAnchor, state.inheritedOwner,
+    state.fixed, options.fidelityWeight, options.maximumDisplacement);
   const Objective objective = std::ref(flowObjective);
 
   OptimizerOptions optimizer = optimizerOptions(level);
@@ -385,6 +394,12 @@ Progress FlowRun::levelProgress(const LevelState& level) const
   runProgress.shouldAbort = progress.shouldAbort;
   runProgress.report = [this, done, remaining, levelIndex, levels](double fraction)
   {
+    // A run reports 1 when it stops, also when it stops early for remeshing and the level goes
+    // on: the level's end is reported by runLevel(), so that the progress never goes back.
+    if (fraction >= 1.0)
+    {
+      return;
+    }
     const double withinLevel =
       (done + fraction * remaining) / static_cast<double>(options.maximumIterations);
     progress.reportFraction((levelIndex + withinLevel) / (levels + 1));
