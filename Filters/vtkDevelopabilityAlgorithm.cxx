@@ -13,6 +13,8 @@
 
 #include <cctype>
 #include <exception>
+#include <mutex>
+#include <set>
 #include <string>
 
 //------------------------------------------------------------------------------
@@ -60,6 +62,44 @@ bool vtkDevelopabilityAlgorithm::CheckInputAndOutputs(
   return present;
 }
 
+namespace
+{
+/// The Developability filters computing now in this process (ParaView's builtin session runs
+/// them in the GUI's process).
+std::mutex executingMutex;
+std::set<vtkDevelopabilityAlgorithm*> executingFilters;
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkDevelopabilityAlgorithm::ExecutingFilter::ExecutingFilter(vtkDevelopabilityAlgorithm* filter)
+  : Filter(filter)
+{
+  const std::lock_guard<std::mutex> lock(executingMutex);
+  executingFilters.insert(filter);
+}
+
+//------------------------------------------------------------------------------
+vtkDevelopabilityAlgorithm::ExecutingFilter::~ExecutingFilter()
+{
+  {
+    const std::lock_guard<std::mutex> lock(executingMutex);
+    executingFilters.erase(this->Filter);
+  }
+  // An abort applies to the run it stopped, not to the next one.
+  this->Filter->SetAbortExecute(0);
+}
+
+//------------------------------------------------------------------------------
+int vtkDevelopabilityAlgorithm::AbortExecutingFilters()
+{
+  const std::lock_guard<std::mutex> lock(executingMutex);
+  for (vtkDevelopabilityAlgorithm* filter : executingFilters)
+  {
+    filter->SetAbortExecute(1);
+  }
+  return static_cast<int>(executingFilters.size());
+}
+
 //------------------------------------------------------------------------------
 int vtkDevelopabilityAlgorithm::ExecuteOnWholeSurface(
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
@@ -87,7 +127,8 @@ int vtkDevelopabilityAlgorithm::ExecuteOnWholeSurface(
     }
     // ParaView's progress bar shows this text ("Developability Flow (40%)"; the flow adds its
     // stage).
-    this->SetProgressText(vtkDevelopabilityAlgorithmInternals::FilterLabel(this).c_str());
+    this->SetProgressText(this->FilterLabel);
+    const ExecutingFilter executing(this);
     status = this->RequestSurfaceData(surface, inputVector, outputVector);
   }
   catch (const developability::TopologyError& error)
@@ -183,33 +224,8 @@ developability::Progress vtkDevelopabilityAlgorithmInternals::MakeProgress(
   { self->UpdateProgress(start + (end - start) * fraction); };
   progress.shouldAbort = [self]() { return self->GetAbortExecute() != 0; };
   progress.stage = [self](const std::string& stage)
-  { self->SetProgressText((FilterLabel(self) + ": " + stage).c_str()); };
+  { self->SetProgressText((std::string(self->FilterLabel) + ": " + stage).c_str()); };
   return progress;
-}
-
-//------------------------------------------------------------------------------
-std::string vtkDevelopabilityAlgorithmInternals::FilterLabel(vtkObject* self)
-{
-  // vtkDevelopabilitySeamCutFilter → "Developability Seam Cut".
-  std::string name = self->GetClassName();
-  if (name.rfind("vtk", 0) == 0)
-  {
-    name = name.substr(3);
-  }
-  if (name.size() > 6 && name.compare(name.size() - 6, 6, "Filter") == 0)
-  {
-    name.resize(name.size() - 6);
-  }
-  std::string label;
-  for (size_t k = 0; k < name.size(); ++k)
-  {
-    if (k > 0 && std::isupper(static_cast<unsigned char>(name[k])))
-    {
-      label += ' ';
-    }
-    label += name[k];
-  }
-  return label;
 }
 
 //------------------------------------------------------------------------------

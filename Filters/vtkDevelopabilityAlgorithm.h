@@ -63,6 +63,13 @@ public:
    */
   static int GetEnergyTypeFromName(const char* name);
 
+  /**
+   * Sets AbortExecute on every Developability filter of this process that is computing now
+   * (ParaView's abort button in the builtin session); each returns the best result reached so far
+   * and clears the flag when it ends. Returns how many were computing.
+   */
+  static int AbortExecutingFilters();
+
 protected:
   vtkDevelopabilityAlgorithm();
   ~vtkDevelopabilityAlgorithm() override;
@@ -139,6 +146,19 @@ protected:
   bool TopologyErrorsAreInternal = false;
 
 private:
+  /// Registers a filter as computing for its lifetime (AbortExecutingFilters()).
+  class ExecutingFilter
+  {
+  public:
+    explicit ExecutingFilter(vtkDevelopabilityAlgorithm* filter);
+    ~ExecutingFilter();
+    ExecutingFilter(const ExecutingFilter&) = delete;
+    void operator=(const ExecutingFilter&) = delete;
+
+  private:
+    vtkDevelopabilityAlgorithm* Filter;
+  };
+
   vtkDevelopabilityAlgorithm(const vtkDevelopabilityAlgorithm&) = delete;
   void operator=(const vtkDevelopabilityAlgorithm&) = delete;
 

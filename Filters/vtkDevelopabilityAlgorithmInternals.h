@@ -12,10 +12,7 @@
 #include "developability/Progress.h"
 #include "developability/mesh/TriangleMesh.h"
 
-#include <string>
-
 class vtkDevelopabilityAlgorithm;
-class vtkObject;
 class vtkPolyData;
 
 class vtkDevelopabilityAlgorithmInternals
@@ -43,16 +40,10 @@ public:
   /**
    * A Core progress callback for @p self: fractions f ∈ [0, 1] are reported as
    * UpdateProgress(start + (end − start) f), the abort request is GetAbortExecute(), and a
-   * stage s sets the progress text "<label>: s" (FilterLabel()).
+   * stage s sets the progress text "<FilterLabel>: s".
    */
   static developability::Progress MakeProgress(
     vtkDevelopabilityAlgorithm* self, double start = 0.0, double end = 1.0);
-
-  /**
-   * The label of the filter @p self in ParaView's menus, from its class name:
-   * vtkDevelopabilitySeamCutFilter → "Developability Seam Cut" (its progress text).
-   */
-  static std::string FilterLabel(vtkObject* self);
 
   /**
    * The default of the property @p name of the filter @p algorithm ("DevelopabilityFlow", …)

@@ -62,7 +62,8 @@ std::vector<double> plannedSnapshotTimes(int interval, int maximumIterations, in
   return times;
 }
 
-/// The flow's output arrays on @p output, GaussianCurvature as the active scalars.
+/// The flow's output arrays on @p output, DevelopabilityEnergy as the active scalars (the default
+/// colouring: it shows the seams).
 void addFlowArrays(vtkPolyData* output, const Eigen::VectorXd& vertexEnergy,
   const Eigen::VectorXd& gaussianCurvature, const Eigen::MatrixX3d& rulingDirection,
   double totalEnergy, const std::vector<double>& energyHistory, int iterations)
@@ -71,7 +72,7 @@ void addFlowArrays(vtkPolyData* output, const Eigen::VectorXd& vertexEnergy,
   conversion::setPointArray(output, names::DevelopabilityEnergy, vertexEnergy);
   conversion::setPointArray(output, names::GaussianCurvature, gaussianCurvature);
   conversion::setPointArray(output, names::RulingDirection, rulingDirection);
-  output->GetPointData()->SetActiveScalars(names::GaussianCurvature);
+  output->GetPointData()->SetActiveScalars(names::DevelopabilityEnergy);
   conversion::setFieldArray(output, names::TotalEnergy, std::vector<double>{ totalEnergy });
   conversion::setFieldArray(output, names::EnergyHistory, energyHistory);
   conversion::setFieldArray(output, names::Iterations, iterations);

@@ -43,7 +43,8 @@
  * (GetNumberOfFlowRuns() counts the runs). With snapshots on, the requested time is not passed
  * upstream (it means iterations, not the input's time).
  *
- * GaussianCurvature is the output's active scalars, so that viewers colour by it by default.
+ * DevelopabilityEnergy is the output's active scalars, so that viewers colour by it by default
+ * (on a log scale it shows the seams; GaussianCurvature over its full range is one colour).
  */
 #ifndef vtkDevelopabilityFlowFilter_h
 #define vtkDevelopabilityFlowFilter_h

@@ -16,7 +16,8 @@
         RulingDirection (unit eigenvector of the smallest eigenvalue of A_i, sign arbitrary; the
         ruling line at hinge vertices). Field data: TotalEnergy, EnergyHistory (initial energy,
         then one value per accepted iteration), Iterations. The output is coloured by
-        GaussianCurvature (its active scalars): the curvature gathers on the seams. With
+        DevelopabilityEnergy (its active scalars; in the GUI on a log scale from 1e-6 to 0.1): the
+        seams, where the energy gathers, glow on the flat pieces. With
         SnapshotInterval, the evolution is recorded and exposed as time steps (time = iteration),
         to be scrubbed with the animation controls without running the flow again. The input is
         never modified; interrupting the filter returns the best mesh reached so far.

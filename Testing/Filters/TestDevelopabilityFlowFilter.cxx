@@ -369,6 +369,55 @@ TEST(DevelopabilityFlowFilter, AbortReturnsTheBestMeshSoFar)
   ASSERT_NE(PointArray(out, vtkDevelopabilityArrayNames::DevelopabilityEnergy), nullptr);
 }
 
+TEST(DevelopabilityFlowFilter, AbortExecutingFiltersStopsTheRunningOneOnly)
+{
+  // ParaView's abort button (the plugin's GUI part) calls AbortExecutingFilters(): it reaches
+  // the filter computing now, not an idle one, and the next run of the aborted filter is whole.
+  vtkSmartPointer<vtkPolyData> sphere = MakeSphere(16);
+  vtkNew<vtkDevelopabilityFlowFilter> idle;
+  vtkNew<vtkDevelopabilityFlowFilter> filter;
+  filter->SetInputData(sphere);
+  filter->SetMaximumIterations(400);
+  filter->SetGradientTolerance(0.0);
+  filter->SetSubdivisionLevels(0);
+  EXPECT_EQ(vtkDevelopabilityAlgorithm::AbortExecutingFilters(), 0) << "nothing computes yet";
+  struct Count
+  {
+    int events = 0;
+    int aborted = -1;
+  } count;
+  vtkNew<vtkCallbackCommand> press;
+  press->SetClientData(&count);
+  press->SetCallback(
+    [](vtkObject*, unsigned long, void* clientData, void*)
+    {
+      auto* c = static_cast<Count*>(clientData);
+      if (++c->events == 4)
+      {
+        c->aborted = vtkDevelopabilityAlgorithm::AbortExecutingFilters();
+      }
+    });
+  const unsigned long tag = filter->AddObserver(vtkCommand::ProgressEvent, press);
+  MessageObserver messages(filter);
+  filter->Update();
+  EXPECT_EQ(count.aborted, 1) << "one filter computing";
+  EXPECT_EQ(idle->GetAbortExecute(), 0);
+  EXPECT_EQ(filter->GetAbortExecute(), 0) << "the abort applied to its run only";
+  const double aborted = filter->GetOutput()
+                           ->GetFieldData()
+                           ->GetArray(vtkDevelopabilityArrayNames::Iterations)
+                           ->GetComponent(0, 0);
+  EXPECT_LT(aborted, 400);
+  filter->RemoveObserver(tag);
+  filter->Modified();
+  filter->Update();
+  EXPECT_EQ(filter->GetOutput()
+              ->GetFieldData()
+              ->GetArray(vtkDevelopabilityArrayNames::Iterations)
+              ->GetComponent(0, 0),
+    400);
+}
+
 #include <fstream>
 #include <regex>
 
@@ -610,7 +659,7 @@ TEST(DevelopabilityFlowFilter, SnapshotsAreTimeStepsServedWithoutRunningAgain)
     ASSERT_NE(curvature, nullptr);
     ASSERT_NE(PointArray(out, vtkDevelopabilityArrayNames::RulingDirection), nullptr);
     EXPECT_EQ(energy->GetNumberOfTuples(), out->GetNumberOfPoints());
-    EXPECT_EQ(out->GetPointData()->GetScalars(), curvature);
+    EXPECT_EQ(out->GetPointData()->GetScalars(), energy) << "the energy is the colouring";
     double sum = 0.0;
     for (vtkIdType p = 0; p < energy->GetNumberOfTuples(); ++p)
     {

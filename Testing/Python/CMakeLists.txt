@@ -54,6 +54,13 @@ if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
         "${plugin_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityGUI.py"
         "${CMAKE_CURRENT_BINARY_DIR}/gui-test")
     set_tests_properties(GUI.DevelopabilityPlugin PROPERTIES TIMEOUT 300)
+    # The plugin's GUI behaviours, with a driver that clicks and reads screenshots: abort
+    # mid-flow, snapshots opening on the result, the layout in its own view, the seams' display.
+    add_test(NAME GUI.DevelopabilityBehaviors
+      COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/RunGuiSessionTest.sh" "${DEVELOPABILITY_PARAVIEW}"
+        "${plugin_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityGUIBehaviors.py"
+        "${CMAKE_CURRENT_BINARY_DIR}/gui-behaviors" "${PROJECT_SOURCE_DIR}")
+    set_tests_properties(GUI.DevelopabilityBehaviors PROPERTIES TIMEOUT 600)
     # The demo's screenshot of the GUI (Examples/screenshot_gui.sh, needs xdotool and import).
     add_test(NAME GUI.MetricsScreenshot
       COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/TestMetricsScreenshot.sh" "${PROJECT_SOURCE_DIR}"

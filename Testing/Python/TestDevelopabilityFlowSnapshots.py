@@ -79,8 +79,8 @@ check(GetTimeKeeper().Time == 8.0, "the time keeper is at %g" % GetTimeKeeper().
 flow.UpdatePipeline(GetTimeKeeper().Time)  # what a view does at the animation time
 eight = servermanager.Fetch(flow)
 check(eight.GetFieldData().GetArray("Iterations").GetValue(0) == 8, "the snapshot at animation time 8")
-check(eight.GetPointData().GetScalars() is not None and eight.GetPointData().GetScalars().GetName() == "GaussianCurvature",
-      "the active scalars are not GaussianCurvature")
+check(eight.GetPointData().GetScalars() is not None and eight.GetPointData().GetScalars().GetName() == "DevelopabilityEnergy",
+      "the active scalars are not DevelopabilityEnergy")
 check(runs(flow) == 1, "the animation ran the flow again: %d runs" % runs(flow))
 
 # A parameter change runs it once more.

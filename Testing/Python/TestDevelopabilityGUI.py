@@ -1,7 +1,7 @@
 """ParaView GUI test, run by RunGuiTest.sh as `paraview --dr --script=THIS --exit` under Xvfb with
 the plugin auto-loaded from PV_PLUGIN_PATH: the plugin is loaded, the six filters exist in the
 Developability menu category, Flow -> Seam Cut -> Flatten runs on a sphere and shows with the
-default colouring (GaussianCurvature after Flow), File -> Save Data offers the cutting pattern for
+default colouring (DevelopabilityEnergy after Flow), File -> Save Data offers the cutting pattern for
 Flatten's output, and the flow's snapshots are time steps served without running the flow again.
 
 The script writes its findings to the file named by DEVELOPABILITY_GUI_STATUS, ending with PASSED
@@ -64,12 +64,12 @@ try:
     flow_display = simple.Show(flow, view)
     flow_colour = list(flow_display.ColorArrayName)
     log("Flow coloured by %r" % flow_colour)
-    check(flow_colour == ["POINTS", "GaussianCurvature"], "Flow is coloured by %r" % flow_colour)
+    check(flow_colour == ["POINTS", "DevelopabilityEnergy"], "Flow is coloured by %r" % flow_colour)
     cut = simple.DevelopabilitySeamCut(Input=flow)
     cut_display = simple.Show(cut, view)
     cut_colour = list(cut_display.ColorArrayName)
     log("Seam Cut coloured by %r" % cut_colour)
-    check(cut_colour == ["POINTS", "GaussianCurvature"], "Seam Cut is coloured by %r" % cut_colour)
+    check(cut_colour == ["POINTS", "DevelopabilityEnergy"], "Seam Cut is coloured by %r" % cut_colour)
     flat = simple.DevelopabilityFlatten(Input=cut)
     flat_display = simple.Show(flat, view)
     flat_colour = list(flat_display.ColorArrayName)
@@ -84,7 +84,7 @@ try:
         # Flatten's output keeps its input's (GaussianCurvature) until Flatten sets its own.
         log("NOTE: Flatten's active scalars are %r, not LogConformalFactor: its default colour follows them"
             % scalars_name)
-        check(flat_colour[1] in ("GaussianCurvature", "LogConformalFactor"), "Flatten is coloured by %r" % flat_colour)
+        check(flat_colour[1] in ("DevelopabilityEnergy", "LogConformalFactor"), "Flatten is coloured by %r" % flat_colour)
     check(flat.PointData.GetArray("LogConformalFactor") is not None, "Flatten has no LogConformalFactor")
     flipped = flat.FieldData["FlippedTriangles"].GetRange()[0]
     pieces = flat.FieldData["NumberOfPieces"].GetRange()[0]
