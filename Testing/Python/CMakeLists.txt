@@ -61,6 +61,13 @@ if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
         "${plugin_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityGUIBehaviors.py"
         "${CMAKE_CURRENT_BINARY_DIR}/gui-behaviors" "${PROJECT_SOURCE_DIR}")
     set_tests_properties(GUI.DevelopabilityBehaviors PROPERTIES TIMEOUT 600)
+    # The limitation the README states: connected to a pvserver, the abort button stays
+    # disabled and a click changes nothing.
+    add_test(NAME GUI.DevelopabilityNoAbortOnServer
+      COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/RunGuiSessionTest.sh" "${DEVELOPABILITY_PARAVIEW}"
+        "${plugin_dir}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityGUIServerAbort.py"
+        "${CMAKE_CURRENT_BINARY_DIR}/gui-no-abort-on-server" "${PROJECT_SOURCE_DIR}" server)
+    set_tests_properties(GUI.DevelopabilityNoAbortOnServer PROPERTIES TIMEOUT 600)
     # The demo's screenshot of the GUI (Examples/screenshot_gui.sh, needs xdotool and import).
     add_test(NAME GUI.MetricsScreenshot
       COMMAND sh "${CMAKE_CURRENT_SOURCE_DIR}/TestMetricsScreenshot.sh" "${PROJECT_SOURCE_DIR}"

@@ -82,7 +82,7 @@ try:
 
     # 3. Abort mid-flow.
     big = simple.Sphere(ThetaResolution=64, PhiResolution=64)
-    long_flow = simple.DevelopabilityFlow(Input=big, MaximumIterations=20000, GradientTolerance=0.0,
+    long_flow = simple.DevelopabilityFlow(Input=big, MaximumIterations=20000, GradientTolerance=0.0, Remesh=0,
                                           SubdivisionLevels=0)
     open(os.path.join(work, "abort-ready"), "w").close()
     start = time.time()
