@@ -1,5 +1,5 @@
 """A ParaView GUI scene for a screenshot of the metrics table: the flattened design in a render
-view (coloured by DevelopabilityEnergy, on a log scale, so that its seams show) beside a
+view (coloured by DevelopabilityEnergy, on the plugin's log scale, so that its seams show) beside a
 spreadsheet view of Developability Metrics against the input mesh (without that array: uncoloured).
 
 Run inside the ParaView GUI with the plugin loaded, e.g. by Examples/screenshot_gui.sh:
@@ -25,12 +25,10 @@ metrics = simple.DevelopabilityMetrics(Input=design, Reference=reference)
 render_view = simple.GetActiveViewOrCreate("RenderView")
 display = simple.Show(design, render_view)
 if design.PointData.GetArray("DevelopabilityEnergy") is not None:
+    # Its colour map is the plugin's default for the name (log scale); ColorBy() rescales it to
+    # the data, so back to the default's 1e-6 … 0.1.
     simple.ColorBy(display, ("POINTS", "DevelopabilityEnergy"))
-    energy = simple.GetColorTransferFunction("DevelopabilityEnergy")
-    energy.ApplyPreset("Inferno (matplotlib)", True)
-    energy.MapControlPointsToLogSpace()
-    energy.UseLogScale = 1
-    energy.RescaleTransferFunction(1e-6, 1e-1)
+    simple.GetColorTransferFunction("DevelopabilityEnergy").RescaleTransferFunction(1e-6, 0.1)
     display.SetScalarBarVisibility(render_view, True)
 render_view.OrientationAxesVisibility = 0
 render_view.ResetCamera()

@@ -108,7 +108,7 @@ std::string lookupTableSetting(
          << points[k + 2].asDouble() << ", " << points[k + 3].asDouble();
   }
   json << "], \"UseLogScale\": " << (logScale ? 1 : 0) << ", \"ColorSpace\": " << colorSpace
-       << ", \"AutomaticRescaleRangeMode\": -1, \"ScalarRangeInitialized\": 1 } }";
+       << ", \"AutomaticRescaleRangeMode\": -1, \"ScalarRangeInitialized\": 1, \"Discretize\": 0 } }";
   return json.str();
 }
 
