@@ -1,8 +1,9 @@
 """ParaView GUI test, run by RunGuiTest.sh as `paraview --dr --script=THIS --exit` under Xvfb with
 the plugin auto-loaded from PV_PLUGIN_PATH: the plugin is loaded, the six filters exist in the
 Developability menu category, Flow -> Seam Cut -> Flatten runs on a sphere and shows with the
-default colouring (DevelopabilityEnergy after Flow), File -> Save Data offers the cutting pattern for
-Flatten's output, and the flow's snapshots are time steps served without running the flow again.
+default colouring (DevelopabilityEnergy after Flow), a screenshot of the view shows them, File -> Save
+Data offers the cutting pattern for Flatten's output, and the flow's snapshots are time steps
+served without running the flow again.
 
 The script writes its findings to the file named by DEVELOPABILITY_GUI_STATUS, ending with PASSED
 when every check passed. It never processes GUI events (no animation-scene updates, no renders):
@@ -102,6 +103,22 @@ try:
     check("Developability cutting pattern(*.dxf *.svg )" in types,
           "Save Data does not offer the cutting pattern for Flatten: %s" % types)
     log("Save Data offers: Developability cutting pattern (*.dxf *.svg)")
+    # A screenshot of the render view with the three results: the surface is drawn (well beyond
+    # the background's colour).
+    shot = os.path.join(os.path.dirname(os.path.abspath(status.name)), "view.png")
+    view.ResetCamera()
+    simple.SaveScreenshot(shot, view, ImageResolution=[600, 450])
+    from paraview.vtk.vtkIOImage import vtkPNGReader
+    png = vtkPNGReader()
+    png.SetFileName(shot)
+    png.Update()
+    image = png.GetOutput().GetPointData().GetScalars()
+    corner = image.GetTuple(0)
+    drawn = sum(1 for k in range(0, image.GetNumberOfTuples(), 7)
+                if max(abs(a - b) for a, b in zip(image.GetTuple(k)[:3], corner[:3])) > 30)
+    share = drawn / float(len(range(0, image.GetNumberOfTuples(), 7)))
+    log("screenshot %s: %.0f %% of it drawn over the background" % (shot, 100 * share))
+    check(share > 0.05, "the view's screenshot shows almost nothing (%.1f %% drawn)" % (100 * share))
 
     # 3. Snapshots: time steps in the time keeper, served without running the flow again.
     flow.UpdatePipelineInformation()
