@@ -107,8 +107,9 @@ std::string lookupTableSetting(
     json << (k ? ", " : "") << x << ", " << points[k + 1].asDouble() << ", "
          << points[k + 2].asDouble() << ", " << points[k + 3].asDouble();
   }
-  json << "], \"UseLogScale\": " << (logScale ? 1 : 0) << ", \"ColorSpace\": " << colorSpace
-       << ", \"AutomaticRescaleRangeMode\": -1, \"ScalarRangeInitialized\": 1, \"Discretize\": 0 } }";
+  json
+    << "], \"UseLogScale\": " << (logScale ? 1 : 0) << ", \"ColorSpace\": " << colorSpace
+    << ", \"AutomaticRescaleRangeMode\": -1, \"ScalarRangeInitialized\": 1, \"Discretize\": 0 } }";
   return json.str();
 }
 
@@ -306,18 +307,20 @@ void pqDevelopabilityBehaviors::onDataUpdated(pqPipelineSource* source)
   {
     return;
   }
-  // Once per run with new properties (changing the time alone does not rerun the flow).
-  const unsigned long state = proxy->GetMTime();
-  if (this->OpenedSnapshots.value(source, 0) == state)
+  // Once per run of the flow (changing the time alone serves the stored snapshots, no run).
+  proxy->UpdatePropertyInformation();
+  const int runs = vtkSMPropertyHelper(proxy, "NumberOfFlowRuns").GetAsInt();
+  if (this->OpenedSnapshots.value(source, -1) == runs)
   {
     return;
   }
+  this->OpenedSnapshots[source] = runs;
+  proxy->UpdatePipelineInformation(); // the time steps of this run
   vtkSMPropertyHelper steps(proxy, "TimestepValues");
   if (steps.GetNumberOfElements() == 0)
   {
     return;
   }
-  this->OpenedSnapshots[source] = state;
   const double result = steps.GetAsDouble(steps.GetNumberOfElements() - 1);
   pqAnimationScene* scene = pqPVApplicationCore::instance()->animationManager()->getActiveScene();
   if (!scene)

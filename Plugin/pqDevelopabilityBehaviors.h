@@ -12,8 +12,9 @@
  *   the filters, which return the best result so far. On a pvserver the server cannot hear the
  *   client while it computes, so there is no abort.
  * - Snapshots open on the result: when a Developability Flow with time steps (SnapshotInterval)
- *   has run with new properties, the animation time goes to its last time step (the result)
- *   and the colour maps of its representations are rescaled to it.
+ *   has run (with new properties; scrubbing only serves its snapshots), the animation time goes
+ *   to its last time step (the result) and the colour maps of its representations are rescaled
+ *   to it.
  * - Flatten's layout (output port 1) opens in a render view of its own beside the 3D view: 2D
  *   interaction, looking down −Z.
  * - Seam Cut's seams (output port 1) show as thick cyan tubes.
@@ -71,8 +72,8 @@ private:
   QPointer<pqProgressWidget> AbortWidget;
   bool ProcessingEvents = false;
   QElapsedTimer SinceEvents;
-  /// Per Flow: the modification time of its proxy when its snapshots were last opened.
-  QMap<pqPipelineSource*, unsigned long> OpenedSnapshots;
+  /// Per Flow: its NumberOfFlowRuns when its snapshots were last opened.
+  QMap<pqPipelineSource*, int> OpenedSnapshots;
   /// Per Flatten: the render view of its layout.
   QMap<pqPipelineSource*, QPointer<pqView>> LayoutViews;
   bool MovingLayout = false;

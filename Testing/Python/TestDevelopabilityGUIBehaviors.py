@@ -3,8 +3,9 @@
 (DEVELOPABILITY_GUI_WORK is its work directory):
 
 1. Snapshots open on the result: a Flow with SnapshotInterval shown in the render view puts the
-   animation time on its last time step; the data there is the result; a Seam Cut downstream
-   computes on it; the energy's colour map is the plugin's (log scale, fixed range).
+   animation time on its last time step; scrubbing stays; a new run (another MaximumIterations)
+   opens on its last step again; the data there is the result; a Seam Cut downstream computes on
+   it; the energy's colour map is the plugin's (log scale, fixed range).
 2. Shows Seam Cut's seams and Flatten's layout (the driver checks the screenshot: the layout in a
    2D view of its own, the seams as cyan tubes).
 3. Abort: writes WORK/abort-ready and runs a long flow; the driver clicks the progress bar's
@@ -54,6 +55,17 @@ try:
     flow.UpdatePipeline(scene.AnimationTime)
     shown = flow.FieldData["Iterations"].GetRange()[0]
     check(shown == 40, "the data at the animation time is iteration %g, not the result (40)" % shown)
+    # Scrubbing stays where the user puts it (no run); a new run opens on its result again.
+    scene.AnimationTime = 10.0
+    simple.Render(view)
+    check(scene.AnimationTime == 10.0, "scrubbed to 10, the animation time went to %g" % scene.AnimationTime)
+    flow.MaximumIterations = 30
+    simple.Render(view)
+    log("scrubbed to 10 and stayed; MaximumIterations 30: the animation time is %g" % scene.AnimationTime)
+    check(scene.AnimationTime == 30.0,
+          "after a run with MaximumIterations 30 the animation time is %g, not 30" % scene.AnimationTime)
+    flow.MaximumIterations = 40
+    simple.Render(view)
     cut = simple.DevelopabilitySeamCut(Input=flow)
     simple.Show(cut, view)
     simple.Render(view)
