@@ -2,6 +2,8 @@
 add_library(DevelopabilityCore STATIC
   src/Parameters.cpp
   src/flatten/BoundaryMode.cpp
+  src/io/MeshFileCheck.cpp
+  src/io/OutputFile.cpp
   src/mesh/HalfedgeMesh.cpp
   src/mesh/MeshGeometry.cpp
   src/mesh/ProceduralMeshes.cpp

@@ -3,6 +3,7 @@
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/Errors.h"
+#include "developability/io/OutputFile.h"
 #include "developability/pattern/CuttingPattern.h"
 
 #include "vtkErrorCode.h"
@@ -12,13 +13,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
 #include <exception>
-#include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 vtkStandardNewMacro(vtkDevelopabilityPatternWriter);
 
@@ -38,34 +34,6 @@ std::string lowerExtension(const std::string& fileName)
   std::transform(extension.begin(), extension.end(), extension.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return extension;
-}
-
-/// Writes @p text to @p fileName through a temporary file beside it renamed over it at the end,
-/// so that a failure leaves an existing file as it was; returns an error message ("" on success).
-std::string writeReplacing(const std::string& fileName, const std::string& text)
-{
-  const std::string temporary = fileName + ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out)
-    {
-      return "cannot create '" + temporary + "': " + std::strerror(errno);
-    }
-    out.write(text.data(), static_cast<std::streamsize>(text.size()));
-    out.close();
-    if (!out)
-    {
-      std::remove(temporary.c_str());
-      return "cannot write '" + temporary + "' (disk full?)";
-    }
-  }
-  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
-  {
-    const std::string reason = std::strerror(errno);
-    std::remove(temporary.c_str());
-    return "cannot replace '" + fileName + "': " + reason;
-  }
-  return std::string();
 }
 
 } // namespace
@@ -159,10 +127,13 @@ void vtkDevelopabilityPatternWriter::WriteData()
     this->SetErrorCode(vtkErrorCode::UnknownError);
     return;
   }
-  const std::string failure = writeReplacing(this->FileName, text.str());
-  if (!failure.empty())
+  try
   {
-    vtkErrorMacro(<< failure);
+    developability::writeFileAtomically(this->FileName, text.str());
+  }
+  catch (const std::exception& error)
+  {
+    vtkErrorMacro(<< error.what());
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
     return;
   }

@@ -3,14 +3,17 @@
 
 #include "CommandLine.h"
 
+#include "developability/io/MeshFileCheck.h"
+#include "developability/io/OutputFile.h"
+
 #include "vtkAlgorithm.h"
+#include "vtkCellArray.h"
+#include "vtkPointData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkOBJReader.h"
-#include "vtkOBJWriter.h"
 #include "vtkPLYReader.h"
-#include "vtkPLYWriter.h"
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
@@ -19,6 +22,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
@@ -422,11 +427,39 @@ vtkSmartPointer<Reader> makeReader(const std::string& path)
 
 vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
 {
-  if (!std::ifstream(path).good())
+  std::ifstream file(path, std::ios::binary);
+  if (!file.good())
   {
     throw RunError{ "cannot open input file '" + path + "'" };
   }
   const std::string extension = lowerExtension(path);
+  // PLY, STL and OBJ files are checked before VTK's readers trust their counts and indices.
+  if (extension == ".ply" || extension == ".stl" || extension == ".obj")
+  {
+    std::string content;
+    file.seekg(0, std::ios::end);
+    const std::streamoff size = file.tellg();
+    file.seekg(0, std::ios::beg);
+    if (size < 0)
+    {
+      throw RunError{ "cannot read input file '" + path + "'" };
+    }
+    content.resize(static_cast<size_t>(size));
+    if (!file.read(content.data(), size))
+    {
+      throw RunError{ "cannot read input file '" + path + "'" };
+    }
+    try
+    {
+      extension == ".ply"   ? developability::checkPlyFile(content, path)
+        : extension == ".stl" ? developability::checkStlFile(content, path)
+                              : developability::checkObjFile(content, path);
+    }
+    catch (const std::exception& error)
+    {
+      throw RunError{ error.what() };
+    }
+  }
   vtkSmartPointer<vtkAlgorithm> reader;
   if (extension == ".obj")
   {
@@ -467,14 +500,23 @@ vtkSmartPointer<vtkPolyData> readSurface(const std::string& path)
   {
     throw RunError{ "'" + path + "' contains no surface mesh" };
   }
+  if (surface->GetNumberOfPolys() + surface->GetNumberOfStrips() == 0)
+  {
+    throw RunError{ "'" + path + "' has " + std::to_string(surface->GetNumberOfPoints()) +
+      " points but no polygons: every command needs a surface of triangles or polygons" };
+  }
   return surface;
 }
 
-/// Runs @p writer (a vtkWriter or vtkXMLWriter) and turns failures into RunError.
-template <class Writer>
-void runWriter(Writer* writer, vtkPolyData* surface, const std::string& path)
+namespace
 {
-  writer->SetFileName(path.c_str());
+
+/// Runs @p writer (a vtkXMLPolyDataWriter) on @p surface into a string; its
+/// failures are RunErrors naming @p path.
+template <class Writer>
+std::string writeToString(Writer* writer, vtkPolyData* surface, const std::string& path)
+{
+  writer->WriteToOutputStringOn();
   writer->SetInputData(surface);
   MessageCollector messages;
   messages.observe(writer, false);
@@ -484,34 +526,229 @@ void runWriter(Writer* writer, vtkPolyData* surface, const std::string& path)
     throw RunError{ "cannot write '" + path + "'" +
       (messages.errors().empty() ? std::string() : ": " + messages.errors().front()) };
   }
+  return writer->GetOutputString();
 }
+
+/// @p surface as Wavefront OBJ text: its points (round-trip precision), texture coordinates and
+/// normals when it has them, its polygons and lines (1-based indices).
+std::string objText(vtkPolyData* surface)
+{
+  std::ostringstream text;
+  text.precision(17);
+  text << "# written by developability\n";
+  const vtkIdType points = surface->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < points; ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    text << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+  }
+  vtkDataArray* textureCoordinates = surface->GetPointData()->GetTCoords();
+  if (textureCoordinates && textureCoordinates->GetNumberOfComponents() < 2)
+  {
+    textureCoordinates = nullptr;
+  }
+  vtkDataArray* normals = surface->GetPointData()->GetNormals();
+  for (vtkIdType i = 0; textureCoordinates && i < points; ++i)
+  {
+    text << "vt " << textureCoordinates->GetComponent(i, 0) << " "
+         << textureCoordinates->GetComponent(i, 1) << "\n";
+  }
+  for (vtkIdType i = 0; normals && i < points; ++i)
+  {
+    const double* n = normals->GetTuple3(i);
+    text << "vn " << n[0] << " " << n[1] << " " << n[2] << "\n";
+  }
+  auto corner = [&](vtkIdType id)
+  {
+    const std::string index = std::to_string(id + 1);
+    return normals ? index + "/" + (textureCoordinates ? index : "") + "/" + index
+      : textureCoordinates ? index + "/" + index
+                           : index;
+  };
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  vtkCellArray* polys = surface->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    text << "f";
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      text << " " << corner(ids[k]);
+    }
+    text << "\n";
+  }
+  vtkCellArray* lines = surface->GetLines();
+  for (lines->InitTraversal(); lines->GetNextCell(count, ids);)
+  {
+    text << "l";
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      text << " " << ids[k] + 1;
+    }
+    text << "\n";
+  }
+  return text.str();
+}
+
+/// Appends the little-endian bytes of @p value to @p bytes.
+/// Whether this machine stores numbers little-endian.
+bool littleEndianHost()
+{
+  const std::uint16_t one = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
+}
+
+template <class T>
+void appendLittleEndian(std::string& bytes, T value)
+{
+  unsigned char raw[sizeof(T)];
+  std::memcpy(raw, &value, sizeof(T));
+  if (!littleEndianHost())
+  {
+    std::reverse(raw, raw + sizeof(T));
+  }
+  bytes.append(reinterpret_cast<const char*>(raw), sizeof(T));
+}
+
+/// @p surface as binary little-endian PLY: its points (float x y z, as VTK's PLY writer), normals
+/// (nx ny nz) and texture coordinates (u v) when it has them, and its polygons. A polygon of more
+/// than 255 corners (a PLY list count is one byte here) is a RunError naming @p path.
+std::string plyBytes(vtkPolyData* surface, const std::string& path)
+{
+  const vtkIdType points = surface->GetNumberOfPoints();
+  vtkDataArray* textureCoordinates = surface->GetPointData()->GetTCoords();
+  if (textureCoordinates && textureCoordinates->GetNumberOfComponents() < 2)
+  {
+    textureCoordinates = nullptr;
+  }
+  vtkDataArray* normals = surface->GetPointData()->GetNormals();
+  vtkCellArray* polys = surface->GetPolys();
+  std::ostringstream header;
+  header << "ply\nformat binary_little_endian 1.0\ncomment written by developability\n"
+         << "element vertex " << points << "\nproperty float x\nproperty float y\n"
+         << "property float z\n";
+  if (normals)
+  {
+    header << "property float nx\nproperty float ny\nproperty float nz\n";
+  }
+  if (textureCoordinates)
+  {
+    header << "property float u\nproperty float v\n";
+  }
+  header << "element face " << polys->GetNumberOfCells()
+         << "\nproperty list uchar int vertex_indices\nend_header\n";
+  std::string bytes = header.str();
+  for (vtkIdType i = 0; i < points; ++i)
+  {
+    double p[3];
+    surface->GetPoint(i, p);
+    for (double x : p)
+    {
+      appendLittleEndian(bytes, static_cast<float>(x));
+    }
+    for (int c = 0; normals && c < 3; ++c)
+    {
+      appendLittleEndian(bytes, static_cast<float>(normals->GetComponent(i, c)));
+    }
+    for (int c = 0; textureCoordinates && c < 2; ++c)
+    {
+      appendLittleEndian(bytes, static_cast<float>(textureCoordinates->GetComponent(i, c)));
+    }
+  }
+  vtkIdType count = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  {
+    if (count > 255)
+    {
+      throw RunError{ "cannot write '" + path + "': a polygon has " + std::to_string(count) +
+        " corners, more than PLY's 255 here (write .vtp)" };
+    }
+    bytes.push_back(static_cast<char>(static_cast<unsigned char>(count)));
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      appendLittleEndian(bytes, static_cast<std::int32_t>(ids[k]));
+    }
+  }
+  return bytes;
+}
+
+/// Writes @p bytes to @p path all or nothing (developability::writeFileAtomically); failures are
+/// RunErrors.
+void writeBytes(const std::string& path, const std::string& bytes)
+{
+  try
+  {
+    developability::writeFileAtomically(path, bytes);
+  }
+  catch (const std::exception& error)
+  {
+    throw RunError{ error.what() };
+  }
+}
+
+} // namespace
 
 void writeSurface(vtkPolyData* surface, const std::string& path)
 {
+  // The file is made in memory first and written all or nothing: VTK's writers neither report a
+  // full disk nor remove what they wrote before it (the XML writer even crashes on one).
   const std::string extension = lowerExtension(path);
+  std::string bytes;
   if (extension == ".vtp")
   {
     vtkNew<vtkXMLPolyDataWriter> writer;
     // Inline base64 rather than the default appended block: Debian 12's expat (2.5.0+deb12u5,
     // with reparse deferral) makes VTK's XML readers fail on appended data of more than a few kB.
     writer->SetDataModeToBinary();
-    runWriter(writer.Get(), surface, path);
+    bytes = writeToString(writer.Get(), surface, path);
   }
   else if (extension == ".obj")
   {
-    vtkNew<vtkOBJWriter> writer;
-    runWriter(writer.Get(), surface, path);
+    bytes = objText(surface);
   }
   else if (extension == ".ply")
   {
-    vtkNew<vtkPLYWriter> writer;
-    writer->SetFileTypeToBinary();
-    runWriter(writer.Get(), surface, path);
+    bytes = plyBytes(surface, path);
   }
   else
   {
     throw RunError{ "unsupported output format '" + extension + "' of '" + path +
       "' (supported: .vtp .obj .ply)" };
+  }
+  writeBytes(path, bytes);
+}
+
+void checkOutputFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs)
+{
+  auto describe = [](const NamedFile& file)
+  { return file.role + " '" + file.path + "'"; };
+  for (size_t k = 0; k < outputs.size(); ++k)
+  {
+    const NamedFile& output = outputs[k];
+    if (output.path.empty())
+    {
+      continue;
+    }
+    for (const NamedFile& input : inputs)
+    {
+      if (!input.path.empty() && developability::sameFile(output.path, input.path))
+      {
+        throw UsageError{ describe(output) + " is " + describe(input) +
+          ": an output never overwrites an input (choose another name)" };
+      }
+    }
+    for (size_t j = 0; j < k; ++j)
+    {
+      if (!outputs[j].path.empty() && developability::sameFile(output.path, outputs[j].path))
+      {
+        throw UsageError{ describe(output) + " and " + describe(outputs[j]) +
+          " are the same file: one would overwrite the other (choose another name)" };
+      }
+    }
   }
 }
 
@@ -573,8 +810,12 @@ double updateFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char
 
 /// Reads the input, runs @p filter on it (updateFilter()) and writes the output. Returns the wall
 /// time of the filter in seconds.
-double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label)
+double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label,
+  const std::vector<NamedFile>& otherOutputs)
 {
+  std::vector<NamedFile> outputs{ { "the output (-o)", common.output } };
+  outputs.insert(outputs.end(), otherOutputs.begin(), otherOutputs.end());
+  checkOutputFiles({ { "INPUT", common.input } }, outputs);
   vtkSmartPointer<vtkPolyData> surface = readSurface(common.input);
   const double seconds = updateFilter(filter, surface, label, common.quiet);
   if (!common.output.empty())
@@ -587,13 +828,7 @@ double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, co
 /// Writes @p text to @p path; a file that cannot be written is a RunError.
 void writeTextFile(const std::string& path, const std::string& text)
 {
-  std::ofstream file(path);
-  file << text;
-  file.close();
-  if (!file)
-  {
-    throw RunError{ "cannot write '" + path + "'" };
-  }
+  writeBytes(path, text);
 }
 
 /// The metrics of @p design (against @p reference, may be null), errors as RunError naming

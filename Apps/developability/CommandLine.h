@@ -186,6 +186,18 @@ vtkSmartPointer<vtkPolyData> readSurface(const std::string& path);
 /// Writes @p surface to @p path by its extension (.vtp .obj .ply); failures are RunErrors.
 void writeSurface(vtkPolyData* surface, const std::string& path);
 
+/// A file a command reads or writes, and what it is to the user ("INPUT", "the seams file", ...).
+struct NamedFile
+{
+  std::string role;
+  std::string path;
+};
+
+/// Refuses (UsageError) an output of @p outputs that is one of @p inputs or another output (the
+/// same file, whatever the spelling of its path or the links to it), naming both; entries with
+/// an empty path are ignored. Called before any computing, so that nothing is lost.
+void checkOutputFiles(const std::vector<NamedFile>& inputs, const std::vector<NamedFile>& outputs);
+
 /// The integer @p text of @p option, in [@p lo, @p hi]; otherwise a UsageError.
 int parseInteger(const std::string& option, const std::string& text, long lo, long hi);
 
@@ -292,9 +304,11 @@ CommonArguments parseArguments(const std::string& command,
 double updateFilter(
   vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char* label, bool quiet);
 
-/// Reads the input, runs @p filter on it (updateFilter()) and writes the output. Returns the wall
-/// time of the filter in seconds.
-double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label);
+/// Checks the outputs (-o and @p otherOutputs, the files the command writes beside it) against
+/// INPUT and each other (checkOutputFiles()), reads the input, runs @p filter on it
+/// (updateFilter()) and writes the output. Returns the wall time of the filter in seconds.
+double runFilter(vtkPolyDataAlgorithm* filter, const CommonArguments& common, const char* label,
+  const std::vector<NamedFile>& otherOutputs = {});
 
 /// Writes @p text to @p path; a file that cannot be written is a RunError.
 void writeTextFile(const std::string& path, const std::string& text);

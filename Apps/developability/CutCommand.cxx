@@ -43,8 +43,8 @@ int runCut(const std::vector<std::string>& arguments)
   {
     throw UsageError{ "--length-weight and --ruling-weight may not both be 0" };
   }
-  const double seconds = runFilter(cut, common, "cut");
   const std::string seamsFile = common.output.empty() ? std::string() : seamsPath(common.output);
+  const double seconds = runFilter(cut, common, "cut", { { "the seams file", seamsFile } });
   if (!seamsFile.empty())
   {
     writeSurface(cut->GetOutput(1), seamsFile);

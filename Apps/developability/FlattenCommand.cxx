@@ -179,14 +179,6 @@ int runFlatten(const std::vector<std::string>& arguments)
   {
     throw UsageError{ "--tab-width sets the width of the glue tabs: it needs --glue-tabs" };
   }
-  for (const std::string& file : { svgFile, dxfFile })
-  {
-    if (!file.empty() && (file == common.input || file == common.output))
-    {
-      throw UsageError{ "the cutting pattern '" + file + "' would overwrite " +
-        (file == common.input ? "INPUT" : "the output") };
-    }
-  }
   if (!svgFile.empty() && lowerExtension(svgFile) != ".svg")
   {
     throw UsageError{ "--svg FILE must end in .svg, got '" + svgFile + "'" };
@@ -195,7 +187,10 @@ int runFlatten(const std::vector<std::string>& arguments)
   {
     throw UsageError{ "--dxf FILE must end in .dxf, got '" + dxfFile + "'" };
   }
-  const double seconds = runFilter(flatten, common, "flatten");
+  const std::string layoutFile = common.output.empty() ? std::string() : layoutPath(common.output);
+  const double seconds = runFilter(flatten, common, "flatten",
+    { { "the layout file", layoutFile }, { "the SVG (--svg)", svgFile },
+      { "the DXF (--dxf)", dxfFile } });
   vtkPolyData* result = flatten->GetOutput(0);
   // A missing RulingDirection stops here, before anything is written.
   if (patternOptions.scoreLines &&
@@ -205,7 +200,6 @@ int runFlatten(const std::vector<std::string>& arguments)
       vtkDevelopabilityArrayNames::RulingDirection +
       ", which INPUT lacks: flatten the output of `developability flow` (or of `cut` after it)" };
   }
-  const std::string layoutFile = common.output.empty() ? std::string() : layoutPath(common.output);
   if (!layoutFile.empty())
   {
     writeSurface(flatten->GetOutput(1), layoutFile);

@@ -50,6 +50,8 @@ int runMetrics(const std::vector<std::string>& arguments)
   {
     throw UsageError{ "metrics needs an INPUT mesh" };
   }
+  checkOutputFiles({ { "INPUT", meshes[0] }, { "REFERENCE", meshes.size() > 1 ? meshes[1] : "" } },
+    { { "the metrics JSON (--metrics-json)", jsonFile } });
   vtkSmartPointer<vtkPolyData> design = readSurface(meshes[0]);
   vtkSmartPointer<vtkPolyData> reference = meshes.size() > 1 ? readSurface(meshes[1]) : nullptr;
   const std::vector<developability::MetricEntry> entries =

@@ -141,6 +141,13 @@ int runPipeline(const std::vector<std::string>& arguments)
   const std::string dxfFile = inDir("pattern.dxf");
   const std::string rulingsFile = inDir("rulings.vtp");
   const std::string jsonFile = inDir("metrics.json");
+  std::vector<NamedFile> outputs;
+  for (const std::string& file : { flowFile, cutFile, seamsFile, flatFile, layoutFile, svgFile,
+         dxfFile, rulingsFile, jsonFile })
+  {
+    outputs.push_back({ "the output", file });
+  }
+  checkOutputFiles({ { "INPUT", common.input } }, outputs);
   auto print = [&common](const std::string& line)
   {
     if (!common.quiet)

@@ -34,7 +34,7 @@ EXPECTED = {
     "random_bytes": dict.fromkeys(
         ("flow", "cut", "flatten"), (EITHER, ["cannot read", "contains no surface mesh"])),
     "out_of_range_index": dict.fromkeys(
-        ("flow", "cut", "flatten"), (REFUSED, ["1 face index out of range"])),
+        ("flow", "cut", "flatten"), (REFUSED, ["names vertex 7; the file has 4", "1 face index out of range"])),
     # vtkOBJReader (ParaView's VTK 9.2) reads "nan" as 0: the mesh that arrives is finite.
     "nan_coordinates": {"flow": (EITHER, ["NaN"]), "cut": (EITHER, ["NaN"]),
                         "flatten": (REFUSED, ["NaN", DISK])},

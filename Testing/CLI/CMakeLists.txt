@@ -20,3 +20,7 @@ add_test(NAME CLI.DevelopableInputs
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopableInputs.sh" $<TARGET_FILE:developability>
     "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work-developable")
 set_tests_properties(CLI.DevelopableInputs PROPERTIES TIMEOUT 300)
+add_test(NAME CLI.FileSafety
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/TestFileSafety.sh" $<TARGET_FILE:developability>
+    "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work-files")
+set_tests_properties(CLI.FileSafety PROPERTIES TIMEOUT 300)

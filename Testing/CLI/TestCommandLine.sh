@@ -541,7 +541,7 @@ expect_status 2 "flatten negative size" "$cli" flatten "$work/two-squares.obj" -
 expect_status 2 "flatten svg not .svg" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.dxf"
 expect_status 2 "flatten dxf not .dxf" "$cli" flatten "$work/two-squares.obj" --dxf "$work/x.svg"
 expect_status 2 "flatten pattern over input" "$cli" flatten "$work/two-squares.obj" --svg "$work/two-squares.obj"
-grep -q "would overwrite INPUT" "$work/stderr" || fail "flatten: --svg naming INPUT not refused: $(cat "$work/stderr")"
+grep -q "must end in .svg" "$work/stderr" || fail "flatten: --svg naming INPUT not refused: $(cat "$work/stderr")"
 expect_status 2 "flatten glue tabs without svg" "$cli" flatten "$work/two-squares.obj" --glue-tabs
 grep -q -- "--glue-tabs.* need --svg" "$work/stderr" || fail "flatten: --glue-tabs without --svg not explained: $(cat "$work/stderr")"
 expect_status 2 "flatten negative tab width" "$cli" flatten "$work/two-squares.obj" --svg "$work/x.svg" --glue-tabs --tab-width -1

@@ -7,6 +7,7 @@ add_executable(DevelopabilityCoreTests
   TestDevelopabilityFlow.cpp
   TestEnergyAssembly.cpp
   TestEvaluateDevelopability.cpp
+  TestFileIO.cpp
   TestFlatten.cpp
   TestHalfedgeMesh.cpp
   TestIntrinsicEnergy.cpp

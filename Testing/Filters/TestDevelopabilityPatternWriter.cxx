@@ -225,7 +225,7 @@ TEST(DevelopabilityPatternWriter, FailuresAreReportedAndLeaveAnExistingFileAsItW
   messages.Errors.clear();
   writer->SetFileName((TemporaryPath("no-such-directory") + "/pattern.svg").c_str());
   EXPECT_EQ(writer->Write(), 0);
-  EXPECT_TRUE(messages.ErrorContains("cannot create"));
+  EXPECT_TRUE(messages.ErrorContains("No such file or directory"));
   std::remove(path.c_str());
 }
 

@@ -40,4 +40,14 @@ public:
   }
 };
 
+/// A file could not be read or written (no permission, a full disk, a missing directory).
+class FileError : public std::runtime_error
+{
+public:
+  explicit FileError(const std::string& what)
+    : std::runtime_error(what)
+  {
+  }
+};
+
 } // namespace developability
