@@ -121,6 +121,13 @@ int vtkDevelopabilityAlgorithm::ExecuteOnWholeSurface(
       }
       surface = whole.surface;
     }
+    if (surface->GetNumberOfPoints() > 0 && surface->GetNumberOfCells() == 0)
+    {
+      vtkWarningMacro("The input has " << surface->GetNumberOfPoints()
+                                       << " points but no polygons: the output is empty ("
+                                       << this->FilterLabel
+                                       << " needs a surface of triangles or polygons).");
+    }
     if (surface->GetNumberOfPoints() == 0 || surface->GetNumberOfCells() == 0)
     {
       return 1; // empty input gives empty outputs
@@ -192,6 +199,27 @@ vtkDevelopabilityAlgorithmInternals::ExtractSurface(
     vtkWarningWithObjectMacro(self,
       "Ignoring " << source.ignoredVertexCells << " vertex cells and " << source.ignoredLineCells
                   << " line cells: " << self->SurfacesOnlyMessage << ".");
+  }
+  if (source.mesh.empty() && source.ignoredVertexCells + source.ignoredLineCells == 0)
+  {
+    vtkWarningWithObjectMacro(self,
+      "The input has " << input->GetNumberOfPoints()
+                       << " points but no polygons: the output is empty (" << self->FilterLabel
+                       << " needs a surface of triangles or polygons).");
+  }
+  const vtkDevelopabilityMeshConversion::TriangulationReport& triangulation = source.triangulation;
+  if (triangulation.fans > 0)
+  {
+    vtkWarningWithObjectMacro(self,
+      << triangulation.fans << " of the " << triangulation.polygons
+      << " polygons triangulated cross themselves on their best-fit plane (or have collinear "
+         "corners): each became a fan of triangles from its corner with the shortest diagonals.");
+  }
+  if (triangulation.repeatedCorners > 0)
+  {
+    vtkWarningWithObjectMacro(self,
+      << triangulation.repeatedCorners
+      << " polygons repeat a corner next to itself: each repeat was read as one corner.");
   }
   return source;
 }

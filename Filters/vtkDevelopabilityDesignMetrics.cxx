@@ -1,5 +1,7 @@
 #include "vtkDevelopabilityDesignMetrics.h"
 
+#include "vtkDevelopabilityMeshConversion.h"
+
 #include "vtkDevelopabilityArrayNames.h"
 
 #include "developability/energy/Energy.h"
@@ -15,7 +17,6 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkTriangleFilter.h"
 
 #include <algorithm>
 #include <array>
@@ -35,13 +36,7 @@ namespace
 /// line cells dropped).
 vtkSmartPointer<vtkPolyData> triangulate(vtkPolyData* surface)
 {
-  vtkNew<vtkTriangleFilter> triangles;
-  triangles->SetInputData(surface);
-  triangles->PassVertsOff();
-  triangles->PassLinesOff();
-  triangles->Update();
-  vtkSmartPointer<vtkPolyData> result = triangles->GetOutput();
-  return result;
+  return vtkDevelopabilityMeshConversion::triangulatePolygons(surface);
 }
 
 /// The triangles of @p triangulated as a TriangleMesh (double-precision points, all of them).

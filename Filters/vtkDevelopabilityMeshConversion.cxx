@@ -3,6 +3,7 @@
 #include "vtkDevelopabilityArrayNames.h"
 
 #include "developability/Errors.h"
+#include "developability/mesh/PolygonTriangulation.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -15,7 +16,6 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkTriangleFilter.h"
 
 #include <array>
 #include <cmath>
@@ -25,64 +25,131 @@
 namespace vtkDevelopabilityMeshConversion
 {
 
-namespace
+vtkSmartPointer<vtkPolyData> triangulatePolygons(vtkPolyData* input, TriangulationReport* report)
 {
-bool allPolygonsAreTriangles(vtkPolyData* input)
-{
-  vtkCellArray* polys = input->GetPolys();
-  if (input->GetNumberOfStrips() > 0)
+  TriangulationReport counts;
+  auto surface = vtkSmartPointer<vtkPolyData>::New();
+  surface->SetPoints(input->GetPoints());
+  surface->GetPointData()->PassData(input->GetPointData());
+  const vtkIdType nPoints = input->GetNumberOfPoints();
+  Eigen::MatrixX3d points(nPoints, 3);
+  for (vtkIdType p = 0; p < nPoints; ++p)
   {
-    return false;
+    double x[3];
+    input->GetPoint(p, x);
+    points.row(p) << x[0], x[1], x[2];
   }
+  vtkNew<vtkCellArray> triangles;
+  // The triangles' source cells (cell data order: verts, lines, polys, strips).
+  std::vector<vtkIdType> sourceCell;
+  triangles->AllocateEstimate(input->GetNumberOfPolys(), 3);
+  auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType cell)
+  {
+    const vtkIdType ids[3] = { a, b, c };
+    triangles->InsertNextCell(3, ids);
+    sourceCell.push_back(cell);
+  };
+  const vtkIdType firstPoly = input->GetNumberOfVerts() + input->GetNumberOfLines();
   vtkIdType count = 0;
   const vtkIdType* ids = nullptr;
-  for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+  vtkIdType polygon = 0;
+  vtkCellArray* polys = input->GetPolys();
+  std::vector<developability::Index> corners;
+  for (polys->InitTraversal(); polys->GetNextCell(count, ids); ++polygon)
   {
-    if (count != 3)
+    const vtkIdType cell = firstPoly + polygon;
+    if (count == 3)
     {
-      return false;
+      addTriangle(ids[0], ids[1], ids[2], cell);
+      continue;
+    }
+    corners.clear();
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      if (ids[k] < 0 || ids[k] >= nPoints)
+      {
+        throw developability::InvalidInputError("polygon " + std::to_string(polygon) +
+          " (cell " + std::to_string(cell) + ") names point " + std::to_string(ids[k]) + " of " +
+          std::to_string(nPoints));
+      }
+      if (k == 0 || ids[k] != ids[k - 1])
+      {
+        corners.push_back(static_cast<developability::Index>(ids[k]));
+      }
+    }
+    while (corners.size() > 1 && corners.front() == corners.back())
+    {
+      corners.pop_back();
+    }
+    if (static_cast<vtkIdType>(corners.size()) < count)
+    {
+      ++counts.repeatedCorners;
+    }
+    try
+    {
+      developability::PolygonTriangulationMethod method;
+      for (const auto& t : developability::polygonTriangles(points, corners, &method))
+      {
+        addTriangle(t[0], t[1], t[2], cell);
+      }
+      counts.polygons += corners.size() > 3;
+      counts.fans += method == developability::PolygonTriangulationMethod::Fan;
+    }
+    catch (const developability::InvalidInputError& error)
+    {
+      throw developability::InvalidInputError("polygon " + std::to_string(polygon) + " (cell " +
+        std::to_string(cell) + ", " + std::to_string(count) + " corners) cannot be triangulated: " +
+        error.what());
     }
   }
-  return true;
+  const vtkIdType firstStrip = firstPoly + input->GetNumberOfPolys();
+  vtkIdType strip = 0;
+  vtkCellArray* strips = input->GetStrips();
+  for (strips->InitTraversal(); strips->GetNextCell(count, ids); ++strip)
+  {
+    for (vtkIdType k = 0; k + 2 < count; ++k)
+    {
+      const vtkIdType a = ids[k];
+      const vtkIdType b = ids[k + 1];
+      const vtkIdType c = ids[k + 2];
+      if (a == b || b == c || a == c)
+      {
+        continue;
+      }
+      if (k % 2 == 0)
+      {
+        addTriangle(a, b, c, firstStrip + strip);
+      }
+      else
+      {
+        addTriangle(b, a, c, firstStrip + strip);
+      }
+      ++counts.stripTriangles;
+    }
+  }
+  surface->SetPolys(triangles);
+  vtkCellData* inCD = input->GetCellData();
+  vtkCellData* outCD = surface->GetCellData();
+  const vtkIdType nTriangles = static_cast<vtkIdType>(sourceCell.size());
+  outCD->CopyAllocate(inCD, nTriangles);
+  for (vtkIdType t = 0; t < nTriangles; ++t)
+  {
+    outCD->CopyData(inCD, sourceCell[t], t);
+  }
+  if (report)
+  {
+    *report = counts;
+  }
+  return surface;
 }
-} // namespace
 
 TriangleMeshInput extractTriangleMesh(vtkPolyData* input, bool mergeCoincidentPoints)
 {
   TriangleMeshInput result;
   result.ignoredVertexCells = input->GetNumberOfVerts();
   result.ignoredLineCells = input->GetNumberOfLines();
-
   // Triangles only: polygons and strips triangulated, vertex and line cells left out.
-  vtkNew<vtkPolyData> surface;
-  surface->SetPoints(input->GetPoints());
-  surface->GetPointData()->PassData(input->GetPointData());
-  if (allPolygonsAreTriangles(input))
-  {
-    surface->SetPolys(input->GetPolys());
-    // Cell data of a vtkPolyData are ordered verts, lines, polys, strips: take the polys' block.
-    vtkCellData* inCD = input->GetCellData();
-    vtkCellData* outCD = surface->GetCellData();
-    const vtkIdType first = input->GetNumberOfVerts() + input->GetNumberOfLines();
-    const vtkIdType nPolys = input->GetNumberOfPolys();
-    outCD->CopyAllocate(inCD, nPolys);
-    for (vtkIdType c = 0; c < nPolys; ++c)
-    {
-      outCD->CopyData(inCD, first + c, c);
-    }
-    result.triangles = surface;
-  }
-  else
-  {
-    vtkNew<vtkPolyData> shallow;
-    shallow->ShallowCopy(input);
-    vtkNew<vtkTriangleFilter> triangulate;
-    triangulate->SetInputData(shallow);
-    triangulate->PassVertsOff();
-    triangulate->PassLinesOff();
-    triangulate->Update();
-    result.triangles = triangulate->GetOutput();
-  }
+  result.triangles = triangulatePolygons(input, &result.triangulation);
 
   vtkPolyData* triangles = result.triangles;
   const vtkIdType nPoints = triangles->GetNumberOfPoints();

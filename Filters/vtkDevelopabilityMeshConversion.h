@@ -21,6 +21,15 @@ class vtkPolyData;
 namespace vtkDevelopabilityMeshConversion
 {
 
+/// What triangulatePolygons() did to the polygons of its input.
+struct TriangulationReport
+{
+  vtkIdType polygons = 0;          ///< polygons of more than 3 corners triangulated
+  vtkIdType fans = 0;              ///< of these, polygons whose projection allowed no ear clipping
+  vtkIdType repeatedCorners = 0;   ///< polygons with a corner repeated next to itself (read once)
+  vtkIdType stripTriangles = 0;    ///< triangles of triangle strips
+};
+
 /// A vtkPolyData's surface as a TriangleMesh, with what is needed to map attributes back.
 struct TriangleMeshInput
 {
@@ -32,10 +41,22 @@ struct TriangleMeshInput
   std::vector<vtkIdType> meshToInputPoint;
   vtkIdType ignoredVertexCells = 0;
   vtkIdType ignoredLineCells = 0;
+  TriangulationReport triangulation; ///< what the triangulation of the polygons did
   vtkIdType mergedPoints = 0;
 };
 
-/// Triangulates polygons and strips of @p input (vtkTriangleFilter), ignores vertex and line cells
+/// The polygons and strips of @p input as triangles: its points and point data shared, each
+/// triangle with the cell data of its cell; vertex and line cells left out. A triangle stays as it
+/// is (repeated corners included: validation reports them); a polygon of n > 3 corners becomes
+/// n - 2 triangles (developability::polygonTriangles()) after a corner repeated next to itself is
+/// read once; a strip of n points gives its n - 2 triangles, alternately reoriented, less those
+/// that repeat a point (the strip's joints). Throws developability::InvalidInputError naming the
+/// polygon (its cell id) for a polygon that uses a point twice apart, or has fewer than 3 corners.
+/// Never modifies @p input.
+vtkSmartPointer<vtkPolyData> triangulatePolygons(
+  vtkPolyData* input, TriangulationReport* report = nullptr);
+
+/// Triangulates polygons and strips of @p input (triangulatePolygons()), ignores vertex and line cells
 /// (counted), copies the points in double precision and, if @p mergeCoincidentPoints, merges
 /// points with identical coordinates (stable: a clean mesh keeps its point order).
 /// Never modifies @p input. Throws developability::InvalidInputError on unconvertible input.

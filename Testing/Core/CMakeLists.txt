@@ -14,6 +14,7 @@ add_executable(DevelopabilityCoreTests
   TestMeshGeometry.cpp
   TestOptimizer.cpp
   TestParameters.cpp
+  TestPolygonTriangulation.cpp
   TestProceduralMeshes.cpp
   TestRegressions.cpp
   TestRemeshing.cpp

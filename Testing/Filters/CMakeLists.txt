@@ -7,15 +7,17 @@ add_executable(DevelopabilityFilterTests
   TestDevelopabilityPatternWriter.cxx
   TestDevelopabilityRulingsFilter.cxx
   TestDevelopabilitySeamCutFilter.cxx
-  TestDevelopabilitySubdivideFilter.cxx)
+  TestDevelopabilitySubdivideFilter.cxx
+  TestMeshConversion.cxx)
 target_link_libraries(DevelopabilityFilterTests PRIVATE
   Developability::Filters Developability::Core GTest::gtest_main
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::FiltersCore VTK::FiltersSources
-  VTK::IOCore)
+  VTK::IOCore VTK::IOGeometry)
 target_compile_options(DevelopabilityFilterTests PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 gtest_discover_tests(DevelopabilityFilterTests TEST_PREFIX "Filters." DISCOVERY_TIMEOUT 60)
 target_compile_definitions(DevelopabilityFilterTests PRIVATE
-  DEVELOPABILITY_PLUGIN_XML="${PROJECT_SOURCE_DIR}/Plugin/Developability.xml")
+  DEVELOPABILITY_PLUGIN_XML="${PROJECT_SOURCE_DIR}/Plugin/Developability.xml"
+  DEVELOPABILITY_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # One source for every parameter: the Core's table against the filters, the plugin XML and the CLI.
 add_executable(DevelopabilityParameterSourcesTests TestParameterSources.cxx)
