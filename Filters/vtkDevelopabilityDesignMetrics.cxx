@@ -195,10 +195,25 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
     {
       throw std::runtime_error("the reference has no triangles");
     }
+    // Validated like every input: NaN/Inf points or triangles beyond double precision would make
+    // every distance meaningless (or trip VTK's locator).
+    const MeshValidationReport referenceReport =
+      validateTriangleMesh(mergeCoincidentVertices(toTriangleMesh(surface)).mesh);
+    if (!referenceReport.isValid())
+    {
+      throw std::runtime_error("the reference, its coincident points merged, is not a valid "
+                               "surface: " +
+        referenceReport.describe());
+    }
     double bounds[6];
     surface->GetBounds(bounds);
-    const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) +
-      std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
+    const double diagonal =
+      std::hypot(bounds[1] - bounds[0], std::hypot(bounds[3] - bounds[2], bounds[5] - bounds[4]));
+    if (!std::isfinite(diagonal))
+    {
+      throw std::runtime_error("the reference's bounding-box diagonal is beyond double precision "
+                               "(rescale it)");
+    }
     if (!(diagonal > 0.0))
     {
       throw std::runtime_error("the reference has a zero bounding-box diagonal");

@@ -19,7 +19,9 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
@@ -96,9 +98,19 @@ vtkSmartPointer<vtkPolyData> buildFlattenedMesh(const conversion::TriangleMeshIn
       originalIds[p] = source.meshToInputPoint[result.originalVertex[p]];
       outPD->CopyData(inPD, originalIds[p], p);
     }
-    // The copies map back to the input (a cut mesh's own vtkOriginalPointIds were just copied).
+    // The copies map back to the 3D points (a cut mesh's own vtkOriginalPointIds were just
+    // copied). Without that array the points of the input at one position are one 3D point (the
+    // two sides of a seam of a cut read from .ply or .obj): its id is the first such input
+    // point's, so that the seams of the cutting pattern are found as they would be by position.
     if (!inPD->GetArray(names::vtkOriginalPointIds))
     {
+      std::map<std::array<double, 3>, vtkIdType> firstAtPosition;
+      for (vtkIdType& id : originalIds)
+      {
+        std::array<double, 3> x;
+        input->GetPoint(id, x.data());
+        id = firstAtPosition.emplace(x, id).first->second;
+      }
       conversion::setPointIdArray(mesh, names::vtkOriginalPointIds, originalIds);
     }
   }

@@ -167,6 +167,25 @@ expect_message "points-only REFERENCE to metrics" "has 3 points but no polygons"
 expect_status 1 "points-only input to pipeline" "$cli" pipeline "$work/points.obj" -q --output-dir "$work/P"
 expect_message "points-only input to pipeline" "has 3 points but no polygons"
 
+# --- A cut read back from .ply (no vtkOriginalPointIds) keeps its seams: found by position -------
+"$cli" flow "$source_dir/Data/bumpy_icosphere.obj" -q --maximum-iterations 30 -o "$work/bumpy-flow.vtp" || fail "flow of the bumpy icosphere"
+"$cli" cut "$work/bumpy-flow.vtp" -q -o "$work/bumpy-cut.vtp" || fail "cut -o .vtp"
+"$cli" cut "$work/bumpy-flow.vtp" -q -o "$work/bumpy-cut.ply" || fail "cut -o .ply"
+pairs_of() { sed -n 's/.* \([0-9]*\) seam label pairs.* \([0-9]*\) glue tabs.*/\1 \2/p' "$work/stdout"; }
+expect_status 0 "flatten of the .vtp cut" "$cli" flatten "$work/bumpy-cut.vtp" --svg "$work/bumpy-vtp.svg" --glue-tabs
+from_vtp=$(pairs_of)
+expect_status 0 "flatten of the .ply cut" "$cli" flatten "$work/bumpy-cut.ply" --svg "$work/bumpy-ply.svg" --glue-tabs
+from_ply=$(pairs_of)
+[ -n "$from_vtp" ] && [ "${from_vtp%% *}" -gt 0 ] || fail "the .vtp cut gives no seam label pairs: '$from_vtp'"
+[ "$from_ply" = "$from_vtp" ] || fail "seam label pairs and glue tabs of the .ply cut ($from_ply) differ from the .vtp cut's ($from_vtp)"
+
+# --- metrics validates REFERENCE like every input ------------------------------------------------
+for value in nan inf 1e300; do
+  printf 'ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\nelement face 4\nproperty list uchar int vertex_indices\nend_header\n%s 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' "$value" >"$work/reference-$value.ply"
+  expect_status 1 "metrics against a REFERENCE with a $value point" "$cli" metrics "$mesh" "$work/reference-$value.ply" -q
+  expect_message "metrics against a REFERENCE with a $value point" "the reference, its coincident points merged, is not a valid surface: 1 vertex with NaN/Inf coordinates"
+done
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)"
   exit 1
