@@ -1,5 +1,7 @@
 #include "vtkDevelopabilityFlattenFilter.h"
 
+#include "vtkDevelopabilityCheckedSetter.h"
+
 #include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityMeshConversion.h"
@@ -27,6 +29,16 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkDevelopabilityFlattenFilter);
+
+// Numeric properties: clamped to their range, with a warning for values outside it (or NaN).
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlattenFilter, PieceMargin, double, 0.0, 10.0);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlattenFilter, BoundaryMode, int,
+  vtkDevelopabilityFlattenFilter::BOUNDARY_LENGTHS,
+  vtkDevelopabilityFlattenFilter::BOUNDARY_ANGLES);
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilityFlattenFilter, CrackTolerance, double, 0.0, 1.0);
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilityFlattenFilter, DistortionTolerance, double, 0.0, 1.0);
 
 static_assert(developability::FlattenOptions{}.pieceMargin == 0.05 &&
     developability::FlattenOptions{}.resolveOverlaps &&

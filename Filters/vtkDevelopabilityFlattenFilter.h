@@ -75,7 +75,7 @@ public:
    * Gap between neighbouring pieces in the layout, as a fraction of the largest piece's extent.
    * Default 0.05; range [0, 10].
    */
-  vtkSetClampMacro(PieceMargin, double, 0.0, 10.0);
+  virtual void SetPieceMargin(double value);
   vtkGetMacro(PieceMargin, double);
   ///@}
 
@@ -106,7 +106,7 @@ public:
    * 3D geodesic curvature at every boundary point (plus the piece's total interior angle defect,
    * spread by length, so that it closes) and the lengths follow.
    */
-  vtkSetClampMacro(BoundaryMode, int, BOUNDARY_LENGTHS, BOUNDARY_ANGLES);
+  virtual void SetBoundaryMode(int value);
   vtkGetMacro(BoundaryMode, int);
   void SetBoundaryModeToBoundaryLengths() { this->SetBoundaryMode(BOUNDARY_LENGTHS); }
   void SetBoundaryModeToBoundaryAngles() { this->SetBoundaryMode(BOUNDARY_ANGLES); }
@@ -134,7 +134,7 @@ public:
    * length of the seam edge they end: 0 glues only exactly coinciding sides. Default 0.02; range
    * [0, 1].
    */
-  vtkSetClampMacro(CrackTolerance, double, 0.0, 1.0);
+  virtual void SetCrackTolerance(double value);
   vtkGetMacro(CrackTolerance, double);
   ///@}
 
@@ -146,7 +146,7 @@ public:
    * per piece; a slit that does not lower the mean is undone. 0 turns slitting off. Default
    * 0.001; range [0, 1].
    */
-  vtkSetClampMacro(DistortionTolerance, double, 0.0, 1.0);
+  virtual void SetDistortionTolerance(double value);
   vtkGetMacro(DistortionTolerance, double);
   ///@}
 

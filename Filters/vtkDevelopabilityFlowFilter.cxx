@@ -1,5 +1,7 @@
 #include "vtkDevelopabilityFlowFilter.h"
 
+#include "vtkDevelopabilityCheckedSetter.h"
+
 #include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityDistributedInput.h"
@@ -25,6 +27,23 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkDevelopabilityFlowFilter);
+
+// Numeric properties: clamped to their range, with a warning for values outside it (or NaN).
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlowFilter, EnergyType, int,
+  vtkDevelopabilityFlowFilter::COVARIANCE, vtkDevelopabilityFlowFilter::INTRINSIC_MAX_WIDTH);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlowFilter, MaximumIterations, int, 0, 100000);
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilityFlowFilter, GradientTolerance, double, 0.0, 1.0);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlowFilter, Optimizer, int,
+  vtkDevelopabilityFlowFilter::LBFGS, vtkDevelopabilityFlowFilter::FIXED_STEP);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlowFilter, StepSize, double, 1e-6, 0.1);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlowFilter, SubdivisionLevels, int, 0, 4);
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilityFlowFilter, SmallAngleThreshold, double, 0.01, 20.0);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlowFilter, FidelityWeight, double, 0.0, 1e9);
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilityFlowFilter, MaximumDisplacement, double, 0.0, 1.0);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityFlowFilter, SnapshotInterval, int, 0, 100000);
 
 /// The last run: the output for the result and one per snapshot, and what they were computed from.
 struct vtkDevelopabilityFlowFilter::FlowCache

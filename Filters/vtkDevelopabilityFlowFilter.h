@@ -74,7 +74,7 @@ public:
    * meshes it leaves the largest share of vertices with |Ω| < 1e-3 rad of all six energies
    * (bunny: 37.9 % against 18–33 %), at 0.9–1.2 µs per vertex and evaluation (docs/benchmarks.md).
    */
-  vtkSetClampMacro(EnergyType, int, COVARIANCE, INTRINSIC_MAX_WIDTH);
+  virtual void SetEnergyType(int value);
   vtkGetMacro(EnergyType, int);
   void SetEnergyTypeToCovariance() { this->SetEnergyType(COVARIANCE); }
   void SetEnergyTypeToCovarianceMax() { this->SetEnergyType(COVARIANCE_MAX); }
@@ -89,7 +89,7 @@ public:
    * Number of accepted descent steps. 0 evaluates only (no change to the geometry).
    * Default 200; range [0, 100000].
    */
-  vtkSetClampMacro(MaximumIterations, int, 0, 100000);
+  virtual void SetMaximumIterations(int value);
   vtkGetMacro(MaximumIterations, int);
   ///@}
 
@@ -98,7 +98,7 @@ public:
    * Stop when the gradient norm falls below this fraction of its initial value.
    * Default 1e-3; range [0, 1].
    */
-  vtkSetClampMacro(GradientTolerance, double, 0.0, 1.0);
+  virtual void SetGradientTolerance(double value);
   vtkGetMacro(GradientTolerance, double);
   ///@}
 
@@ -114,7 +114,7 @@ public:
   /**
    * The descent method. Default LBFGS (0); range [0, 2].
    */
-  vtkSetClampMacro(Optimizer, int, LBFGS, FIXED_STEP);
+  virtual void SetOptimizer(int value);
   vtkGetMacro(Optimizer, int);
   void SetOptimizerToLBFGS() { this->SetOptimizer(LBFGS); }
   void SetOptimizerToGradientDescent() { this->SetOptimizer(GRADIENT_DESCENT); }
@@ -128,7 +128,7 @@ public:
    * FixedStep only: how far the fastest-moving vertex coordinate moves per step, as a fraction of
    * the bounding-box diagonal. Default 0.001; range [1e-6, 0.1].
    */
-  vtkSetClampMacro(StepSize, double, 1e-6, 0.1);
+  virtual void SetStepSize(double value);
   vtkGetMacro(StepSize, double);
   ///@}
 
@@ -140,7 +140,7 @@ public:
    * of the test meshes flat and lower their energy 13–68×; one level 61–82 % and 6.6–43×, the torus
    * below tenfold, in about a fifth of the time); range [0, 4].
    */
-  vtkSetClampMacro(SubdivisionLevels, int, 0, 4);
+  virtual void SetSubdivisionLevels(int value);
   vtkGetMacro(SubdivisionLevels, int);
   ///@}
 
@@ -162,7 +162,7 @@ public:
    * level) fixes every corner below it. Default 2 (measured against 0.5: no caps left to fold
    * Flatten's layout, lower energies, fewer restarts); range [0.01, 20].
    */
-  vtkSetClampMacro(SmallAngleThreshold, double, 0.01, 20.0);
+  virtual void SetSmallAngleThreshold(double value);
   vtkGetMacro(SmallAngleThreshold, double);
   ///@}
 
@@ -173,7 +173,7 @@ public:
    * vertices like the energy): trades developability for fidelity. Default 0 (the paper's pure
    * flow); range [0, 1e9]; about 10–100 visibly holds the shape.
    */
-  vtkSetClampMacro(FidelityWeight, double, 0.0, 1e9);
+  virtual void SetFidelityWeight(double value);
   vtkGetMacro(FidelityWeight, double);
   ///@}
 
@@ -186,7 +186,7 @@ public:
    * result). The pure flow grows SPIKE vertices at horns, fins and fingertips; 0 turns the limit
    * off (the paper's pure flow). Default 0.02; range [0, 1].
    */
-  vtkSetClampMacro(MaximumDisplacement, double, 0.0, 1.0);
+  virtual void SetMaximumDisplacement(double value);
   vtkGetMacro(MaximumDisplacement, double);
   ///@}
 
@@ -217,7 +217,7 @@ public:
    * snapshots as time steps (see the class documentation). 0 (default) = off: no time steps, no
    * snapshots kept. Default 0; range [0, 100000]. Each snapshot keeps a copy of the mesh.
    */
-  vtkSetClampMacro(SnapshotInterval, int, 0, 100000);
+  virtual void SetSnapshotInterval(int value);
   vtkGetMacro(SnapshotInterval, int);
   ///@}
 

@@ -1,5 +1,7 @@
 #include "vtkDevelopabilityPatternWriter.h"
 
+#include "vtkDevelopabilityCheckedSetter.h"
+
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/Errors.h"
@@ -17,6 +19,11 @@
 #include <sstream>
 
 vtkStandardNewMacro(vtkDevelopabilityPatternWriter);
+
+// Numeric properties: clamped to their range, with a warning for values outside it (or NaN).
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityPatternWriter, Scale, double, 0.0, 1e12);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityPatternWriter, TargetSize, double, 0.0, 1e12);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityPatternWriter, TabWidth, double, 0.0, 1e12);
 
 namespace
 {

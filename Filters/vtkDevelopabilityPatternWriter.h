@@ -49,13 +49,13 @@ public:
 
   ///@{
   /// Drawing units per input length unit (1: true scale); 0 (default): scale to TargetSize.
-  vtkSetClampMacro(Scale, double, 0.0, 1e12);
+  virtual void SetScale(double value);
   vtkGetMacro(Scale, double);
   ///@}
 
   ///@{
   /// With Scale 0: the longest side of the pattern's pieces, in Units; 0 (default): 300 mm.
-  vtkSetClampMacro(TargetSize, double, 0.0, 1e12);
+  virtual void SetTargetSize(double value);
   vtkGetMacro(TargetSize, double);
   ///@}
 
@@ -68,7 +68,7 @@ public:
 
   ///@{
   /// Width of the glue tabs in input length units; 0 (default): 2 % of the largest piece.
-  vtkSetClampMacro(TabWidth, double, 0.0, 1e12);
+  virtual void SetTabWidth(double value);
   vtkGetMacro(TabWidth, double);
   ///@}
 

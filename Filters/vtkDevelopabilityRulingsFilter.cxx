@@ -1,5 +1,7 @@
 #include "vtkDevelopabilityRulingsFilter.h"
 
+#include "vtkDevelopabilityCheckedSetter.h"
+
 #include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityMeshConversion.h"
@@ -23,6 +25,11 @@
 #include <string>
 
 vtkStandardNewMacro(vtkDevelopabilityRulingsFilter);
+
+// Numeric properties: clamped to their range, with a warning for values outside it (or NaN).
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilityRulingsFilter, Spacing, double, 1e-4, 1.0);
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilityRulingsFilter, EnergyThreshold, double, 0.0, 1e9);
 
 //------------------------------------------------------------------------------
 vtkDevelopabilityRulingsFilter::vtkDevelopabilityRulingsFilter()

@@ -38,7 +38,7 @@ public:
    * Distance between neighbouring ruling lines, as a fraction of the bounding-box diagonal.
    * Default 0.02; range [1e-4, 1].
    */
-  vtkSetClampMacro(Spacing, double, 1e-4, 1.0);
+  virtual void SetSpacing(double value);
   vtkGetMacro(Spacing, double);
   ///@}
 
@@ -47,7 +47,7 @@ public:
    * A line ends at vertices whose DevelopabilityEnergy exceeds this (the seams of the flow's
    * result). Default 0.001 (Seam Cut's EnergyThreshold); ≥ 0.
    */
-  vtkSetClampMacro(EnergyThreshold, double, 0.0, 1e9);
+  virtual void SetEnergyThreshold(double value);
   vtkGetMacro(EnergyThreshold, double);
   ///@}
 

@@ -1,5 +1,7 @@
 #include "vtkDevelopabilitySeamCutFilter.h"
 
+#include "vtkDevelopabilityCheckedSetter.h"
+
 #include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityArrayNames.h"
 #include "vtkDevelopabilityMeshConversion.h"
@@ -25,14 +27,27 @@
 
 vtkStandardNewMacro(vtkDevelopabilitySeamCutFilter);
 
+// Numeric properties: clamped to their range, with a warning for values outside it (or NaN).
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilitySeamCutFilter, CutMode, int,
+  vtkDevelopabilitySeamCutFilter::SEAMS, vtkDevelopabilitySeamCutFilter::PUNCTURES);
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilitySeamCutFilter, EnergyThreshold, double, 0.0, 1e9);
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilitySeamCutFilter, AngleDefectThreshold, double, 0.0, 1e9);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilitySeamCutFilter, EnergyType, int,
+  vtkDevelopabilitySeamCutFilter::COVARIANCE, vtkDevelopabilitySeamCutFilter::INTRINSIC_MAX_WIDTH);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilitySeamCutFilter, LengthWeight, double, 0.0, 1e9);
+vtkDevelopabilityCheckedSetterMacro(vtkDevelopabilitySeamCutFilter, RulingWeight, double, 0.0, 1e9);
+
 static_assert(static_cast<int>(developability::EnergyType::Covariance) ==
       vtkDevelopabilitySeamCutFilter::COVARIANCE &&
     static_cast<int>(developability::EnergyType::IntrinsicMaxWidth) ==
       vtkDevelopabilitySeamCutFilter::INTRINSIC_MAX_WIDTH,
   "EnergyTypes must keep the Core's values");
-static_assert(static_cast<int>(developability::CutMode::Seams) ==
-      vtkDevelopabilitySeamCutFilter::SEAMS &&
-    static_cast<int>(developability::CutMode::Punctures) == vtkDevelopabilitySeamCutFilter::PUNCTURES,
+static_assert(
+  static_cast<int>(developability::CutMode::Seams) == vtkDevelopabilitySeamCutFilter::SEAMS &&
+    static_cast<int>(developability::CutMode::Punctures) ==
+      vtkDevelopabilitySeamCutFilter::PUNCTURES,
   "CutModes must number the modes as developability::CutMode does");
 
 namespace

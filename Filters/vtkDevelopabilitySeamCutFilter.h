@@ -76,7 +76,7 @@ public:
    * remaining punctures, boundaries and handles; PUNCTURES: one cut graph through the punctures
    * alone (a Steiner tree on a sphere), as before seam extraction. Range [0, 1].
    */
-  vtkSetClampMacro(CutMode, int, SEAMS, PUNCTURES);
+  virtual void SetCutMode(int value);
   vtkGetMacro(CutMode, int);
   void SetCutModeToSeams() { this->SetCutMode(SEAMS); }
   void SetCutModeToPunctures() { this->SetCutMode(PUNCTURES); }
@@ -92,7 +92,7 @@ public:
    * cut passes through (boundary points never are). The paper's Fig. 20 uses 0.01 … 0.001.
    * Default 1e-3; range [0, 1e9].
    */
-  vtkSetClampMacro(EnergyThreshold, double, 0.0, 1e9);
+  virtual void SetEnergyThreshold(double value);
   vtkGetMacro(EnergyThreshold, double);
   ///@}
 
@@ -106,7 +106,7 @@ public:
    * and 0.0032 (from 0.021, 0.0061, 0.027 at 0.05) and the max to 0.025 or less, for 2–50 % more
    * seam. Default 0.003; range [0, 1e9] (a large value disables the test).
    */
-  vtkSetClampMacro(AngleDefectThreshold, double, 0.0, 1e9);
+  virtual void SetAngleDefectThreshold(double value);
   vtkGetMacro(AngleDefectThreshold, double);
   ///@}
 
@@ -115,7 +115,7 @@ public:
    * The energy computed when the input has no point array DevelopabilityEnergy (ignored
    * otherwise). Default COVARIANCE (0); range [0, 5].
    */
-  vtkSetClampMacro(EnergyType, int, COVARIANCE, INTRINSIC_MAX_WIDTH);
+  virtual void SetEnergyType(int value);
   vtkGetMacro(EnergyType, int);
   void SetEnergyTypeToCovariance() { this->SetEnergyType(COVARIANCE); }
   void SetEnergyTypeToCovarianceMax() { this->SetEnergyType(COVARIANCE_MAX); }
@@ -130,7 +130,7 @@ public:
    * Weight of the edge length in the cut's edge weight |e| · (LengthWeight + RulingWeight ·
    * (1 − a_e)). LengthWeight and RulingWeight may not both be 0. Default 1; range [0, 1e9].
    */
-  vtkSetClampMacro(LengthWeight, double, 0.0, 1e9);
+  virtual void SetLengthWeight(double value);
   vtkGetMacro(LengthWeight, double);
   ///@}
 
@@ -140,7 +140,7 @@ public:
    * (times its length) in the cut's edge weight: larger values make seams follow the rulings.
    * Default 1; range [0, 1e9].
    */
-  vtkSetClampMacro(RulingWeight, double, 0.0, 1e9);
+  virtual void SetRulingWeight(double value);
   vtkGetMacro(RulingWeight, double);
   ///@}
 

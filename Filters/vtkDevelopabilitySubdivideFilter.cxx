@@ -1,5 +1,7 @@
 #include "vtkDevelopabilitySubdivideFilter.h"
 
+#include "vtkDevelopabilityCheckedSetter.h"
+
 #include "vtkDevelopabilityAlgorithmInternals.h"
 #include "vtkDevelopabilityMeshConversion.h"
 
@@ -18,6 +20,10 @@
 #include <utility>
 
 vtkStandardNewMacro(vtkDevelopabilitySubdivideFilter);
+
+// Numeric properties: clamped to their range, with a warning for values outside it (or NaN).
+vtkDevelopabilityCheckedSetterMacro(
+  vtkDevelopabilitySubdivideFilter, NumberOfSubdivisions, int, 0, 8);
 
 namespace
 {

@@ -46,7 +46,7 @@ public:
    * Number of 4-1 subdivisions: the output has 4^n times as many triangles as the triangulated
    * input. 0 returns the triangulated, merged input. Default 1; range [0, 8].
    */
-  vtkSetClampMacro(NumberOfSubdivisions, int, 0, 8);
+  virtual void SetNumberOfSubdivisions(int value);
   vtkGetMacro(NumberOfSubdivisions, int);
   ///@}
 

@@ -11,6 +11,8 @@
 #include "vtkDevelopabilitySeamCutFilter.h"
 #include "vtkDevelopabilitySubdivideFilter.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
 #include "vtkNew.h"
 #include "vtkSmartPointer.h"
 #include "vtkXMLDataElement.h"
@@ -21,6 +23,7 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <functional>
@@ -29,6 +32,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace
 {
@@ -36,11 +40,13 @@ namespace
 using developability::Parameter;
 using developability::ParameterType;
 
-/// A property of a fresh filter: its default, and the value it keeps after Set(value).
+/// A property of a fresh filter: its default, and the value it keeps after Set(value) with the
+/// number of warnings that Set gave.
 struct Accessor
 {
   std::function<double()> defaultValue;
-  std::function<double(double)> setAndGet;
+  std::function<std::pair<double, int>(double)> setAndGetWithWarnings;
+  double setAndGet(double value) const { return setAndGetWithWarnings(value).first; }
 };
 
 template <class Filter, class Get, class Set>
@@ -54,9 +60,15 @@ Accessor accessor(Get get, Set set)
     [get, set](double value)
     {
       vtkNew<Filter> filter;
+      int warnings = 0;
+      vtkNew<vtkCallbackCommand> counter;
+      counter->SetClientData(&warnings);
+      counter->SetCallback([](vtkObject*, unsigned long, void* count, void*)
+        { ++*static_cast<int*>(count); });
+      filter->AddObserver(vtkCommand::WarningEvent, counter);
       using Argument = decltype((filter.Get()->*get)());
       (filter.Get()->*set)(static_cast<Argument>(value));
-      return static_cast<double>((filter.Get()->*get)());
+      return std::make_pair(static_cast<double>((filter.Get()->*get)()), warnings);
     } };
 }
 
@@ -138,12 +150,19 @@ TEST(ParameterSources, FilterDefaultsAndClampRangesAreTheTables)
     {
       continue;
     }
-    // The clamp macros hold the table's range: values beyond it come back as its ends.
+    // The setters hold the table's range: values beyond it come back as its ends, with one
+    // warning; values inside it give none; NaN keeps the default, with a warning.
     const double span = p.maximum - p.minimum + 1.0;
-    EXPECT_EQ(found->second.setAndGet(p.maximum), p.maximum) << key;
-    EXPECT_EQ(found->second.setAndGet(p.minimum), p.minimum) << key;
-    EXPECT_EQ(found->second.setAndGet(p.maximum + span), p.maximum) << key;
-    EXPECT_EQ(found->second.setAndGet(p.minimum - span), p.minimum) << key;
+    using Result = std::pair<double, int>;
+    const Accessor& property = found->second;
+    EXPECT_EQ(property.setAndGetWithWarnings(p.maximum), Result(p.maximum, 0)) << key;
+    EXPECT_EQ(property.setAndGetWithWarnings(p.minimum), Result(p.minimum, 0)) << key;
+    EXPECT_EQ(property.setAndGetWithWarnings(p.maximum + span), Result(p.maximum, 1)) << key;
+    EXPECT_EQ(property.setAndGetWithWarnings(p.minimum - span), Result(p.minimum, 1)) << key;
+    if (p.type == ParameterType::Real)
+    {
+      EXPECT_EQ(property.setAndGetWithWarnings(std::nan("")), Result(p.defaultValue, 1)) << key;
+    }
   }
   EXPECT_EQ(checked.size(), properties.size() + 1) << "a filter property is not in the table";
 }

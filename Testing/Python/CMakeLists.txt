@@ -27,6 +27,12 @@ if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)
       "${PROJECT_SOURCE_DIR}/Data/bumpy_icosphere.obj" "${CMAKE_CURRENT_BINARY_DIR}/pattern-writer-test")
   set_tests_properties(Python.DevelopabilityPatternWriter PROPERTIES TIMEOUT 180)
 
+  # Out-of-range and NaN property values set from pvpython are reported as warnings.
+  add_test(NAME Python.DevelopabilityPropertyWarnings
+    COMMAND "${DEVELOPABILITY_PVPYTHON}" --force-offscreen-rendering
+      "${CMAKE_CURRENT_SOURCE_DIR}/TestDevelopabilityPropertyWarnings.py" "${plugin_file}")
+  set_tests_properties(Python.DevelopabilityPropertyWarnings PROPERTIES TIMEOUT 120)
+
   # Flow snapshots as time steps, served without running the flow again.
   add_test(NAME Python.DevelopabilityFlowSnapshots
     COMMAND "${DEVELOPABILITY_PVPYTHON}" --force-offscreen-rendering
