@@ -113,13 +113,22 @@ int vtkDevelopabilityAlgorithm::ExecuteOnWholeSurface(
       // Under MPI the first rank computes on the whole surface and holds the result; the outputs
       // of the other ranks stay empty (vtkDevelopabilityDistributedInput.h).
       const vtkDevelopabilityDistributedInput::WholeInput whole =
-        vtkDevelopabilityDistributedInput::gatherOnFirstRank(surface);
+        vtkDevelopabilityDistributedInput::gatherOnFirstRank(surface, this->MergesPartitionCopies);
       if (!whole.computesHere)
       {
         this->RequestDataOnOtherRank(inputVector, outputVector);
         return 1;
       }
       surface = whole.surface;
+      if (whole.partitionCopies > 0 && !whole.partitionCopiesMerged)
+      {
+        vtkWarningMacro("The input arrives in pieces (e.g. from RedistributeDataSet) that share "
+          << whole.partitionCopies
+          << " points at equal positions. " << this->FilterLabel
+          << " keeps coincident points apart on purpose (it cannot tell the copies a partition "
+             "makes from the two sides of a seam), so the partition boundary is cut: give it the "
+             "surface in one piece (e.g. not redistributed).");
+      }
     }
     if (surface->GetNumberOfPoints() > 0 && surface->GetNumberOfCells() == 0)
     {

@@ -139,6 +139,14 @@ protected:
   bool GathersWholeSurface = true;
 
   /**
+   * With GathersWholeSurface, whether the points a partition copies (a point of a piece at the
+   * position of a point of an earlier piece) are merged when the pieces are gathered, whatever
+   * MergeCoincidentPoints says (on for the flow, the seam cut; off (default) for filters that
+   * keep coincident points apart on purpose, such as Flatten: they warn instead).
+   */
+  bool MergesPartitionCopies = false;
+
+  /**
    * Off (default): a developability::TopologyError describes the input ("<InvalidMeshMessage>:
    * <what>."). On, for filters that validate the topology before calling Core: it is an internal
    * failure ("<FilterLabel> failed: <what>").

@@ -32,13 +32,23 @@ struct WholeInput
   vtkSmartPointer<vtkPolyData> surface;
   /// Whether this rank computes (and holds the result): the first rank, or the only one.
   bool computesHere = true;
+  /// Points of a piece at the position of a point of an earlier piece: the copies a partition
+  /// makes of its boundary points (merged into that point when asked, else only counted).
+  long long partitionCopies = 0;
+  /// Whether those copies were merged.
+  bool partitionCopiesMerged = false;
 };
 
 /// Gathers the pieces of @p piece (may be null or empty on any rank) onto the first rank.
 /// Arrays present on every non-empty piece are kept (vtkAppendPolyData). When only one rank holds
 /// points, the whole surface is that rank's piece unchanged, so a surface read on one rank gives
-/// exactly the serial result. Throws std::runtime_error when the communication fails.
-WholeInput gatherOnFirstRank(vtkPolyData* piece);
+/// exactly the serial result. With several pieces, a point at the position of a point of an
+/// earlier piece is a copy the partition made (RedistributeDataSet duplicates the points on the
+/// partition boundary): with @p mergePartitionCopies it is merged into that point (its cells then
+/// use it; coincident points within one piece stay apart), so that the partition boundary is no
+/// seam; otherwise the copies are only counted. Throws std::runtime_error when the communication
+/// fails.
+WholeInput gatherOnFirstRank(vtkPolyData* piece, bool mergePartitionCopies);
 
 /// Whether @p value holds on at least one rank (logical OR over all ranks; @p value when serial).
 bool onAnyProcess(bool value);

@@ -115,6 +115,8 @@ vtkDevelopabilityFlowFilter::vtkDevelopabilityFlowFilter()
   this->FidelityWeight = parameterDefault("FidelityWeight");
   this->MaximumDisplacement = parameterDefault("MaximumDisplacement");
   this->MergeCoincidentPoints = parameterDefault("MergeCoincidentPoints") != 0.0;
+  // Under MPI, the points a partition copies are merged on gathering, merge setting or not.
+  this->MergesPartitionCopies = true;
   this->SnapshotInterval = static_cast<int>(parameterDefault("SnapshotInterval"));
   this->FilterLabel = "Developability Flow";
   this->InvalidMeshMessage = "Cannot run Developability Flow on this mesh";

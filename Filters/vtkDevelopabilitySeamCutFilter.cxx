@@ -250,6 +250,8 @@ vtkDevelopabilitySeamCutFilter::vtkDevelopabilitySeamCutFilter()
   this->LengthWeight = parameterDefault("LengthWeight");
   this->RulingWeight = parameterDefault("RulingWeight");
   this->MergeCoincidentPoints = parameterDefault("MergeCoincidentPoints") != 0.0;
+  // Under MPI, the points a partition copies are merged on gathering, merge setting or not.
+  this->MergesPartitionCopies = true;
   this->SetNumberOfOutputPorts(2);
   this->FilterLabel = "Developability Seam Cut";
   this->InvalidMeshMessage = "Cannot cut this mesh";

@@ -8,7 +8,8 @@ server. Each server must give the serial result:
 - a surface redistributed over the ranks (RedistributeDataSet -> ExtractSurface: each rank holds
   some of the triangles, points duplicated at the partition boundary): the same surface up to the
   order of the points (sorted point sets within 1e-9, energies, counts of points, triangles, seams
-  and pieces equal), so no seam at the partition boundary.
+  and pieces equal), so no seam at the partition boundary, also with MergeCoincidentPoints off
+  (the points the partition copies are merged when the pieces are gathered).
 Also checks that the data did arrive in pieces (ProcessId of the sources' points spans both ranks)
 and that the whole result is held by the first rank.
 
@@ -114,11 +115,12 @@ def process_range(proxy):
     return value_range
 
 
-def run_chain(source):
-    """Flow -> Seam Cut -> Flatten on the active connection; fetched results and where the
-    source's and the flow's points are."""
-    flow = DevelopabilityFlow(Input=source, **FLOW)
-    cut = DevelopabilitySeamCut(Input=flow)
+def run_chain(source, merge=True):
+    """Flow -> Seam Cut -> Flatten on the active connection (the flow and the cut with
+    MergeCoincidentPoints @p merge); fetched results and where the source's and the flow's points
+    are."""
+    flow = DevelopabilityFlow(Input=source, MergeCoincidentPoints=int(merge), **FLOW)
+    cut = DevelopabilitySeamCut(Input=flow, MergeCoincidentPoints=int(merge))
     flat = DevelopabilityFlatten(Input=cut)
     flat.UpdatePipeline()
     results = {"flow": fetch(flow), "cut": fetch(cut), "seams": fetch(cut, 1),
@@ -135,7 +137,8 @@ def run_session(label):
     mesh = OpenDataFile(mesh_file)
     redistributed = RedistributeDataSet(Input=mesh)
     surface = ExtractSurface(Input=redistributed)
-    results = {"file": run_chain(reader), "redistributed": run_chain(surface)}
+    results = {"file": run_chain(reader), "redistributed": run_chain(surface),
+               "redistributed, no merge": run_chain(surface, merge=False)}
     for proxy in (surface, redistributed, mesh, reader):
         Delete(proxy)
     print("%s: redistributed flow %d points, TotalEnergy %.12g; file flow %d points, TotalEnergy %.12g"
@@ -247,7 +250,7 @@ if mpiexec:
                       [mpiexec, "--allow-run-as-root", "--oversubscribe", "-n", "2", pvserver])
     if two:
         check(two["partitions"] == 2, "2 ranks: %d partitions" % two["partitions"])
-        for case in ("file", "redistributed"):
+        for case in ("file", "redistributed", "redistributed, no merge"):
             check(two[case]["source_ranks"] == (0.0, 1.0),
                   "2 ranks %s: the source's points are on ranks %s, not in pieces on both"
                   % (case, two[case]["source_ranks"]))
@@ -255,6 +258,10 @@ if mpiexec:
                   "2 ranks %s: the flow's result is on ranks %s, not on the first" % (case, two[case]["flow_ranks"]))
         compare_exact("2 ranks file", serial["file"], two["file"])
         compare_up_to_order("2 ranks redistributed", serial["redistributed"], two["redistributed"], 1e-9)
+        # The points the partition copies are merged also with MergeCoincidentPoints off: no seam
+        # along the partition boundary.
+        compare_up_to_order("2 ranks redistributed, MergeCoincidentPoints off", serial["redistributed"],
+                            two["redistributed, no merge"], 1e-9)
 else:
     print("mpiexec not given: the two-rank case is skipped")
 
