@@ -235,9 +235,10 @@ vtkDevelopabilityAlgorithmInternals::ExtractSurface(
 
 //------------------------------------------------------------------------------
 bool vtkDevelopabilityAlgorithmInternals::ValidateSurface(vtkDevelopabilityAlgorithm* self,
-  const developability::TriangleMesh& mesh, bool mergeCoincidentPoints, bool allowZeroAreaTriangles)
+  const vtkDevelopabilityMeshConversion::TriangleMeshInput& source, bool mergeCoincidentPoints,
+  bool allowZeroAreaTriangles)
 {
-  developability::MeshValidationReport report = developability::validateTriangleMesh(mesh);
+  developability::MeshValidationReport report = developability::validateTriangleMesh(source.mesh);
   if (allowZeroAreaTriangles)
   {
     report.zeroAreaFaces = 0;
@@ -246,7 +247,41 @@ bool vtkDevelopabilityAlgorithmInternals::ValidateSurface(vtkDevelopabilityAlgor
   {
     return true;
   }
-  vtkErrorWithObjectMacro(self, << self->InvalidMeshMessage << ": " << report.describe()
+  // Non-manifold points the merge of coincident points made (parts touching at a point or an
+  // edge of equal positions) are named as such.
+  std::string cause;
+  const developability::Index mergedProblems = report.nonManifoldVertices + report.nonManifoldEdges;
+  if (mergeCoincidentPoints && source.mergedPoints > 0 && mergedProblems > 0)
+  {
+    developability::TriangleMesh unmerged;
+    vtkPolyData* triangles = source.triangles;
+    unmerged.vertices.resize(triangles->GetNumberOfPoints(), 3);
+    for (vtkIdType p = 0; p < triangles->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      triangles->GetPoint(p, x);
+      unmerged.vertices.row(p) << x[0], x[1], x[2];
+    }
+    unmerged.faces.resize(triangles->GetNumberOfPolys(), 3);
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    vtkIdType f = 0;
+    vtkCellArray* polys = triangles->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(count, ids) && count == 3; ++f)
+    {
+      unmerged.faces.row(f) << static_cast<int>(ids[0]), static_cast<int>(ids[1]),
+        static_cast<int>(ids[2]);
+    }
+    const developability::MeshValidationReport apart = developability::validateTriangleMesh(unmerged);
+    const developability::Index apartProblems = apart.nonManifoldVertices + apart.nonManifoldEdges;
+    if (f == unmerged.faces.rows() && apartProblems < mergedProblems)
+    {
+      cause = " (" + std::to_string(mergedProblems - apartProblems) +
+        " of them made by merging the input's coincident points: parts of the surface touch "
+        "there; with MergeCoincidentPoints off they stay apart)";
+    }
+  }
+  vtkErrorWithObjectMacro(self, << self->InvalidMeshMessage << ": " << report.describe() << cause
                                 << (mergeCoincidentPoints ? "" : " (MergeCoincidentPoints is off)")
                                 << ".");
   return false;

@@ -28,13 +28,14 @@ public:
     vtkDevelopabilityAlgorithm* self, vtkPolyData* input, bool mergeCoincidentPoints);
 
   /**
-   * Whether @p mesh is a valid triangle mesh (developability::validateTriangleMesh; zero-area
-   * triangles allowed when @p allowZeroAreaTriangles). Otherwise reports
-   * "<InvalidMeshMessage>: <problems>[ (MergeCoincidentPoints is off)]." on @p self and returns
-   * false.
+   * Whether @p source's mesh is a valid triangle mesh (developability::validateTriangleMesh;
+   * zero-area triangles allowed when @p allowZeroAreaTriangles). Otherwise reports
+   * "<InvalidMeshMessage>: <problems>[ (… made by merging the input's coincident points …)]
+   * [ (MergeCoincidentPoints is off)]." on @p self and returns false; the merge is named when the
+   * unmerged triangles have fewer non-manifold vertices and edges.
    */
   static bool ValidateSurface(vtkDevelopabilityAlgorithm* self,
-    const developability::TriangleMesh& mesh, bool mergeCoincidentPoints,
+    const vtkDevelopabilityMeshConversion::TriangleMeshInput& source, bool mergeCoincidentPoints,
     bool allowZeroAreaTriangles);
 
   /**

@@ -8,6 +8,7 @@
 #include "vtkDevelopabilityMeshConversion.h"
 
 #include "developability/flow/DevelopabilityFlow.h"
+#include "developability/optim/Optimizer.h"
 
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
@@ -341,7 +342,7 @@ int vtkDevelopabilityFlowFilter::RequestSurfaceData(vtkPolyData* input,
     return 1; // no surface cells: empty output, nothing cached
   }
   if (!Internals::ValidateSurface(
-        this, source.mesh, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/false))
+        this, source, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/false))
   {
     return 0;
   }
@@ -433,6 +434,21 @@ int vtkDevelopabilityFlowFilter::RequestSurfaceData(vtkPolyData* input,
   {
     vtkWarningMacro("Developability Flow aborted after "
       << result.iterations << " iterations; returning the best mesh so far.");
+  }
+  else if (result.iterations == 0 && this->MaximumIterations > 0 && source.mesh.numberOfFaces() > 0)
+  {
+    // No step at all: say why, and what usually causes it.
+    const bool isMaxEnergy = this->EnergyType == COMBINATORIAL_MAX ||
+      this->EnergyType == COVARIANCE_MAX || this->EnergyType == INTRINSIC_MAX_WIDTH;
+    vtkWarningMacro("Developability Flow made no step (stopped by "
+      << developability::stopReasonName(result.stopReason) << " at the start, after "
+      << result.evaluations << " energy evaluations)"
+      << (isMaxEnergy
+             ? ": a mesh whose vertex stars are symmetric (e.g. a regular UV sphere) is a critical "
+               "point of the max energies, where their gradient leads nowhere downhill. Perturb "
+               "the mesh slightly, or flow it first with a non-max energy (e.g. Covariance)."
+             : ": the mesh is already at a minimum of the energy within the gradient tolerance, "
+               "or no step decreased it."));
   }
   cache->input = piece;
   cache->inputTime = piece->GetMTime();

@@ -65,7 +65,7 @@ int vtkDevelopabilityRulingsFilter::RequestSurfaceData(vtkPolyData* input,
   {
     return 1;
   }
-  if (!Internals::ValidateSurface(this, source.mesh, false, /*allowZeroAreaTriangles=*/true))
+  if (!Internals::ValidateSurface(this, source, false, /*allowZeroAreaTriangles=*/true))
   {
     return 0;
   }

@@ -313,7 +313,7 @@ int vtkDevelopabilitySeamCutFilter::RequestSurfaceData(vtkPolyData* input,
 
   // The cut itself allows zero-area triangles; evaluating the energy does not.
   if (!Internals::ValidateSurface(
-        this, source.mesh, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/!evaluate))
+        this, source, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/!evaluate))
   {
     return 0;
   }

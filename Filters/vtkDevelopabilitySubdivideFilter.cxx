@@ -107,7 +107,7 @@ int vtkDevelopabilitySubdivideFilter::RequestSurfaceData(vtkPolyData* input,
   }
   // Subdivision is combinatorial: zero-area triangles are allowed (their children are too).
   if (!Internals::ValidateSurface(
-        this, source.mesh, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/true))
+        this, source, this->MergeCoincidentPoints, /*allowZeroAreaTriangles=*/true))
   {
     return 0;
   }

@@ -340,3 +340,23 @@ TEST(Regressions, RemeshingTakesATriangleTheOptimizerSquashedFlat)
   EXPECT_TRUE(std::isfinite(flow.totalEnergy));
   EXPECT_TRUE(flow.vertexEnergy.allFinite());
 }
+
+// Reliability review: a vertex moved to 1e74 (below the 1e75 scale limit) made its triangles
+// "degenerate (zero-area)" with no hint that one stray coordinate was the cause.
+TEST(Regressions, NeedlesToAFarPointAreNamedAsSuch)
+{
+  TriangleMesh mesh = makeIcosphere(2);
+  mesh.vertices.row(0) << 1e74, 0.0, 0.0;
+  const MeshValidationReport report = validateTriangleMesh(mesh);
+  EXPECT_GT(report.zeroAreaFaces, 0);
+  EXPECT_EQ(report.farPointFaces, report.zeroAreaFaces);
+  EXPECT_NE(report.describe().find("a stray coordinate?"), std::string::npos) << report.describe();
+  // A flat sliver of ordinary size is zero-area, not a needle to a far point.
+  TriangleMesh sliver = makeIcosphere(2);
+  const Eigen::Vector3i f = sliver.faces.row(0);
+  sliver.vertices.row(f[2]) = 0.5 * (sliver.vertices.row(f[0]) + sliver.vertices.row(f[1]));
+  const MeshValidationReport flat = validateTriangleMesh(sliver);
+  EXPECT_GT(flat.zeroAreaFaces, 0);
+  EXPECT_EQ(flat.farPointFaces, 0);
+  EXPECT_EQ(flat.describe().find("stray"), std::string::npos) << flat.describe();
+}

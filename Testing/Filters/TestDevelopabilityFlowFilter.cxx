@@ -723,3 +723,61 @@ TEST(DevelopabilityFlowFilter, UnchangedUpdatesAndSnapshotsOffDoNotRunAgain)
   filter->Update();
   EXPECT_EQ(filter->GetNumberOfFlowRuns(), 2);
 }
+
+// A symmetric start of a max energy: the flow makes no step and says why.
+TEST(DevelopabilityFlowFilter, NoStepAtASymmetricStartIsExplained)
+{
+  // A regular UV sphere in double precision: 15 rings of 16 points and the two poles.
+  const int n = 16;
+  std::vector<std::array<double, 3>> points;
+  for (int i = 1; i < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      const double theta = vtkMath::Pi() * i / n;
+      const double phi = 2.0 * vtkMath::Pi() * j / n;
+      points.push_back({ std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
+        std::cos(theta) });
+    }
+  }
+  points.push_back({ 0, 0, 1 });
+  points.push_back({ 0, 0, -1 });
+  auto ring = [n](int i, int j) { return static_cast<vtkIdType>((i - 1) * n + (j % n)); };
+  std::vector<std::vector<vtkIdType>> cells;
+  for (int i = 1; i + 1 < n; ++i)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      cells.push_back({ ring(i, j), ring(i + 1, j), ring(i + 1, j + 1) });
+      cells.push_back({ ring(i, j), ring(i + 1, j + 1), ring(i, j + 1) });
+    }
+  }
+  const vtkIdType north = (n - 1) * n;
+  for (int j = 0; j < n; ++j)
+  {
+    cells.push_back({ north, ring(1, j), ring(1, j + 1) });
+    cells.push_back({ north + 1, ring(n - 1, j + 1), ring(n - 1, j) });
+  }
+  vtkSmartPointer<vtkPolyData> sphere = FilterTest::MakePolyData(points, cells);
+  vtkNew<vtkPoints> exact; // double precision: in float the symmetry is broken enough to move
+  exact->SetDataTypeToDouble();
+  for (const auto& x : points)
+  {
+    exact->InsertNextPoint(x.data());
+  }
+  sphere->SetPoints(exact);
+  vtkNew<vtkDevelopabilityFlowFilter> flow;
+  FilterTest::MessageObserver messages(flow);
+  flow->SetInputData(sphere);
+  flow->SetEnergyTypeToCovarianceMax();
+  flow->SetSubdivisionLevels(0);
+  flow->SetMaximumIterations(20);
+  flow->Update();
+  EXPECT_TRUE(messages.Errors.empty());
+  ASSERT_EQ(messages.Warnings.size(), 1u);
+  EXPECT_NE(messages.Warnings[0].find("made no step"), std::string::npos) << messages.Warnings[0];
+  EXPECT_NE(messages.Warnings[0].find("symmetric"), std::string::npos) << messages.Warnings[0];
+  vtkDataArray* iterations = flow->GetOutput()->GetFieldData()->GetArray("Iterations");
+  ASSERT_NE(iterations, nullptr);
+  EXPECT_EQ(iterations->GetComponent(0, 0), 0);
+}

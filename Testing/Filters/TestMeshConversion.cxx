@@ -175,3 +175,22 @@ TEST(MeshConversion, PointsWithoutPolygonsAreNamed)
     << messages.Warnings[0];
   EXPECT_EQ(flow->GetOutput()->GetNumberOfPoints(), 0);
 }
+
+TEST(MeshConversion, NonManifoldPointsMadeByTheMergeAreNamed)
+{
+  // Two tetrahedra whose apexes are two points at one position: merged, one non-manifold vertex.
+  const std::vector<std::array<double, 3>> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 },
+    { 0, 0, 1 }, { 0, 0, 1 }, { 1, 0, 2 }, { 0, 1, 2 }, { 0, 0, 2 } };
+  const std::vector<std::vector<vtkIdType>> cells = { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 },
+    { 1, 2, 3 }, { 4, 5, 6 }, { 4, 7, 5 }, { 4, 6, 7 }, { 5, 7, 6 } };
+  vtkNew<vtkDevelopabilityFlowFilter> flow;
+  FilterTest::MessageObserver messages(flow);
+  flow->SetInputData(MakePolyData(points, cells));
+  flow->SetMaximumIterations(2);
+  flow->Update();
+  ASSERT_EQ(messages.Errors.size(), 1u);
+  EXPECT_NE(messages.Errors[0].find("1 non-manifold vertex (1 of them made by merging the input's "
+                                    "coincident points"),
+    std::string::npos)
+    << messages.Errors[0];
+}

@@ -73,6 +73,13 @@ std::string MeshValidationReport::describe() const
     "degenerate triangles with a repeated vertex");
   appendCount(out, first, zeroAreaFaces, "degenerate (zero-area) triangle",
     "degenerate (zero-area) triangles");
+  if (zeroAreaFaces > 0 && farPointFaces > 0)
+  {
+    out << " (" << (farPointFaces == zeroAreaFaces ? std::string(farPointFaces == 1 ? "it is" : "all are")
+                                                    : std::to_string(farPointFaces) + " are")
+        << " needles to a point over 10^6 times farther than the mesh's typical edge: a stray "
+           "coordinate?)";
+  }
   appendCount(out, first, outOfScaleFaces,
     "triangle with edges outside 1e-75 ... 1e75 (beyond double precision; rescale the mesh)",
     "triangles with edges outside 1e-75 ... 1e75 (beyond double precision; rescale the mesh)");
@@ -108,6 +115,9 @@ MeshValidationReport checkIndicesAndGeometry(const TriangleMesh& mesh, std::vect
     }
   }
 
+  // Per face, its longest squared edge (-1 when its geometry is unknown), and the zero-area faces.
+  std::vector<double> longest(static_cast<size_t>(nF), -1.0);
+  std::vector<Index> zeroArea;
   // Faces usable for the combinatorial checks: indices in range and three distinct vertices.
   usable.assign(static_cast<size_t>(nF), 1);
   std::vector<char> referenced(static_cast<size_t>(nV), 0);
@@ -148,6 +158,7 @@ MeshValidationReport checkIndicesAndGeometry(const TriangleMesh& mesh, std::vect
     const double doubleArea = (b - a).cross(c - a).norm();
     const double longest2 =
       std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+    longest[static_cast<size_t>(f)] = longest2;
     if (longest2 > 1e150 || (longest2 > 0.0 && longest2 < 1e-150))
     {
       ++report.outOfScaleFaces;
@@ -155,6 +166,25 @@ MeshValidationReport checkIndicesAndGeometry(const TriangleMesh& mesh, std::vect
     else if (!(doubleArea > 1e-14 * longest2))
     {
       ++report.zeroAreaFaces;
+      zeroArea.push_back(f);
+    }
+  }
+  // Zero-area faces far longer than the typical face: needles to a stray point.
+  if (!zeroArea.empty())
+  {
+    std::vector<double> lengths;
+    for (const double l : longest)
+    {
+      if (l >= 0.0)
+      {
+        lengths.push_back(l);
+      }
+    }
+    std::nth_element(lengths.begin(), lengths.begin() + lengths.size() / 2, lengths.end());
+    const double median2 = lengths[lengths.size() / 2];
+    for (const Index f : zeroArea)
+    {
+      report.farPointFaces += longest[static_cast<size_t>(f)] > 1e12 * median2 ? 1 : 0;
     }
   }
   for (Index v = 0; v < nV; ++v)

@@ -33,6 +33,9 @@ struct MeshValidationReport
   Index nonFiniteVertices = 0;    ///< vertices with a NaN or Inf coordinate
   Index repeatedIndexFaces = 0;   ///< faces using one vertex twice (combinatorially degenerate)
   Index zeroAreaFaces = 0;        ///< faces with (numerically) zero area
+  /// Of the zero-area faces, the needles reaching a far-away point: a longest edge over 1e6 times
+  /// the median of the faces' longest edges (a stray coordinate, not a flat sliver; described so).
+  Index farPointFaces = 0;
   Index outOfScaleFaces = 0;      ///< faces with edges outside [1e-75, 1e75] (geometry overflows)
   Index nonManifoldEdges = 0;     ///< undirected edges shared by more than two faces
   Index inconsistentEdges = 0;    ///< interior edges traversed twice in the same direction
