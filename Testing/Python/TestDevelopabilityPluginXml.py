@@ -99,7 +99,8 @@ def sentences_before_default(doc):
 
 
 def header_facts(path):
-    """ivar defaults, clamp ranges and boolean setters of a filter header."""
+    """ivar defaults, clamp ranges (from the source's checked setters) and boolean setters of a
+    filter header."""
     with open(path) as stream:
         text = stream.read()
     # Enumeration values of the header and of the filters' common base (EnergyTypes).
@@ -120,8 +121,14 @@ def header_facts(path):
     for kind, name, _, value in re.findall(
             r"^\s*(double|int|bool|std::string) (\w+)( = ([^;]+))?;", text, re.M):
         defaults[name] = "" if kind == "std::string" else value_of(value, kind)
-    clamps = {name: (value_of(lo, kind), value_of(hi, kind)) for name, kind, lo, hi in
-              re.findall(r"vtkSetClampMacro\((\w+), (int|double), ([^,]+), ([^)]+)\);", text)}
+    # The checked setters of the numeric properties are defined in the filter's source:
+    # vtkDevelopabilityCheckedSetterMacro(Class, Name, type, minimum, maximum).
+    with open(path[:-2] + ".cxx") as stream:
+        source = re.sub(r"\s+", " ", stream.read())
+    clamps = {name: (value_of(lo.split("::")[-1], kind), value_of(hi.split("::")[-1], kind))
+              for name, kind, lo, hi in re.findall(
+                  r"vtkDevelopabilityCheckedSetterMacro\( ?\w+, (\w+), (int|double), ([^,]+), ([^)]+)\);",
+                  source)}
     booleans = set(re.findall(r"vtkSetMacro\((\w+), bool\);", text))
     return defaults, clamps, booleans
 
