@@ -369,6 +369,106 @@ TEST(MaximalCovariance, NormalGradientMatchesFiniteDifferences)
   }
 }
 
+// Stars above kEnumeratedStarSize faces take their candidates from the hull of the sites: the
+// same λ as the naive enumeration on general, cone-like (cocircular), repeated and hinge stars.
+TEST(MaximalCovariance, LargeStarsMatchTheNaiveEnumeration)
+{
+  std::mt19937 generator(11);
+  std::normal_distribution<double> noise;
+  for (int trial = 0; trial < 24; ++trial)
+  {
+    const int count = kEnumeratedStarSize + 1 + (trial * 7) % 30;
+    Normals normals;
+    const int kind = trial % 4;
+    if (kind == 0)
+    {
+      normals = randomNormals(generator, count); // general position
+    }
+    else if (kind == 1 || kind == 2)
+    {
+      // A cone apex: normals on one circle (exactly, or within 1e-6), around a random axis.
+      const Eigen::Vector3d axis = randomNormals(generator, 1)[0];
+      const Eigen::Vector3d u = axis.unitOrthogonal();
+      const Eigen::Vector3d v = axis.cross(u);
+      const double tilt = 0.3 + 0.1 * trial;
+      for (int k = 0; k < count; ++k)
+      {
+        const double angle = 2.0 * 3.141592653589793 * k / count;
+        Eigen::Vector3d n =
+          std::cos(tilt) * axis + std::sin(tilt) * (std::cos(angle) * u + std::sin(angle) * v);
+        if (kind == 2)
+        {
+          n += 1e-6 * Eigen::Vector3d(noise(generator), noise(generator), noise(generator));
+        }
+        normals.push_back(n.normalized());
+      }
+    }
+    else
+    {
+      // Repeated normals (flat parts of the star) and a few others.
+      const Normals few = randomNormals(generator, 5);
+      for (int k = 0; k < count; ++k)
+      {
+        normals.push_back(k % 3 == 0 ? few[k % 5] : few[0]);
+      }
+    }
+    const MaximalCovarianceSolution solution =
+      minimizeMaximalCovariance(normals.data(), static_cast<int>(normals.size()));
+    const double reference = naiveLambda(normals);
+    EXPECT_LE(std::abs(solution.value - reference), 1e-9 * std::max(reference, 1e-12))
+      << "trial " << trial << " kind " << kind << " count " << count;
+    EXPECT_NEAR(solution.direction.norm(), 1.0, 1e-15);
+    EXPECT_EQ(objective(normals, solution.direction), solution.value); // φ(v) exactly
+  }
+  // A hinge of many faces (normals on a great circle): λ = 0 at its pole.
+  const Normals pair = randomNormals(generator, 2);
+  Normals hinge;
+  for (int k = 0; k < 40; ++k)
+  {
+    const double t = 0.05 * k;
+    hinge.push_back((
+      std::cos(t) * pair[0] + std::sin(t) * (pair[1] - pair[1].dot(pair[0]) * pair[0]).normalized())
+                      .normalized());
+  }
+  EXPECT_LE(minimizeMaximalCovariance(hinge.data(), 40).value, 1e-12);
+}
+
+TEST(MaximalCovariance, LargeStarGradientMatchesFiniteDifferences)
+{
+  std::mt19937 generator(12);
+  int tested = 0;
+  while (tested < 6)
+  {
+    const Normals normals = randomNormals(generator, kEnumeratedStarSize + 2 + 3 * tested);
+    if (!hasUniqueMinimizer(normals, 1e-3))
+    {
+      continue;
+    }
+    ++tested;
+    const int count = static_cast<int>(normals.size());
+    const MaximalCovarianceSolution solution = minimizeMaximalCovariance(normals.data(), count);
+    Normals gradient(count, Eigen::Vector3d::Zero());
+    addMaximalCovarianceNormalGradient(normals.data(), solution, gradient.data());
+    Eigen::VectorXd analytic(3 * count), numeric(3 * count);
+    Normals probe = normals;
+    const double h = 1e-7;
+    for (int f = 0; f < count; ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        probe[f][c] = normals[f][c] + h;
+        const double plus = minimizeMaximalCovariance(probe.data(), count).value;
+        probe[f][c] = normals[f][c] - h;
+        const double minus = minimizeMaximalCovariance(probe.data(), count).value;
+        probe[f][c] = normals[f][c];
+        numeric[3 * f + c] = (plus - minus) / (2.0 * h);
+        analytic[3 * f + c] = gradient[f][c];
+      }
+    }
+    EXPECT_LT(relativeError(analytic, numeric), 1e-6);
+  }
+}
+
 TEST(CovarianceMaxEnergy, MatchesTheNaiveEnumerationPerVertex)
 {
   // Random meshes, and a cube (flat, hinge and corner stars with repeated normals).
@@ -566,4 +666,3 @@ TEST(CovarianceMaxEnergy, FiniteWithDegenerateTriangles)
     EXPECT_TRUE(energy.minimizingDirections().allFinite());
   }
 }
-

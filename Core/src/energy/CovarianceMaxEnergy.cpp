@@ -5,9 +5,14 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
+#include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace developability
 {
@@ -163,20 +168,11 @@ private:
   MaximalCovarianceSolution best_;
 };
 
-} // namespace
-
-MaximalCovarianceSolution minimizeMaximalCovariance(const Eigen::Vector3d* normals, int count)
+/// Every candidate of a star (the enumeration of the file comment): the symmetric triples
+/// (N_i, −N_i, N_j), i < j, then the triples of distinct faces i < j < l with sites
+/// (N_i, σ_j N_j, σ_l N_l), up to a global sign. O(k³) triples.
+void considerAllTriples(const Eigen::Vector3d* normals, int count, CandidateSearch& search)
 {
-  int firstSite = -1;
-  for (int f = 0; f < count && firstSite < 0; ++f)
-  {
-    firstSite = isSite(normals[f]) ? f : -1;
-  }
-  if (firstSite < 0)
-  {
-    return MaximalCovarianceSolution(); // no site: λ = 0, no gradient
-  }
-  CandidateSearch search(normals, count, firstSite);
   // Symmetric triples (N_i, −N_i, N_j), i < j: circumcentre ∝ N_i × N_j.
   for (int i = 0; i < count; ++i)
   {
@@ -232,6 +228,248 @@ MaximalCovarianceSolution minimizeMaximalCovariance(const Eigen::Vector3d* norma
         }
       }
     }
+  }
+}
+
+/// A deterministic pseudo-random number in [−1, 1) for (@p index, @p component) (splitmix64):
+/// the perturbation that puts the hull's points in general position, the same on every run and
+/// thread.
+double perturbation(int index, int component)
+{
+  std::uint64_t z = 0x9e3779b97f4a7c15ull * static_cast<std::uint64_t>(3 * index + component + 1);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  z ^= z >> 31;
+  return static_cast<double>(z >> 11) * (2.0 / 9007199254740992.0) - 1.0;
+}
+
+/// The triangles (outward, as point triples) of the convex hull of @p points (at least 4, in
+/// general position: the caller perturbs them), by the incremental algorithm: O(n²) time.
+/// Returns no triangle when the points span no volume.
+std::vector<std::array<int, 3>> convexHull(const std::vector<Eigen::Vector3d>& points)
+{
+  const int n = static_cast<int>(points.size());
+  std::vector<std::array<int, 3>> faces;
+  if (n < 4)
+  {
+    return faces;
+  }
+  // A first tetrahedron: the farthest point from point 0, then from their line, then from their
+  // plane.
+  int p1 = 0;
+  for (int k = 1; k < n; ++k)
+  {
+    p1 = (points[k] - points[0]).squaredNorm() > (points[p1] - points[0]).squaredNorm() ? k : p1;
+  }
+  const Eigen::Vector3d axis = points[p1] - points[0];
+  int p2 = 0;
+  double farthest = -1.0;
+  for (int k = 0; k < n; ++k)
+  {
+    const double d = axis.cross(points[k] - points[0]).squaredNorm();
+    if (d > farthest)
+    {
+      farthest = d;
+      p2 = k;
+    }
+  }
+  const Eigen::Vector3d planeNormal = axis.cross(points[p2] - points[0]);
+  int p3 = 0;
+  farthest = -1.0;
+  for (int k = 0; k < n; ++k)
+  {
+    const double d = std::abs(planeNormal.dot(points[k] - points[0]));
+    if (d > farthest)
+    {
+      farthest = d;
+      p3 = k;
+    }
+  }
+  const double scale = axis.norm();
+  if (!(scale > 0.0) || !(farthest > 1e-24 * scale * scale * scale))
+  {
+    return faces; // (nearly) planar: no volume
+  }
+  if (planeNormal.dot(points[p3] - points[0]) > 0.0)
+  {
+    std::swap(p1, p2); // orient (0, p1, p2) with p3 below
+  }
+  faces = { { 0, p1, p2 }, { 0, p3, p1 }, { p1, p3, p2 }, { p2, p3, 0 } };
+  std::vector<char> alive(faces.size(), 1);
+  auto normalOf = [&points](const std::array<int, 3>& f)
+  { return (points[f[1]] - points[f[0]]).cross(points[f[2]] - points[f[0]]); };
+  std::vector<Eigen::Vector3d> normals = { normalOf(faces[0]), normalOf(faces[1]),
+    normalOf(faces[2]), normalOf(faces[3]) };
+  std::vector<char> used(static_cast<size_t>(n), 0);
+  used[0] = used[p1] = used[p2] = used[p3] = 1;
+  std::map<std::pair<int, int>, int> edgeFace; // directed edge -> live face
+  for (int f = 0; f < 4; ++f)
+  {
+    for (int e = 0; e < 3; ++e)
+    {
+      edgeFace[{ faces[f][e], faces[f][(e + 1) % 3] }] = f;
+    }
+  }
+  std::vector<int> visible;
+  for (int p = 0; p < n; ++p)
+  {
+    if (used[p])
+    {
+      continue;
+    }
+    visible.clear();
+    for (int f = 0; f < static_cast<int>(faces.size()); ++f)
+    {
+      if (alive[f] && normals[f].dot(points[p] - points[faces[f][0]]) > 1e-15 * normals[f].norm())
+      {
+        visible.push_back(f);
+      }
+    }
+    if (visible.empty())
+    {
+      continue; // inside
+    }
+    // The horizon: edges of visible faces whose other face is not visible.
+    std::vector<std::pair<int, int>> horizon;
+    for (const int f : visible)
+    {
+      alive[f] = 2; // visible, to be removed
+    }
+    for (const int f : visible)
+    {
+      for (int e = 0; e < 3; ++e)
+      {
+        const int a = faces[f][e];
+        const int b = faces[f][(e + 1) % 3];
+        const auto twin = edgeFace.find({ b, a });
+        if (twin != edgeFace.end() && alive[twin->second] == 1)
+        {
+          horizon.emplace_back(a, b);
+        }
+      }
+    }
+    for (const int f : visible)
+    {
+      alive[f] = 0;
+      for (int e = 0; e < 3; ++e)
+      {
+        edgeFace.erase({ faces[f][e], faces[f][(e + 1) % 3] });
+      }
+    }
+    for (const auto& [a, b] : horizon)
+    {
+      const int f = static_cast<int>(faces.size());
+      faces.push_back({ a, b, p });
+      normals.push_back(normalOf(faces.back()));
+      alive.push_back(1);
+      edgeFace[{ a, b }] = f;
+      edgeFace[{ b, p }] = f;
+      edgeFace[{ p, a }] = f;
+    }
+    used[p] = 1;
+  }
+  std::vector<std::array<int, 3>> hull;
+  for (size_t f = 0; f < faces.size(); ++f)
+  {
+    if (alive[f] == 1)
+    {
+      hull.push_back(faces[f]);
+    }
+  }
+  return hull;
+}
+
+/// The candidates of a large star: the sites ±N_f (zero normals skipped, equal normals once) are
+/// points on the unit sphere, the spherical Voronoi vertices of the sites are the circumcentres
+/// of the facets of their convex hull (its Delaunay triangulation), so those facets (found on
+/// the sites perturbed by 1e-9, for general position) are the triples to consider, each with
+/// its own exact sites; the symmetric triples (N_i, −N_i, N_j) are considered too (the hinge
+/// stars, λ = 0, whose hull is flat). O(k²) instead of O(k³) triples.
+void considerHullCandidates(const Eigen::Vector3d* normals, int count, CandidateSearch& search)
+{
+  std::vector<int> siteFace;
+  for (int f = 0; f < count; ++f)
+  {
+    if (!isSite(normals[f]))
+    {
+      continue;
+    }
+    bool repeated = false;
+    for (const int g : siteFace)
+    {
+      repeated = repeated || normals[g] == normals[f];
+    }
+    if (!repeated)
+    {
+      siteFace.push_back(f);
+    }
+  }
+  const int m = static_cast<int>(siteFace.size());
+  // Point 2s is +N_s, point 2s + 1 is −N_s.
+  std::vector<Eigen::Vector3d> points(static_cast<size_t>(2 * m));
+  for (int s = 0; s < m; ++s)
+  {
+    const Eigen::Vector3d unit = normals[siteFace[s]].normalized();
+    for (int sign = 0; sign < 2; ++sign)
+    {
+      const int p = 2 * s + sign;
+      const Eigen::Vector3d jitter(perturbation(p, 0), perturbation(p, 1), perturbation(p, 2));
+      points[p] = (sign ? -unit : unit) + 1e-9 * jitter;
+    }
+  }
+  for (const std::array<int, 3>& facet : convexHull(points))
+  {
+    // Up to a global sign, the first site positive.
+    int face[3];
+    double sign[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      face[k] = siteFace[facet[k] / 2];
+      sign[k] = facet[k] % 2 ? -1.0 : 1.0;
+    }
+    const double flip = sign[0];
+    const Eigen::Vector3d a = (sign[0] * flip) * normals[face[0]];
+    const Eigen::Vector3d b = (sign[1] * flip) * normals[face[1]];
+    const Eigen::Vector3d c = (sign[2] * flip) * normals[face[2]];
+    const int siteNormal[3] = { face[0], face[1], face[2] };
+    const double siteSign[3] = { sign[0] * flip, sign[1] * flip, sign[2] * flip };
+    search.consider(a, b, c, a.dot(b), b.dot(c), c.dot(a), siteNormal, siteSign);
+  }
+  for (int i = 0; i < m; ++i)
+  {
+    const Eigen::Vector3d& Ni = normals[siteFace[i]];
+    for (int j = i + 1; j < m; ++j)
+    {
+      const Eigen::Vector3d& Nj = normals[siteFace[j]];
+      const double cosIJ = Ni.dot(Nj);
+      const int siteNormal[3] = { siteFace[i], siteFace[i], siteFace[j] };
+      const double siteSign[3] = { 1.0, -1.0, 1.0 };
+      search.consider(Ni, -Ni, Nj, -Ni.squaredNorm(), -cosIJ, cosIJ, siteNormal, siteSign);
+    }
+  }
+}
+
+} // namespace
+
+MaximalCovarianceSolution minimizeMaximalCovariance(const Eigen::Vector3d* normals, int count)
+{
+  int firstSite = -1;
+  for (int f = 0; f < count && firstSite < 0; ++f)
+  {
+    firstSite = isSite(normals[f]) ? f : -1;
+  }
+  if (firstSite < 0)
+  {
+    return MaximalCovarianceSolution(); // no site: λ = 0, no gradient
+  }
+  CandidateSearch search(normals, count, firstSite);
+  if (count > kEnumeratedStarSize)
+  {
+    considerHullCandidates(normals, count, search);
+  }
+  else
+  {
+    considerAllTriples(normals, count, search);
   }
   if (!search.found())
   {

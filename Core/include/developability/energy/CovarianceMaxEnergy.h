@@ -55,6 +55,12 @@ namespace developability
 /// Sites whose chord triangle has largest-angle sine at most this value are omitted (see above).
 constexpr double kRedundantSiteSine = 1e-8;
 
+/// Stars of up to this many faces enumerate every triple (O(k³) candidates, O(k⁴) work); larger
+/// ones (cone apexes, fans) take their candidates from the convex hull of the sites ±N_f, whose
+/// facets' circumcentres are the spherical Voronoi vertices: O(k²) work. Both evaluate φ exactly
+/// at every candidate they keep.
+constexpr int kEnumeratedStarSize = 24;
+
 /// The minimizer of φ(u) = max_f ⟨u, N_f⟩² over the Voronoi-vertex candidates of one star.
 struct MaximalCovarianceSolution
 {
@@ -70,7 +76,8 @@ struct MaximalCovarianceSolution
 };
 
 /// λ^max of the unit normals @p normals[0 .. count) (eq. 6, App. B.4); zero vectors (zero-area
-/// faces) are skipped. O(count⁴) work on the stack, no allocation.
+/// faces) are skipped. Up to kEnumeratedStarSize faces: every triple, on the stack, no
+/// allocation; beyond: the hull's candidates (O(count²) work).
 MaximalCovarianceSolution minimizeMaximalCovariance(const Eigen::Vector3d* normals, int count);
 
 /// Adds ∂λ^max/∂N_f of @p solution (see the file comment) to @p gradient[f] for f in [0, count),
