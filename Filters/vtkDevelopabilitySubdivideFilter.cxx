@@ -117,6 +117,11 @@ int vtkDevelopabilitySubdivideFilter::RequestSurfaceData(vtkPolyData* input,
     source, source.mesh.vertices, source.mesh.faces, input);
   developability::TriangleMesh mesh = source.mesh;
   const int levels = this->NumberOfSubdivisions;
+  // Refused before any work when the result would not fit in memory: the mesh, the VTK output
+  // with its interpolated arrays and the previous level, about 128 bytes per final triangle
+  // (measured: 743 MB for the 6.8 million triangles of a 5-level bunny).
+  developability::requireMemoryForSubdivision(std::to_string(levels) + " levels of subdivision",
+    developability::subdivisionCounts(mesh, levels), 128.0);
   for (int level = 0; level < levels; ++level)
   {
     developability::SubdivisionStep step = developability::subdivideMidpointOnce(mesh);

@@ -186,6 +186,19 @@ for value in nan inf 1e300; do
   expect_message "metrics against a REFERENCE with a $value point" "the reference, its coincident points merged, is not a valid surface: 1 vertex with NaN/Inf coordinates"
 done
 
+# --- Sizes that cannot fit are refused before any work -------------------------------------------
+bunny="$source_dir/../shared/data/bunny.obj"
+available_kb=$(awk '/^MemAvailable:/ { print $2 }' /proc/meminfo 2>/dev/null)
+if [ -f "$bunny" ] && [ -n "$available_kb" ] && [ "$available_kb" -lt 50000000 ]; then
+  start=$(date +%s)
+  expect_status 1 "8 subdivision levels of the bunny (55 GB)" "$cli" subdivide "$bunny" --number-of-subdivisions 8 -q -o "$work/huge.vtp"
+  expect_message "8 subdivision levels of the bunny (55 GB)" "8 levels of subdivision would make 432406528 triangles and 216203266 vertices, about 55.3 GB, more than the"
+  [ $(($(date +%s) - start)) -lt 20 ] || fail "the refusal of 8 levels took $(($(date +%s) - start)) s (it must come before the work)"
+  [ ! -e "$work/huge.vtp" ] || fail "a refused subdivision wrote its output"
+else
+  echo "note: the bunny is not in ../shared/data (or this machine has 50 GB free): the size refusal is checked in Core only"
+fi
+
 if [ "$failures" -ne 0 ]; then
   echo "$failures failure(s)"
   exit 1

@@ -317,3 +317,46 @@ TEST(Subdivision, InvalidInputThrowsTypedErrors)
   EXPECT_THROW(subdivideMidpointOnce(flipped), TopologyError);
   EXPECT_THROW(subdivideMidpointOnce(bowTie), TopologyError);
 }
+
+// The counts after subdivision are known exactly before any work, and a result beyond the index
+// range or the machine's memory is refused up front with the estimate.
+TEST(Subdivision, CountsAreExactAndOversizedResultsAreRefusedFirst)
+{
+  const TriangleMesh sphere = makeIcosphere(1);
+  const TriangleMesh disk = makeFoldedSheet(4, 0.3);
+  for (const TriangleMesh* mesh : { &sphere, &disk })
+  {
+    for (int levels = 0; levels <= 3; ++levels)
+    {
+      const SubdivisionCounts counts = subdivisionCounts(*mesh, levels);
+      const TriangleMesh fine = subdivideMidpoint(*mesh, levels);
+      EXPECT_EQ(counts.vertices, fine.numberOfVertices()) << levels;
+      EXPECT_EQ(counts.faces, fine.numberOfFaces()) << levels;
+    }
+  }
+  SubdivisionCounts beyondIndex;
+  beyondIndex.faces = 1LL << 40;
+  beyondIndex.vertices = 1LL << 39;
+  EXPECT_THROW(requireMemoryForSubdivision("test", beyondIndex, 1.0), InvalidInputError);
+  SubdivisionCounts huge;
+  huge.faces = 2000000000LL; // fits an Index; 800 GB at 400 bytes each
+  huge.vertices = 1000000000LL;
+  huge.edges = 2000000000LL;
+  if (availableMemoryBytes() > 0 && availableMemoryBytes() < 800000000000ULL)
+  {
+    try
+    {
+      requireMemoryForSubdivision("the test's levels", huge, 400.0);
+      FAIL() << "800 GB were not refused";
+    }
+    catch (const InvalidInputError& error)
+    {
+      EXPECT_NE(std::string(error.what()).find("the test's levels would make 2000000000 triangles"),
+        std::string::npos)
+        << error.what();
+      EXPECT_NE(std::string(error.what()).find("GB of memory available"), std::string::npos)
+        << error.what();
+    }
+  }
+  EXPECT_NO_THROW(requireMemoryForSubdivision("small", subdivisionCounts(sphere, 2), 400.0));
+}

@@ -3,10 +3,15 @@
 #include "developability/Errors.h"
 #include "developability/mesh/HalfedgeMesh.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cstdint>
+#include <fstream>
 #include <limits>
+#include <sstream>
 #include <string>
+#include <utility>
 
 namespace developability
 {
@@ -103,6 +108,76 @@ SubdivisionStep subdivideMidpointOnce(const TriangleMesh& mesh)
   return step;
 }
 
+SubdivisionCounts subdivisionCounts(const TriangleMesh& mesh, int levels)
+{
+  // The undirected edges, each once.
+  std::vector<std::pair<Index, Index>> edges;
+  edges.reserve(3 * static_cast<size_t>(mesh.numberOfFaces()));
+  for (Index f = 0; f < mesh.numberOfFaces(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const Index a = mesh.faces(f, c);
+      const Index b = mesh.faces(f, (c + 1) % 3);
+      edges.emplace_back(std::min(a, b), std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  SubdivisionCounts counts;
+  counts.vertices = mesh.numberOfVertices();
+  counts.edges = static_cast<long long>(std::unique(edges.begin(), edges.end()) - edges.begin());
+  counts.faces = mesh.numberOfFaces();
+  for (int level = 0; level < levels && counts.faces < (1LL << 50); ++level)
+  {
+    counts = { counts.vertices + counts.edges, 2 * counts.edges + 3 * counts.faces,
+      4 * counts.faces };
+  }
+  return counts;
+}
+
+unsigned long long availableMemoryBytes()
+{
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  unsigned long long value = 0;
+  std::string unit;
+  while (meminfo >> key >> value >> unit)
+  {
+    if (key == "MemAvailable:")
+    {
+      return value * 1024ULL;
+    }
+  }
+  const long pages = ::sysconf(_SC_AVPHYS_PAGES);
+  const long pageSize = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && pageSize > 0
+    ? static_cast<unsigned long long>(pages) * static_cast<unsigned long long>(pageSize)
+    : 0ULL;
+}
+
+void requireMemoryForSubdivision(
+  const std::string& what, const SubdivisionCounts& counts, double bytesPerTriangle)
+{
+  const long long limit = std::numeric_limits<Index>::max();
+  std::ostringstream message;
+  message.precision(3);
+  if (counts.vertices > limit || counts.edges > limit || counts.faces > limit)
+  {
+    message << what << " would make " << static_cast<double>(counts.faces)
+            << " triangles, beyond the " << limit << " a mesh can index: use fewer levels";
+    throw InvalidInputError(message.str());
+  }
+  const double estimate = bytesPerTriangle * static_cast<double>(counts.faces);
+  const unsigned long long available = availableMemoryBytes();
+  if (available > 0 && estimate > static_cast<double>(available))
+  {
+    message << what << " would make " << counts.faces << " triangles and " << counts.vertices
+            << " vertices, about " << estimate / 1e9 << " GB, more than the " << available / 1e9
+            << " GB of memory available: use fewer levels";
+    throw InvalidInputError(message.str());
+  }
+}
+
 TriangleMesh subdivideMidpoint(const TriangleMesh& mesh, int levels)
 {
   if (levels < 0)
@@ -110,6 +185,9 @@ TriangleMesh subdivideMidpoint(const TriangleMesh& mesh, int levels)
     throw InvalidInputError(
       "subdivideMidpoint: levels must be >= 0, got " + std::to_string(levels));
   }
+  // The mesh and its parent maps: about 40 bytes per final triangle.
+  requireMemoryForSubdivision(std::to_string(levels) + " levels of subdivision",
+    subdivisionCounts(mesh, levels), 40.0);
   if (levels == 0)
   {
     // Validate as one level would: invalid input throws whatever the number of levels.

@@ -8,6 +8,7 @@
 #include "developability/mesh/TriangleMesh.h"
 
 #include <array>
+#include <string>
 #include <vector>
 
 namespace developability
@@ -41,9 +42,30 @@ struct SubdivisionStep
 /// and inconsistent orientation. A mesh without faces comes back unchanged.
 SubdivisionStep subdivideMidpointOnce(const TriangleMesh& mesh);
 
+/// The vertex, edge and face counts of a mesh after @p levels 4-1 subdivisions, from its counts:
+/// V' = V + E, E' = 2E + 3F, F' = 4F per level (exact for any mesh the subdivision accepts).
+struct SubdivisionCounts
+{
+  long long vertices = 0;
+  long long edges = 0;
+  long long faces = 0;
+};
+SubdivisionCounts subdivisionCounts(const TriangleMesh& mesh, int levels);
+
+/// The memory this machine can give a process now, in bytes (MemAvailable of /proc/meminfo, else
+/// the free physical pages); 0 when unknown.
+unsigned long long availableMemoryBytes();
+
+/// Refuses (InvalidInputError) to make @p counts when they do not fit the mesh index range or
+/// their estimated memory, @p bytesPerTriangle per face, exceeds availableMemoryBytes() (no check
+/// where it is unknown); the message names @p what, the counts, the estimate and the memory.
+void requireMemoryForSubdivision(
+  const std::string& what, const SubdivisionCounts& counts, double bytesPerTriangle);
+
 /// Applies subdivideMidpointOnce() @p levels times: #F·4^levels faces. @p levels = 0 returns a copy
-/// of @p mesh (after the same validation). Throws InvalidInputError for @p levels < 0 and the
-/// errors of subdivideMidpointOnce() for invalid input.
+/// of @p mesh (after the same validation). Throws InvalidInputError for @p levels < 0, for a
+/// result beyond the index range or the available memory (requireMemoryForSubdivision(), checked
+/// before any work), and the errors of subdivideMidpointOnce() for invalid input.
 TriangleMesh subdivideMidpoint(const TriangleMesh& mesh, int levels);
 
 } // namespace developability
