@@ -7,6 +7,12 @@ add_test(NAME BadInput.CommandLine
     $<TARGET_FILE:developability> "${PROJECT_SOURCE_DIR}" "${CMAKE_CURRENT_BINARY_DIR}/work")
 set_tests_properties(BadInput.CommandLine PROPERTIES TIMEOUT 900)
 
+# Mutations of PLY, STL, OBJ and VTP seeds read by the command line: exit 0 or 1, never a crash.
+add_test(NAME BadInput.MutatedFiles
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/mutate_mesh_files.py"
+    $<TARGET_FILE:developability> "${CMAKE_CURRENT_BINARY_DIR}/work-mutated" 100)
+set_tests_properties(BadInput.MutatedFiles PROPERTIES TIMEOUT 600)
+
 # The same corpus through each filter of the ParaView plugin, opened by ParaView's readers in
 # pvpython (TestBadInputFilters.py, one pvpython process per case).
 if(DEVELOPABILITY_BUILD_PARAVIEW_PLUGIN)

@@ -233,6 +233,15 @@ TEST(MeshFileCheck, PlyCountsMustFitTheFile)
                  "a"),
     InvalidInputError);
   EXPECT_THROW(checkPlyFile("PK\x03\x04", "a.ply"), InvalidInputError);
+  // Found by BadInput.MutatedFiles: VTK's ASCII reader asserts on a last record without a line
+  // end, and crashes on a vertex element without x, y, z.
+  std::string cut = asciiPly("3 0 1 2\n");
+  cut.pop_back();
+  EXPECT_THROW(checkPlyFile(cut, "a.ply"), InvalidInputError);
+  std::string renamed = asciiPly("3 0 1 2\n");
+  renamed.replace(renamed.find("property float x"), 16, "property float q");
+  EXPECT_THROW(checkPlyFile(renamed, "a.ply"), InvalidInputError);
+  EXPECT_THROW(checkPlyFile("ply\nformat ascii 1.0\nend_header\n", "a.ply"), InvalidInputError);
 }
 
 TEST(MeshFileCheck, StlTrianglesMustFitTheFile)

@@ -279,13 +279,48 @@ void checkPlyFile(std::string_view bytes, const std::string& name)
   {
     refuse(name, format, "its header has no format line");
   }
+  // What a mesh reader needs: a vertex element with scalar x, y and z, and faces (when there are)
+  // with a list of vertex indices.
   std::int64_t vertexCount = 0;
+  bool vertexSeen = false;
   for (const PlyElement& element : elements)
   {
+    auto scalar = [&element](const char* property)
+    {
+      for (const PlyProperty& p : element.properties)
+      {
+        if (p.name == property && !p.count)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
     if (element.name == "vertex")
     {
       vertexCount = element.count;
+      vertexSeen = true;
+      if (!scalar("x") || !scalar("y") || !scalar("z"))
+      {
+        refuse(name, format, "its vertex element lacks one of the scalar properties x, y, z");
+      }
     }
+    if (element.name == "face")
+    {
+      bool indices = false;
+      for (const PlyProperty& p : element.properties)
+      {
+        indices = indices || isVertexIndexList(element, p);
+      }
+      if (!indices)
+      {
+        refuse(name, format, "its face element has no list vertex_indices");
+      }
+    }
+  }
+  if (!vertexSeen)
+  {
+    refuse(name, format, "it has no vertex element");
   }
   const size_t bodyStart = position;
   const std::int64_t body = static_cast<std::int64_t>(bytes.size() - bodyStart);
@@ -322,6 +357,10 @@ void checkPlyFile(std::string_view bytes, const std::string& name)
         if (position >= bytes.size())
         {
           refuse(name, format, "the file ends before " + where);
+        }
+        if (bytes.find('\n', position) == std::string_view::npos)
+        {
+          refuse(name, format, "the line of " + where + " has no line end (the file is cut short?)");
         }
         const std::vector<std::string_view> words = wordsOf(nextLine(bytes, position));
         size_t w = 0;
