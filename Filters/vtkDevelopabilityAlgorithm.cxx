@@ -147,6 +147,12 @@ int vtkDevelopabilityAlgorithm::ExecuteOnWholeSurface(
     const ExecutingFilter executing(this);
     status = this->RequestSurfaceData(surface, inputVector, outputVector);
   }
+  catch (const developability::OperationAborted&)
+  {
+    vtkWarningMacro(<< this->FilterLabel << " aborted: the outputs are empty.");
+    this->InitializeOutputs(outputVector);
+    return 1;
+  }
   catch (const developability::TopologyError& error)
   {
     if (this->TopologyErrorsAreInternal)

@@ -296,7 +296,8 @@ int vtkDevelopabilityFlattenFilter::RequestSurfaceData(vtkPolyData* input,
   options.distortionTolerance = this->DistortionTolerance;
   options.mergePieces = this->MergePieces;
   const developability::FlattenResult result =
-    developability::flattenPieces(source.mesh, options, crackPointIdentity(source, input));
+    developability::flattenPieces(source.mesh, options, crackPointIdentity(source, input),
+      vtkDevelopabilityAlgorithmInternals::MakeProgress(this));
   const Eigen::Index nV = result.mesh.vertices.rows();
   const Eigen::Index nF = source.mesh.faces.rows();
   if (result.mesh.faces.rows() != nF ||

@@ -1045,3 +1045,36 @@ TEST(Flatten, HalvesOfAGentleSaddleAreFlattenedAgainAsOneWithinTheBudget)
     }
   }
 }
+
+// Abort: polled between the stages, before every piece and every split; an abort request throws
+// OperationAborted whenever it comes, and without one the progress advances to the end.
+TEST(Flatten, AbortIsPolledThroughoutAndThrows)
+{
+  const TriangleMesh a =
+    makeSheet(6, 6, [](double s, double t) { return Eigen::Vector3d(s, t, s * t); });
+  const TriangleMesh b =
+    makeSheet(5, 8, [](double s, double t) { return Eigen::Vector3d(2 * s, t, 0.3 * s * s); });
+  TriangleMesh both;
+  both.vertices.resize(a.numberOfVertices() + b.numberOfVertices(), 3);
+  both.vertices << a.vertices, b.vertices;
+  both.faces.resize(a.numberOfFaces() + b.numberOfFaces(), 3);
+  both.faces << a.faces, (b.faces.array() + a.numberOfVertices()).matrix();
+  int polls = 0;
+  double last = 0.0;
+  Progress counting;
+  counting.shouldAbort = [&polls]() { return ++polls < 0; };
+  counting.report = [&last](double f) { last = f; };
+  const FlattenResult whole = flattenPieces(both, withoutSlits(), {}, counting);
+  EXPECT_EQ(whole.numberOfPieces, 2);
+  // Four polls between the stages, and more before the pieces and splits the calling thread
+  // takes (how many depends on the threads).
+  EXPECT_GE(polls, 4);
+  EXPECT_NEAR(last, 0.9, 1e-12);
+  for (int stopAt = 1; stopAt <= 4; ++stopAt)
+  {
+    int seen = 0;
+    Progress stopping;
+    stopping.shouldAbort = [&seen, stopAt]() { return ++seen >= stopAt; };
+    EXPECT_THROW(flattenPieces(both, withoutSlits(), {}, stopping), OperationAborted) << "poll " << stopAt;
+  }
+}

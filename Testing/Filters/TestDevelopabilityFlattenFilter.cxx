@@ -1290,3 +1290,53 @@ TEST(DevelopabilityFlattenFilter, ProgressAndAbort)
   EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
   EXPECT_EQ(filter->GetOutput(1)->GetNumberOfCells(), 0);
 }
+
+// Abort during the flattening (after the first of two pieces): a warning, empty outputs.
+TEST(DevelopabilityFlattenFilter, AbortDuringFlatteningEmptiesTheOutputs)
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::vector<vtkIdType>> cells;
+  for (int piece = 0; piece < 2; ++piece)
+  {
+    const vtkIdType first = static_cast<vtkIdType>(points.size());
+    const int n = 6;
+    for (int j = 0; j <= n; ++j)
+    {
+      for (int i = 0; i <= n; ++i)
+      {
+        const double s = double(i) / n, t = double(j) / n;
+        points.push_back({ s + 3.0 * piece, t, 0.2 * s * t });
+      }
+    }
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        const vtkIdType a = first + j * (n + 1) + i;
+        cells.push_back({ a, a + 1, a + n + 2 });
+        cells.push_back({ a, a + n + 2, a + n + 1 });
+      }
+    }
+  }
+  vtkNew<vtkDevelopabilityFlattenFilter> flatten;
+  FilterTest::MessageObserver messages(flatten);
+  vtkNew<vtkCallbackCommand> abortAfterOnePiece;
+  abortAfterOnePiece->SetCallback(
+    [](vtkObject* caller, unsigned long, void*, void* callData)
+    {
+      if (*static_cast<double*>(callData) > 0.2)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+    });
+  flatten->AddObserver(vtkCommand::ProgressEvent, abortAfterOnePiece);
+  flatten->SetInputData(FilterTest::MakePolyData(points, cells));
+  flatten->Update();
+  EXPECT_TRUE(messages.Errors.empty());
+  ASSERT_EQ(messages.Warnings.size(), 1u);
+  EXPECT_NE(messages.Warnings[0].find("Developability Flatten aborted: the outputs are empty."),
+    std::string::npos)
+    << messages.Warnings[0];
+  EXPECT_EQ(flatten->GetOutput(0)->GetNumberOfPoints(), 0);
+  EXPECT_EQ(flatten->GetOutput(1)->GetNumberOfPoints(), 0);
+}

@@ -40,6 +40,17 @@ public:
   }
 };
 
+/// The caller asked a long computation to stop (Progress::shouldAbort) where no partial result
+/// makes sense (Flatten, Seam Cut): the caller's outputs stay empty.
+class OperationAborted : public std::runtime_error
+{
+public:
+  explicit OperationAborted(const std::string& what)
+    : std::runtime_error(what)
+  {
+  }
+};
+
 /// A file could not be read or written (no permission, a full disk, a missing directory).
 class FileError : public std::runtime_error
 {

@@ -9,7 +9,15 @@
 #include "developability/Errors.h"
 #include "developability/mesh/HalfedgeMesh.h"
 
+#ifdef _OPENMP
+#include <omp.h>
+#else
+inline int omp_get_thread_num() { return 0; }
+#endif
+
 #include <algorithm>
+#include <atomic>
+#include <functional>
 #include <cmath>
 #include <numeric>
 #include <string>
@@ -89,21 +97,44 @@ GluedMesh glueInput(const TriangleMesh& input, const FlattenOptions& options,
 /// Every piece of @p inputSet as a mesh of its own (into @p parts), flattened by BFF, split where
 /// it overlaps itself and re-glued (steps 1–5).
 std::vector<PieceOutcome> flattenEachPiece(const TriangleMesh& mesh, const PieceSet& inputSet,
-  const GluedMesh& gluedInput, const FlattenOptions& options, std::vector<Submesh>& parts)
+  const GluedMesh& gluedInput, const FlattenOptions& options, std::vector<Submesh>& parts,
+  const Progress& progress)
 {
   const Index numberOfInputPieces = static_cast<Index>(inputSet.pieces.size());
   parts.resize(static_cast<size_t>(numberOfInputPieces));
   std::vector<PieceOutcome> outcomes(static_cast<size_t>(numberOfInputPieces));
+  // The caller's callbacks run on its own thread only (the first of a parallel region); the
+  // other threads see their answer through this flag.
+  std::atomic<bool> abortRequested{ false };
+  std::atomic<Index> done{ 0 };
+  const std::function<bool()> aborted = [&]()
+  {
+    if (omp_get_thread_num() == 0 && progress.abortRequested())
+    {
+      abortRequested = true;
+    }
+    return abortRequested.load();
+  };
   forEachPiece(inputSet,
     [&](Index p)
     {
+      if (aborted())
+      {
+        throw OperationAborted("aborted while flattening");
+      }
       parts[p] = extractSubmesh(mesh, inputSet.pieces[p].faces);
       const bool known =
         options.glueCracks && p < static_cast<Index>(gluedInput.cornerLayouts.size());
       outcomes[p] = splitAndFlatten(parts[p].mesh, options,
         known ? gluedInput.cornerLayouts[p] : Eigen::MatrixX2d(),
-        known ? gluedInput.closingCorrections[p] : 0.0);
+        known ? gluedInput.closingCorrections[p] : 0.0, aborted);
+      const Index finished = ++done;
+      if (omp_get_thread_num() == 0)
+      {
+        progress.reportFraction(0.1 + 0.8 * finished / std::max<Index>(1, numberOfInputPieces));
+      }
     });
+  progress.reportFraction(0.9);
   return outcomes;
 }
 
@@ -244,9 +275,16 @@ std::vector<Index> pieceOfEachVertex(const FlattenResult& result)
 } // namespace
 } // namespace flatten
 
-FlattenResult flattenPieces(
-  const TriangleMesh& input, const FlattenOptions& options, const std::vector<Index>& pointIdentity)
+FlattenResult flattenPieces(const TriangleMesh& input, const FlattenOptions& options,
+  const std::vector<Index>& pointIdentity, const Progress& progress)
 {
+  const auto stopIfAborted = [&progress]()
+  {
+    if (progress.abortRequested())
+    {
+      throw OperationAborted("aborted while flattening");
+    }
+  };
   using namespace flatten;
   checkInput(input, options, pointIdentity);
   FlattenResult result;
@@ -264,7 +302,9 @@ FlattenResult flattenPieces(
   const std::vector<Index> identity =
     pointIdentity.empty() ? mergeCoincidentVertices(input).inputToOutput : pointIdentity;
   // Crack gluing first; everything after works on the glued mesh.
+  stopIfAborted();
   const GluedMesh gluedInput = glueInput(input, options, identity, result);
+  stopIfAborted();
   const TriangleMesh& mesh = gluedInput.mesh;
   result.mesh = mesh;
   result.originalVertex.resize(static_cast<size_t>(mesh.numberOfVertices()));
@@ -275,7 +315,8 @@ FlattenResult flattenPieces(
   const PieceSet inputSet = findPieces(mesh, gluedConnectivity);
   std::vector<Submesh> parts;
   const std::vector<PieceOutcome> outcomes =
-    flattenEachPiece(mesh, inputSet, gluedInput, options, parts);
+    flattenEachPiece(mesh, inputSet, gluedInput, options, parts, progress);
+  stopIfAborted();
 
   // Assembled: vertices ordered by the (glued) vertex they copy, then by their order in the
   // piece (isolated vertices kept); face f = face f; parts numbered by their smallest face.
@@ -289,6 +330,7 @@ FlattenResult flattenPieces(
   {
     v = gluedInput.inputVertex[v];
   }
+  stopIfAborted();
   if (options.mergePieces)
   {
     result.mergedPieces = mergeNeighbouringPieces(identity, options.distortionTolerance,

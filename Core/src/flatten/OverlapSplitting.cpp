@@ -1,3 +1,4 @@
+#include "developability/Errors.h"
 #include "flatten/OverlapSplitting.h"
 #include "flatten/Bff.h"
 #include "flatten/DistortionSlits.h"
@@ -125,6 +126,16 @@ struct PieceSplitter
   /// the pieces around them are separate). Each trial flattens only the merged piece.
   void reglueSplits();
 
+  /// Asked before every slit and split; true throws OperationAborted.
+  std::function<bool()> aborted;
+  void stopIfAborted() const
+  {
+    if (aborted && aborted())
+    {
+      throw OperationAborted("aborted while flattening");
+    }
+  }
+
   const TriangleMesh& mesh;
   const FlattenOptions& options;
   PieceOutcome result;
@@ -243,6 +254,7 @@ void PieceSplitter::relieveDistortion()
   const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
   while (result.distortionSlits < options.maximumDistortionSlits && result.set.pieces.size() == 1)
   {
+    stopIfAborted();
     const TriangleMesh& current = result.mesh;
     const HalfedgeMesh& connectivity = currentConnectivity();
     const Piece& piece = result.set.pieces.front();
@@ -298,6 +310,7 @@ void PieceSplitter::splitOverlaps()
   const std::vector<std::vector<std::pair<Index, Index>>>& crossings = result.crossings;
   while (options.resolveOverlaps && result.overlapSplits < options.maximumOverlapSplits)
   {
+    stopIfAborted();
     const TriangleMesh& current = result.mesh;
     const HalfedgeMesh& connectivity = currentConnectivity();
     std::vector<Index> loopPosition(static_cast<size_t>(current.numberOfVertices()), -1);
@@ -434,9 +447,11 @@ void PieceSplitter::reglueSplits()
 } // namespace
 
 PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& options,
-  const Eigen::MatrixX2d& initialCornerLayout, double initialClosingCorrection)
+  const Eigen::MatrixX2d& initialCornerLayout, double initialClosingCorrection,
+  const std::function<bool()>& aborted)
 {
   PieceSplitter splitter(mesh, options, initialCornerLayout, initialClosingCorrection);
+  splitter.aborted = aborted;
   splitter.flattenAll();
   splitter.relieveDistortion();
   splitter.splitOverlaps();

@@ -4,6 +4,7 @@
 /// layout overlaps itself, it is split along a short interior path between two crossing boundary
 /// segments and flattened again; afterwards the splits that turn out unnecessary are glued back.
 
+#include <functional>
 #include "flatten/Pieces.h"
 
 #include "developability/flatten/Flatten.h"
@@ -35,8 +36,11 @@ struct PieceOutcome
 /// turn out unnecessary (step 5 of the file comment of Flatten.h).
 /// @p initialCornerLayout (3 rows per face, or none): the piece's layout per face corner when it
 /// is known already (crack gluing's last flattening), with its closing correction.
+/// @p aborted (may be empty) is asked before every slit and split (each a new flattening); true
+/// throws OperationAborted.
 PieceOutcome splitAndFlatten(const TriangleMesh& mesh, const FlattenOptions& options,
-  const Eigen::MatrixX2d& initialCornerLayout, double initialClosingCorrection);
+  const Eigen::MatrixX2d& initialCornerLayout, double initialClosingCorrection,
+  const std::function<bool()>& aborted = {});
 
 } // namespace flatten
 } // namespace developability

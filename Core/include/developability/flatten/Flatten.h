@@ -38,6 +38,7 @@
 /// Jacobian) and a shelf packing of the pieces, each turned so that its principal axis is
 /// horizontal.
 
+#include "developability/Progress.h"
 #include "developability/mesh/TriangleMesh.h"
 
 #include <string>
@@ -165,7 +166,11 @@ struct FlattenResult
 /// Euler characteristic and boundary loops), InvalidInputError for invalid options or a
 /// pointIdentity of the wrong size. SolverError when a factorization fails. A mesh
 /// without faces gives an empty result.
+///
+/// @p progress: its fraction advances with the pieces flattened (reported from the calling
+/// thread only); its abort request is polled between the stages, before every piece and before
+/// every slit and split of one, and throws OperationAborted (no partial result).
 FlattenResult flattenPieces(const TriangleMesh& mesh, const FlattenOptions& options = {},
-  const std::vector<Index>& pointIdentity = {});
+  const std::vector<Index>& pointIdentity = {}, const Progress& progress = {});
 
 } // namespace developability
