@@ -47,7 +47,11 @@ xvfb-run -a -s "-screen 0 1440x900x24" bash -c '
     sleep 4
     import -window root "$3" && status=0
   fi
+  # SIGTERM, then SIGKILL after 15 s (ParaView may not exit on SIGTERM).
   kill $pid 2>/dev/null
+  n=0
+  while kill -0 $pid 2>/dev/null && [ $n -lt 15 ]; do sleep 1; n=$((n + 1)); done
+  kill -9 $pid 2>/dev/null
   wait $pid 2>/dev/null
   exit $status
 ' screenshot "$script" "$work" "$output" || {

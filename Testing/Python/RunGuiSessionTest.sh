@@ -95,9 +95,17 @@ HOME="$work/home" XDG_CONFIG_HOME="$work/home/.config" XDG_RUNTIME_DIR="$work/ru
   else
     echo "FAIL: driver: the script did not end" >>"$work/driver.txt"
   fi
-  kill $pid 2>/dev/null
-  wait $pid 2>/dev/null
-  [ -n "$server_pid" ] && kill $server_pid 2>/dev/null && wait $server_pid 2>/dev/null
+  # SIGTERM, then SIGKILL after 15 s: ParaView (its signal handler) and pvserver may not exit
+  # on SIGTERM, and a plain wait would then hang the test until its timeout.
+  stop() {
+    kill "$1" 2>/dev/null || return 0
+    n=0
+    while kill -0 "$1" 2>/dev/null && [ $n -lt 15 ]; do sleep 1; n=$((n + 1)); done
+    kill -9 "$1" 2>/dev/null
+    wait "$1" 2>/dev/null
+  }
+  stop $pid
+  [ -n "$server_pid" ] && stop $server_pid
   exit 0
 ' driver "$paraview" "$script" "$work" "$source_dir" "$python" "$mode"
 cat "$work/status.txt" "$work/driver.txt" 2>/dev/null
