@@ -5,6 +5,7 @@ add_executable(developability
   developability.cxx
   CommandLine.cxx
   CommandLine.h
+  MeshFiles.cxx
   FlowCommand.cxx
   SubdivideCommand.cxx
   CutCommand.cxx
