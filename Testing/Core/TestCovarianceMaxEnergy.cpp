@@ -260,6 +260,33 @@ double gradientError(const Prepared& p)
   return relativeError(gradient, fd);
 }
 
+/// The relative error of ∂λ^max/∂N_f (addMaximalCovarianceNormalGradient) against central
+/// differences with respect to each normal as a free vector of R³.
+double normalGradientError(const Normals& normals)
+{
+  const int count = static_cast<int>(normals.size());
+  const MaximalCovarianceSolution solution = minimizeMaximalCovariance(normals.data(), count);
+  Normals gradient(count, Eigen::Vector3d::Zero());
+  addMaximalCovarianceNormalGradient(normals.data(), solution, gradient.data());
+  Eigen::VectorXd analytic(3 * count), numeric(3 * count);
+  Normals probe = normals;
+  const double h = 1e-7;
+  for (int f = 0; f < count; ++f)
+  {
+  for (int c = 0; c < 3; ++c)
+  {
+    probe[f][c] = normals[f][c] + h;
+    const double plus = minimizeMaximalCovariance(probe.data(), count).value;
+    probe[f][c] = normals[f][c] - h;
+    const double minus = minimizeMaximalCovariance(probe.data(), count).value;
+    probe[f][c] = normals[f][c];
+    numeric[3 * f + c] = (plus - minus) / (2.0 * h);
+    analytic[3 * f + c] = gradient[f][c];
+  }
+  }
+  return relativeError(analytic, numeric);
+}
+
 } // namespace
 
 TEST(MaximalCovariance, MatchesNaiveTripleEnumerationOnRandomNormals)
@@ -344,28 +371,7 @@ TEST(MaximalCovariance, NormalGradientMatchesFiniteDifferences)
       continue;
     }
     ++tested;
-    const int count = static_cast<int>(normals.size());
-    const MaximalCovarianceSolution solution = minimizeMaximalCovariance(normals.data(), count);
-    Normals gradient(count, Eigen::Vector3d::Zero());
-    addMaximalCovarianceNormalGradient(normals.data(), solution, gradient.data());
-    // Central differences with respect to each normal as a free vector of R³.
-    Eigen::VectorXd analytic(3 * count), numeric(3 * count);
-    Normals probe = normals;
-    const double h = 1e-7;
-    for (int f = 0; f < count; ++f)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        probe[f][c] = normals[f][c] + h;
-        const double plus = minimizeMaximalCovariance(probe.data(), count).value;
-        probe[f][c] = normals[f][c] - h;
-        const double minus = minimizeMaximalCovariance(probe.data(), count).value;
-        probe[f][c] = normals[f][c];
-        numeric[3 * f + c] = (plus - minus) / (2.0 * h);
-        analytic[3 * f + c] = gradient[f][c];
-      }
-    }
-    EXPECT_LT(relativeError(analytic, numeric), 1e-6);
+    EXPECT_LT(normalGradientError(normals), 1e-6);
   }
 }
 
@@ -445,27 +451,7 @@ TEST(MaximalCovariance, LargeStarGradientMatchesFiniteDifferences)
       continue;
     }
     ++tested;
-    const int count = static_cast<int>(normals.size());
-    const MaximalCovarianceSolution solution = minimizeMaximalCovariance(normals.data(), count);
-    Normals gradient(count, Eigen::Vector3d::Zero());
-    addMaximalCovarianceNormalGradient(normals.data(), solution, gradient.data());
-    Eigen::VectorXd analytic(3 * count), numeric(3 * count);
-    Normals probe = normals;
-    const double h = 1e-7;
-    for (int f = 0; f < count; ++f)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        probe[f][c] = normals[f][c] + h;
-        const double plus = minimizeMaximalCovariance(probe.data(), count).value;
-        probe[f][c] = normals[f][c] - h;
-        const double minus = minimizeMaximalCovariance(probe.data(), count).value;
-        probe[f][c] = normals[f][c];
-        numeric[3 * f + c] = (plus - minus) / (2.0 * h);
-        analytic[3 * f + c] = gradient[f][c];
-      }
-    }
-    EXPECT_LT(relativeError(analytic, numeric), 1e-6);
+    EXPECT_LT(normalGradientError(normals), 1e-6);
   }
 }
 

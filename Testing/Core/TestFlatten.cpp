@@ -197,17 +197,38 @@ TEST(Flatten, SphericalCapMatchesTheScaledStereographicMap)
   EXPECT_NEAR(r.logConformalFactor[0], std::log(std::pow(std::cos(alpha / 2.0), 2)), 2e-2);
 }
 
-TEST(Flatten, SeveralPiecesAreLaidOutApart)
+namespace
 {
-  const TriangleMesh a =
-    makeSheet(6, 6, [](double s, double t) { return Eigen::Vector3d(s, t, s * t); });
-  const TriangleMesh b =
-    makeSheet(5, 8, [](double s, double t) { return Eigen::Vector3d(2 * s, t, 0.3 * s * s); });
+
+/// Two sheets of one mesh, apart: a 6 × 6 saddle and a 5 × 8 parabolic sheet (its vertices after
+/// the first's).
+TriangleMesh firstSheet()
+{
+  return makeSheet(6, 6, [](double s, double t) { return Eigen::Vector3d(s, t, s * t); });
+}
+TriangleMesh secondSheet()
+{
+  return makeSheet(5, 8, [](double s, double t) { return Eigen::Vector3d(2 * s, t, 0.3 * s * s); });
+}
+TriangleMesh twoSheets()
+{
+  const TriangleMesh a = firstSheet();
+  const TriangleMesh b = secondSheet();
   TriangleMesh both;
   both.vertices.resize(a.numberOfVertices() + b.numberOfVertices(), 3);
-  both.vertices << a.vertices, b.vertices; // coincident positions do not matter: no merging
+  both.vertices << a.vertices, b.vertices;
   both.faces.resize(a.numberOfFaces() + b.numberOfFaces(), 3);
   both.faces << a.faces, (b.faces.array() + a.numberOfVertices()).matrix();
+  return both;
+}
+
+} // namespace
+
+TEST(Flatten, SeveralPiecesAreLaidOutApart)
+{
+  const TriangleMesh a = firstSheet();
+  const TriangleMesh b = secondSheet();
+  const TriangleMesh both = twoSheets(); // coincident positions do not matter: no merging
   const FlattenResult r = flattenPieces(both, withoutSlits());
   ASSERT_EQ(r.numberOfPieces, 2);
   EXPECT_EQ(r.flippedTriangles, 0);
@@ -1050,15 +1071,7 @@ TEST(Flatten, HalvesOfAGentleSaddleAreFlattenedAgainAsOneWithinTheBudget)
 // OperationAborted whenever it comes, and without one the progress advances to the end.
 TEST(Flatten, AbortIsPolledThroughoutAndThrows)
 {
-  const TriangleMesh a =
-    makeSheet(6, 6, [](double s, double t) { return Eigen::Vector3d(s, t, s * t); });
-  const TriangleMesh b =
-    makeSheet(5, 8, [](double s, double t) { return Eigen::Vector3d(2 * s, t, 0.3 * s * s); });
-  TriangleMesh both;
-  both.vertices.resize(a.numberOfVertices() + b.numberOfVertices(), 3);
-  both.vertices << a.vertices, b.vertices;
-  both.faces.resize(a.numberOfFaces() + b.numberOfFaces(), 3);
-  both.faces << a.faces, (b.faces.array() + a.numberOfVertices()).matrix();
+  const TriangleMesh both = twoSheets();
   int polls = 0;
   double last = 0.0;
   Progress counting;

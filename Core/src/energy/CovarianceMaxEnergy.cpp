@@ -171,9 +171,10 @@ private:
 /// Every candidate of a star (the enumeration of the file comment): the symmetric triples
 /// (N_i, −N_i, N_j), i < j, then the triples of distinct faces i < j < l with sites
 /// (N_i, σ_j N_j, σ_l N_l), up to a global sign. O(k³) triples.
-void considerAllTriples(const Eigen::Vector3d* normals, int count, CandidateSearch& search)
+/// The symmetric triples (N_i, −N_i, N_j), i < j: circumcentre ∝ N_i × N_j (the hinge stars,
+/// λ = 0).
+void considerSymmetricTriples(const Eigen::Vector3d* normals, int count, CandidateSearch& search)
 {
-  // Symmetric triples (N_i, −N_i, N_j), i < j: circumcentre ∝ N_i × N_j.
   for (int i = 0; i < count; ++i)
   {
     if (!isSite(normals[i]))
@@ -194,6 +195,11 @@ void considerAllTriples(const Eigen::Vector3d* normals, int count, CandidateSear
       search.consider(Ni, -Ni, normals[j], cosII, -cosIJ, cosIJ, siteNormal, siteSign);
     }
   }
+}
+
+void considerAllTriples(const Eigen::Vector3d* normals, int count, CandidateSearch& search)
+{
+  considerSymmetricTriples(normals, count, search);
   // Triples of distinct faces i < j < l with sites (N_i, σ_j N_j, σ_l N_l), up to a global sign.
   for (int i = 0; i < count; ++i)
   {
@@ -435,18 +441,7 @@ void considerHullCandidates(const Eigen::Vector3d* normals, int count, Candidate
     const double siteSign[3] = { sign[0] * flip, sign[1] * flip, sign[2] * flip };
     search.consider(a, b, c, a.dot(b), b.dot(c), c.dot(a), siteNormal, siteSign);
   }
-  for (int i = 0; i < m; ++i)
-  {
-    const Eigen::Vector3d& Ni = normals[siteFace[i]];
-    for (int j = i + 1; j < m; ++j)
-    {
-      const Eigen::Vector3d& Nj = normals[siteFace[j]];
-      const double cosIJ = Ni.dot(Nj);
-      const int siteNormal[3] = { siteFace[i], siteFace[i], siteFace[j] };
-      const double siteSign[3] = { 1.0, -1.0, 1.0 };
-      search.consider(Ni, -Ni, Nj, -Ni.squaredNorm(), -cosIJ, cosIJ, siteNormal, siteSign);
-    }
-  }
+  considerSymmetricTriples(normals, count, search);
 }
 
 } // namespace
