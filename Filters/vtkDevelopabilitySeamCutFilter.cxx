@@ -359,8 +359,8 @@ int vtkDevelopabilitySeamCutFilter::RequestSurfaceData(vtkPolyData* input,
   options.angleDefectThreshold = this->AngleDefectThreshold;
   options.lengthWeight = this->LengthWeight;
   options.rulingWeight = this->RulingWeight;
-  const developability::SeamCutResult result = developability::cutAlongSeams(
-    source.mesh, inputs.vertexEnergy, inputs.rulingDirection, options);
+  const developability::SeamCutResult result = developability::cutAlongSeams(source.mesh,
+    inputs.vertexEnergy, inputs.rulingDirection, options, Internals::MakeProgress(this, 0.4, 0.9));
   this->UpdateProgress(0.9);
 
   // Port 0: the cut mesh, attributes copied from the point each copy comes from.

@@ -100,14 +100,39 @@ TEST(DevelopabilityFlow, AbortReturnsAValidBestMesh)
   const TriangleMesh mesh = perturbVertices(makeIcosphere(2), 0.02, 5);
   int polls = 0;
   Progress progress;
-  progress.shouldAbort = [&polls]() { return ++polls > 5; };
+  progress.shouldAbort = [&polls]() { return ++polls > 12; };
   DevelopabilityFlowOptions options;
   options.maximumIterations = 1000;
   options.gradientTolerance = 0.0;
   const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options, progress);
   EXPECT_TRUE(r.aborted);
-  EXPECT_EQ(r.iterations, 5);
+  // Twelve polls: before the run, one per iteration and a few inside every evaluation.
+  EXPECT_GE(r.iterations, 1);
+  EXPECT_LT(r.iterations, 12);
   EXPECT_LT(r.totalEnergy, r.energyHistory.front());
+  EXPECT_EQ(r.vertexEnergy.size(), mesh.numberOfVertices());
+  EXPECT_TRUE(r.vertexEnergy.allFinite());
+}
+
+// The abort is polled inside an evaluation too (every ~1,024 vertices): an abort at the third
+// poll stops the flow in its very first evaluation, before any step, and returns the input with
+// its arrays.
+TEST(DevelopabilityFlow, AbortInsideTheFirstEvaluationReturnsTheInput)
+{
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(5), 0.01, 4); // 10,242 vertices
+  int polls = 0;
+  Progress progress;
+  progress.shouldAbort = [&polls]() { return ++polls >= 3; };
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 100;
+  const DevelopabilityFlowResult r = runDevelopabilityFlow(mesh, options, progress);
+  EXPECT_TRUE(r.aborted);
+  EXPECT_EQ(r.iterations, 0);
+  EXPECT_EQ(polls, 3);
+  // The input, mapped back from the flow's normalized frame: equal to round-off.
+  EXPECT_LT((r.mesh.vertices - mesh.vertices).cwiseAbs().maxCoeff(), 1e-14);
+  ASSERT_EQ(r.energyHistory.size(), 1u);
+  EXPECT_EQ(r.energyHistory.front(), r.totalEnergy);
   EXPECT_EQ(r.vertexEnergy.size(), mesh.numberOfVertices());
   EXPECT_TRUE(r.vertexEnergy.allFinite());
 }

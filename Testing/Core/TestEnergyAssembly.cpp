@@ -1,4 +1,5 @@
 #include "developability/energy/EnergyAssembly.h"
+#include "developability/Errors.h"
 #include "developability/mesh/HalfedgeMesh.h"
 #include "developability/mesh/ProceduralMeshes.h"
 
@@ -6,7 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <random>
+#include <thread>
 
 using namespace developability;
 using developability::testing::finiteDifferenceGradient;
@@ -79,4 +82,48 @@ TEST(VertexTermGradient, ChainRuleMatchesFiniteDifferences)
   }
   blocks.gather(stars, gradient);
   EXPECT_EQ(gradient.cwiseAbs().maxCoeff(), 0.0);
+}
+
+// The abort check is polled inside one evaluation (about every 1,024 vertices, from the calling
+// thread) by every energy; an abort throws OperationAborted, and the energy evaluates as before
+// once the check is cleared.
+TEST(EnergyAbort, EveryEnergyPollsInsideOneEvaluationAndThrows)
+{
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(5), 0.01, 3); // 10,242 vertices
+  const HalfedgeMesh connectivity(mesh.faces, mesh.numberOfVertices());
+  const VertexStars stars = buildVertexStars(connectivity);
+  const std::thread::id caller = std::this_thread::get_id();
+  for (const EnergyType type : { EnergyType::Covariance, EnergyType::CovarianceMax,
+         EnergyType::Combinatorial, EnergyType::CombinatorialMax, EnergyType::IntrinsicCovariance,
+         EnergyType::IntrinsicMaxWidth })
+  {
+    SCOPED_TRACE(energyTypeName(type));
+    const std::unique_ptr<DevelopabilityEnergy> reference = createEnergy(type, mesh.faces, stars);
+    Eigen::MatrixX3d referenceGradient;
+    const double referenceValue = reference->evaluate(mesh.vertices, &referenceGradient, nullptr);
+
+    const std::unique_ptr<DevelopabilityEnergy> energy = createEnergy(type, mesh.faces, stars);
+    int polls = 0;
+    bool otherThread = false;
+    energy->setAbortCheck(
+      [&]()
+      {
+        otherThread = otherThread || std::this_thread::get_id() != caller;
+        ++polls;
+        return false;
+      });
+    Eigen::MatrixX3d gradient;
+    EXPECT_EQ(energy->evaluate(mesh.vertices, &gradient, nullptr), referenceValue);
+    EXPECT_EQ(gradient, referenceGradient);
+    EXPECT_FALSE(otherThread);
+    EXPECT_GE(polls, 3) << "thread 0's share of 10,242 vertices holds at least three polls";
+
+    int seen = 0;
+    energy->setAbortCheck([&seen]() { return ++seen >= 2; });
+    EXPECT_THROW(energy->evaluate(mesh.vertices, &gradient, nullptr), OperationAborted);
+    EXPECT_EQ(seen, 2) << "the loop stops at the poll that asked for it";
+    energy->setAbortCheck({});
+    EXPECT_EQ(energy->evaluate(mesh.vertices, &gradient, nullptr), referenceValue);
+    EXPECT_EQ(gradient, referenceGradient);
+  }
 }

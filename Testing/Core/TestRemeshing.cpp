@@ -763,3 +763,30 @@ TEST(Remeshing, RandomStressKeepsEveryInvariant)
   EXPECT_GT(totals[thresholds.size()].flips, 0);
   EXPECT_GT(totals[thresholds.size()].collapses, 0);
 }
+
+// An abort polled before the validation and around every pass throws OperationAborted; without
+// one the polls change nothing.
+TEST(Remeshing, AbortAtAnyPollThrows)
+{
+  const TriangleMesh sphere = makeIcosphere(2);
+  const TriangleMesh needle = pushTowards(sphere, someNeighbour(sphere, 0), 0, 0.005);
+  RemeshingOptions options;
+  int polls = 0;
+  options.shouldAbort = [&polls]() { return ++polls < 0; };
+  const RemeshingResult counted = remeshSmallAngles(needle, options);
+  EXPECT_GE(polls, 3);
+  const RemeshingResult plain = remeshSmallAngles(needle, RemeshingOptions());
+  EXPECT_EQ(counted.collapses, plain.collapses);
+  EXPECT_EQ(counted.mesh.faces, plain.mesh.faces);
+  for (int stopAt = 1; stopAt <= polls; ++stopAt)
+  {
+    int seen = 0;
+    RemeshingOptions stopping;
+    stopping.shouldAbort = [&seen, stopAt]() { return ++seen >= stopAt; };
+    EXPECT_THROW(remeshSmallAngles(needle, stopping), OperationAborted) << "poll " << stopAt;
+  }
+  // A mesh without small corners takes the cheap exit: nothing is polled.
+  polls = 0;
+  remeshSmallAngles(sphere, options);
+  EXPECT_EQ(polls, 0);
+}

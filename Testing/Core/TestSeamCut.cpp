@@ -12,6 +12,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -729,5 +730,41 @@ TEST(SeamCut, SeamsModeOnCurvedMeshesGivesDisksWithoutSlivers)
         EXPECT_GE(area, 0.01 * geometry.areas.sum() * 0.999) << "mesh " << m << " piece " << piece;
       }
     }
+  }
+}
+
+// Progress and abort: the fraction rises stage by stage to 1 from the calling thread, and an abort
+// at any of the polls throws OperationAborted (no partial result).
+TEST(SeamCut, ProgressRisesAndAnAbortAtAnyPollThrows)
+{
+  const TriangleMesh mesh = makeTorus(40, 16);
+  SeamCutOptions options;
+  options.angleDefectThreshold = 1e-3;
+  std::vector<double> fractions;
+  int polls = 0;
+  const std::thread::id caller = std::this_thread::get_id();
+  Progress counting;
+  counting.report = [&](double fraction)
+  {
+    EXPECT_EQ(std::this_thread::get_id(), caller);
+    fractions.push_back(fraction);
+  };
+  counting.shouldAbort = [&polls]() { return ++polls < 0; };
+  const SeamCutResult full = cutAlongSeams(mesh, zeroEnergy(mesh), noRulings, options, counting);
+  EXPECT_GE(polls, 8);
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_EQ(fractions.front(), 0.0);
+  EXPECT_EQ(fractions.back(), 1.0);
+  const SeamCutResult plain = cutAlongSeams(mesh, zeroEnergy(mesh), noRulings, options);
+  EXPECT_EQ(full.patchId, plain.patchId); // polling changes nothing
+  for (int stopAt = 1; stopAt <= polls; ++stopAt)
+  {
+    int seen = 0;
+    Progress stopping;
+    stopping.shouldAbort = [&seen, stopAt]() { return ++seen >= stopAt; };
+    EXPECT_THROW(cutAlongSeams(mesh, zeroEnergy(mesh), noRulings, options, stopping),
+      OperationAborted)
+      << "poll " << stopAt;
   }
 }

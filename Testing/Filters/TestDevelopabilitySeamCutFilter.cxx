@@ -935,3 +935,47 @@ TEST(DevelopabilitySeamCutFilter, ProgressAndAbort)
   EXPECT_EQ(filter->GetOutput(0)->GetNumberOfCells(), 0);
   EXPECT_EQ(filter->GetOutput(1)->GetNumberOfCells(), 0);
 }
+
+// Abort during the cut itself (the Core polls between its stages): a warning, empty outputs, no
+// error; without an abort the progress rises through the cut's share to the end.
+TEST(DevelopabilitySeamCutFilter, AbortDuringTheCutEmptiesTheOutputs)
+{
+  const vtkSmartPointer<vtkPolyData> sphere = FilterTest::MakeSphere(16);
+  {
+    vtkNew<vtkDevelopabilitySeamCutFilter> cut;
+    std::vector<double> fractions;
+    vtkNew<vtkCallbackCommand> record;
+    record->SetClientData(&fractions);
+    record->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData)
+      { static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData)); });
+    cut->AddObserver(vtkCommand::ProgressEvent, record);
+    cut->SetInputData(sphere);
+    cut->Update();
+    const auto insideTheCut = std::count_if(
+      fractions.begin(), fractions.end(), [](double f) { return f > 0.4 && f < 0.9; });
+    EXPECT_GE(insideTheCut, 5) << "the Core's stages report their progress";
+    EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+    EXPECT_GT(cut->GetOutput(0)->GetNumberOfPoints(), 0);
+  }
+  vtkNew<vtkDevelopabilitySeamCutFilter> cut;
+  FilterTest::MessageObserver messages(cut);
+  vtkNew<vtkCallbackCommand> abortInsideTheCut;
+  abortInsideTheCut->SetCallback(
+    [](vtkObject* caller, unsigned long, void*, void* callData)
+    {
+      if (*static_cast<double*>(callData) > 0.5)
+      {
+        static_cast<vtkAlgorithm*>(caller)->SetAbortExecute(1);
+      }
+    });
+  cut->AddObserver(vtkCommand::ProgressEvent, abortInsideTheCut);
+  cut->SetInputData(sphere);
+  cut->Update();
+  EXPECT_TRUE(messages.Errors.empty());
+  ASSERT_EQ(messages.Warnings.size(), 1u);
+  EXPECT_NE(messages.Warnings[0].find("Developability Seam Cut aborted: the outputs are empty."),
+    std::string::npos)
+    << messages.Warnings[0];
+  EXPECT_EQ(cut->GetOutput(0)->GetNumberOfPoints(), 0);
+  EXPECT_EQ(cut->GetOutput(1)->GetNumberOfPoints(), 0);
+}

@@ -1,6 +1,8 @@
 #include "cut/SeamCurves.h"
 #include "mesh/DisjointSets.h"
 
+#include "developability/Errors.h"
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -103,7 +105,8 @@ private:
 
 std::vector<char> extractSeamCurves(const HalfedgeMesh& connectivity,
   const Eigen::VectorXd& faceArea, const Eigen::VectorXd& angleDefect,
-  const MeshComponents& components, const SeamCutOptions& options)
+  const MeshComponents& components, const SeamCutOptions& options,
+  const std::function<bool()>& shouldAbort)
 {
   const Index nV = connectivity.numberOfVertices();
   const Index nF = connectivity.numberOfFaces();
@@ -161,8 +164,12 @@ std::vector<char> extractSeamCurves(const HalfedgeMesh& connectivity,
       queue.emplace(regions.area(f), f);
     }
   }
-  while (!queue.empty())
+  for (std::size_t popped = 1; !queue.empty(); ++popped)
   {
+    if (popped % 4096 == 0 && shouldAbort && shouldAbort())
+    {
+      throw OperationAborted("aborted while cutting");
+    }
     const auto [area, root] = queue.top();
     queue.pop();
     if (regions.region(root) != root || regions.area(root) != area)

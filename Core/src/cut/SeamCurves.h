@@ -8,6 +8,7 @@
 #include "developability/cut/SeamCut.h"
 #include "developability/mesh/HalfedgeMesh.h"
 
+#include <functional>
 #include <vector>
 
 namespace developability
@@ -23,10 +24,12 @@ namespace cut
 /// smaller |Ω| of its curved ends; ties by edge index), until none is left or it has no neighbour; candidates with the same region
 /// on both sides are then dropped. Every kept edge separates two regions, so the kept edges form
 /// closed curves or curves from boundary to boundary: each interior vertex on them has at least
-/// two (SeamCut.h, step 0).
+/// two (SeamCut.h, step 0). @p shouldAbort (optional) is polled every few thousand merges; when
+/// it returns true, OperationAborted is thrown.
 std::vector<char> extractSeamCurves(const HalfedgeMesh& connectivity,
   const Eigen::VectorXd& faceArea, const Eigen::VectorXd& angleDefect,
-  const MeshComponents& components, const SeamCutOptions& options);
+  const MeshComponents& components, const SeamCutOptions& options,
+  const std::function<bool()>& shouldAbort = {});
 
 } // namespace cut
 } // namespace developability

@@ -110,8 +110,18 @@ std::vector<double> computePieceCurvature(const HalfedgeMesh& connectivity,
 } // namespace
 
 SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy,
-  const Eigen::MatrixX3d& rulingDirection, const SeamCutOptions& options)
+  const Eigen::MatrixX3d& rulingDirection, const SeamCutOptions& options, const Progress& progress)
 {
+  // Between the stages: the progress, then the abort.
+  const auto checkpoint = [&progress](double fraction)
+  {
+    progress.reportFraction(fraction);
+    if (progress.abortRequested())
+    {
+      throw OperationAborted("aborted while cutting");
+    }
+  };
+  checkpoint(0.0);
   validateInput(mesh, vertexEnergy, rulingDirection, options);
   SeamCutResult result;
   const Index nV = mesh.numberOfVertices();
@@ -123,19 +133,23 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
     std::iota(result.originalVertex.begin(), result.originalVertex.end(), 0);
     return result;
   }
+  checkpoint(0.05);
   const HalfedgeMesh connectivity(mesh.faces, nV);
   const cut::VertexAdjacency adjacency = cut::buildVertexAdjacency(connectivity);
+  checkpoint(0.15);
 
   const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
   const Eigen::VectorXd angleDefect = computeAngleDefects(geometry, buildVertexStars(connectivity));
   const cut::MeshComponents components = cut::findComponents(connectivity);
+  checkpoint(0.25);
 
   // Step 0 (Seams mode): the seam curves, cut in full.
   std::vector<char> seamCurves(static_cast<size_t>(connectivity.numberOfEdges()), 0);
   if (options.cutMode == CutMode::Seams)
   {
     seamCurves =
-      cut::extractSeamCurves(connectivity, geometry.areas, angleDefect, components, options);
+      cut::extractSeamCurves(
+        connectivity, geometry.areas, angleDefect, components, options, progress.shouldAbort);
     for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
     {
       if (seamCurves[e])
@@ -158,6 +172,7 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
     }
   }
 
+  checkpoint(0.4);
   // Steps 1–4 (SeamCut.h): the cut graph through the punctures, the seam curves, the boundaries
   // and the handles. Every vertex of a seam curve is curved or on the boundary, so a source.
   const cut::EdgeWeights weights =
@@ -173,23 +188,30 @@ SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& ver
     }
   }
   result.punctures = std::move(sources.punctures);
+  checkpoint(0.5);
   const cut::ShortestPathForest forest =
     cut::shortestPathForest(connectivity, adjacency, weights.weight, sources.isSource);
+  checkpoint(0.6);
   std::vector<char> onCut = cut::treeCotreeCut(connectivity, forest, weights.weight, seamCurves);
+  checkpoint(0.7);
   cut::completeSmallCuts(
     connectivity, adjacency, weights.weight, components, sources.isSource, onCut);
+  checkpoint(0.75);
 
   // Step 5: the cut vertices duplicated once per wedge, the pieces numbered and checked.
   EdgeCutResult edgeCut = cutAlongEdges(mesh, connectivity, onCut);
   result.mesh = std::move(edgeCut.mesh);
   result.originalVertex = std::move(edgeCut.originalVertex);
+  checkpoint(0.85);
   cut::numberPieces(connectivity, onCut, result);
   cut::checkPiecesAreDisks(result);
   result.pieceCurvature = computePieceCurvature(connectivity, onCut, angleDefect, result);
 
+  checkpoint(0.95);
   // The cut as polylines.
   cut::extractSeamPolylines(
     connectivity, adjacency, onCut, weights.length, components.isBoundary, result);
+  progress.reportFraction(1.0);
   return result;
 }
 

@@ -1,4 +1,5 @@
 #include "developability/energy/CombinatorialEnergy.h"
+#include "EvaluationAbort.h"
 
 #include "developability/Errors.h"
 #include "developability/mesh/MeshGeometry.h"
@@ -59,9 +60,14 @@ double CombinatorialEnergy::evaluate(
   const Index nV = stars_.numberOfVertices();
   beginEvaluation(vertices); // N_σ, A_σ
 
+  EvaluationAbort abort(shouldAbort_); // polled every 1,024 vertices
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
+    if (abort.skip(v))
+    {
+      continue;
+    }
     if (!hasTerm_[v])
     {
       terms_[v] = 0.0;
@@ -151,6 +157,7 @@ double CombinatorialEnergy::evaluate(
       }
     }
   }
+  abort.throwIfStopped(energyName_);
   return finishEvaluation(gradient, vertexTerms); // E^P = Σ_i E_i^P
 }
 
@@ -195,9 +202,14 @@ double CombinatorialMaxEnergy::evaluate(
   beginEvaluation(vertices); // N_σ, A_σ
   const size_t perThread = static_cast<size_t>(2) * maximalStarSize_ * maximalStarSize_;
 
+  EvaluationAbort abort(shouldAbort_); // polled every 1,024 vertices
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
+    if (abort.skip(v))
+    {
+      continue;
+    }
     if (!hasTerm_[v])
     {
       terms_[v] = 0.0;
@@ -312,6 +324,7 @@ double CombinatorialMaxEnergy::evaluate(
     gradientBlocks_.setFaceContribution(
       stars_.faces[s2], stars_.corner[s2], sensitivity, vertices, faces_, geometry_);
   }
+  abort.throwIfStopped(energyName_);
   return finishEvaluation(gradient, vertexTerms); // Σ_i min_P π^max(P)
 }
 

@@ -1,4 +1,5 @@
 #include "developability/energy/CovarianceEnergy.h"
+#include "EvaluationAbort.h"
 
 #include "developability/Errors.h"
 #include "developability/mesh/MeshGeometry.h"
@@ -303,9 +304,14 @@ double CovarianceEnergy::evaluate(
   const Index nV = stars_.numberOfVertices();
   beginEvaluation(vertices); // N_ijk, A_ijk, θ
 
+  EvaluationAbort abort(shouldAbort_); // polled every 1,024 vertices
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
+    if (abort.skip(v))
+    {
+      continue;
+    }
     if (!hasTerm_[v])
     {
       terms_[v] = 0.0;
@@ -315,6 +321,7 @@ double CovarianceEnergy::evaluate(
     smallestEigenpair(normalCovarianceMatrix(stars_, v, geometry_.normals, geometry_.angles),
       terms_[v], eigenvectors_[static_cast<size_t>(v)]);
   }
+  abort.throwIfStopped(energyName_);
   if (gradient)
   {
     // Face by face (the three corners' owners share the face's geometry), added to the face's
@@ -328,6 +335,10 @@ double CovarianceEnergy::evaluate(
     Eigen::MatrixX3d& g = *gradient;
     for (Index group = 0; group < coloring_.numberOfGroups(); ++group)
     {
+      if (abort.stopHere()) // between the groups: the same polls in every run
+      {
+        break;
+      }
       const Index begin = coloring_.groupOffsets[static_cast<size_t>(group)];
       const Index end = coloring_.groupOffsets[static_cast<size_t>(group) + 1];
 #pragma omp parallel for schedule(dynamic, 1)
@@ -342,6 +353,7 @@ double CovarianceEnergy::evaluate(
         }
       }
     }
+    abort.throwIfStopped(energyName_);
   }
   return finishEvaluation(gradient, vertexTerms); // E^λ = Σ λ_i
 }

@@ -1,4 +1,5 @@
 #include "developability/energy/CovarianceMaxEnergy.h"
+#include "EvaluationAbort.h"
 
 #include "developability/Errors.h"
 #include "developability/mesh/MeshGeometry.h"
@@ -524,9 +525,14 @@ double CovarianceMaxEnergy::evaluate(
   const Index nV = stars_.numberOfVertices();
   beginEvaluation(vertices); // N_ijk (zero for zero-area faces)
 
+  EvaluationAbort abort(shouldAbort_); // polled every 1,024 vertices
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
+    if (abort.skip(v))
+    {
+      continue;
+    }
     if (!hasTerm_[v])
     {
       terms_[v] = 0.0;
@@ -570,6 +576,7 @@ double CovarianceMaxEnergy::evaluate(
       gradientBlocks_.setFaceContribution(f, c, sensitivity, vertices, faces_, geometry_);
     }
   }
+  abort.throwIfStopped(energyName_);
   return finishEvaluation(gradient, vertexTerms); // E^max = Σ λ_i^max
 }
 

@@ -1,4 +1,5 @@
 #include "developability/energy/IntrinsicEnergy.h"
+#include "EvaluationAbort.h"
 
 #include "developability/Errors.h"
 #include "developability/mesh/MeshGeometry.h"
@@ -271,9 +272,14 @@ double IntrinsicCovarianceEnergy::evaluate(
   const Index nV = stars_.numberOfVertices();
   beginEvaluation(vertices); // N_ijk, A_ijk, θ
 
+  EvaluationAbort abort(shouldAbort_); // polled every 1,024 vertices
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
+    if (abort.skip(v))
+    {
+      continue;
+    }
     if (!hasTerm_[v])
     {
       terms_[v] = 0.0;
@@ -305,6 +311,7 @@ double IntrinsicCovarianceEnergy::evaluate(
     }
     logMap_.writeFaceContributions(v, frame, vertices, geometry_, gradientBlocks_);
   }
+  abort.throwIfStopped(energyName_);
   return finishEvaluation(gradient, vertexTerms);
 }
 
@@ -321,9 +328,14 @@ double IntrinsicMaxWidthEnergy::evaluate(
   const Index nV = stars_.numberOfVertices();
   beginEvaluation(vertices); // N_ijk, A_ijk, θ
 
+  EvaluationAbort abort(shouldAbort_); // polled every 1,024 vertices
 #pragma omp parallel for schedule(static)
   for (Index v = 0; v < nV; ++v)
   {
+    if (abort.skip(v))
+    {
+      continue;
+    }
     if (!hasTerm_[v])
     {
       terms_[v] = 0.0;
@@ -357,6 +369,7 @@ double IntrinsicMaxWidthEnergy::evaluate(
     }
     logMap_.writeFaceContributions(v, frame, vertices, geometry_, gradientBlocks_);
   }
+  abort.throwIfStopped(energyName_);
   return finishEvaluation(gradient, vertexTerms);
 }
 

@@ -208,7 +208,8 @@ private:
   /// for remeshing.
   bool finishRun(const OptimizerResult& run, LevelState& level);
   /// Remeshes the current mesh and counts the flips and collapses.
-  void remesh();
+  /// False when aborted (result.aborted is then set, the state unchanged).
+  bool remesh();
   /// The flowed mesh, its origins and the run's flags into the result.
   void assembleResult();
 
@@ -317,7 +318,10 @@ void FlowRun::runLevel(int level)
     {
       break; // this level is done, or aborted
     }
-    remesh();
+    if (!remesh())
+    {
+      break; // aborted
+    }
     schedule.unfixableSmallAngles =
       countSmallAngles(state.mesh.vertices, state.mesh.faces, triggerAngle);
   }
@@ -335,12 +339,19 @@ void FlowRun::runLevel(int level)
 bool FlowRun::optimizeOnce(LevelState& level)
 {
   TopologyState topology(state, options.energyType);
+  if (progress.abortRequested()) // the topology's setup is linear, but long on large meshes
+  {
+    result.aborted = true;
+    result.stopReason = StopReason::Aborted;
+    return false;
+  }
   const Index nV = state.mesh.numberOfVertices();
   Eigen::MatrixX3d positions(nV, 3);
   // Objective: E(f) + displacement limit + w Σ a_i |f_i − f_i⁰|², fixed rows of the gradient
   // zeroed.
   FlowObjective flowObjective(topology, state.anchor, state.inheritedAnchor, state.inheritedOwner,
     state.fixed, options.fidelityWeight, options.maximumDisplacement);
+  flowObjective.setAbortCheck(progress.shouldAbort);
   const Objective objective = std::ref(flowObjective);
 
   OptimizerOptions optimizer = optimizerOptions(level);
@@ -359,7 +370,7 @@ bool FlowRun::optimizeOnce(LevelState& level)
 
   const OptimizerResult run =
     minimize(objective, flatten(state.mesh.vertices), optimizer, runProgress);
-  if (!historyStarted)
+  if (!historyStarted && !run.valueHistory.empty()) // empty: aborted in its first evaluation
   {
     positions = state.mesh.vertices;
     result.energyHistory.push_back(flowObjective.penalized()
@@ -452,11 +463,23 @@ bool FlowRun::finishRun(const OptimizerResult& run, LevelState& level)
   return run.stopReason == StopReason::Interrupted;
 }
 
-void FlowRun::remesh()
+bool FlowRun::remesh()
 {
-  const RemeshingResult remeshed = remeshState(state, options.remeshMinimumAngle);
-  result.flips += remeshed.flips;
-  result.collapses += remeshed.collapses;
+  try
+  {
+    const RemeshingResult remeshed =
+      remeshState(state, options.remeshMinimumAngle, progress.shouldAbort);
+    result.flips += remeshed.flips;
+    result.collapses += remeshed.collapses;
+    return true;
+  }
+  catch (const OperationAborted&)
+  {
+    // remeshState() changes the state only after a complete remeshing: the last step's mesh.
+    result.aborted = true;
+    result.stopReason = StopReason::Aborted;
+    return false;
+  }
 }
 
 void FlowRun::assembleResult()
@@ -546,7 +569,12 @@ DevelopabilityFlowResult runDevelopabilityFlow(
         " subdivision levels",
       subdivisionCounts(input, options.subdivisionLevels), 400.0);
   }
-  if (!evaluateOnly)
+  if (!evaluateOnly && progress.abortRequested())
+  {
+    result.aborted = true; // before any step: the input, evaluated
+    result.stopReason = StopReason::Aborted;
+  }
+  else if (!evaluateOnly)
   {
     FlowRun flow(input, options, progress, result);
     flow.run();

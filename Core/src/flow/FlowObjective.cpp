@@ -56,8 +56,17 @@ double FlowObjective::operator()(const Eigen::VectorXd& x, Eigen::VectorXd* grad
 {
   const Index nV = vertexCount;
   positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
-  double value =
-    topology.energy->evaluate(positions, gradient ? &gradientMatrix : nullptr, nullptr);
+  double value = 0.0;
+  {
+    // The abort check is the energy's only during this evaluation, also when it throws.
+    struct AbortCheckScope
+    {
+      DevelopabilityEnergy& energy;
+      ~AbortCheckScope() { energy.setAbortCheck({}); }
+    } scope{ *topology.energy };
+    scope.energy.setAbortCheck(shouldAbort);
+    value = topology.energy->evaluate(positions, gradient ? &gradientMatrix : nullptr, nullptr);
+  }
   energyAtLastPoint = value;
   value += displacementLimitPenalty(positions, anchor, inheritedAnchor, inheritedOwner,
     maximumDisplacement, gradient ? &gradientMatrix : nullptr);

@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -50,6 +51,11 @@ public:
   /// The value at the flat positions @p x, and its gradient into @p gradient when non-null.
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd* gradient);
 
+  /// Polled inside every evaluation of E (DevelopabilityEnergy::setAbortCheck): when it returns
+  /// true, operator() throws OperationAborted, which stops the optimizer at its last accepted
+  /// point. Other evaluations of the same energy (history, snapshots) are never interrupted.
+  void setAbortCheck(std::function<bool()> check) { shouldAbort = std::move(check); }
+
   /// Some penalty is active, so the value differs from E alone.
   bool penalized() const { return weight > 0.0 || maximumDisplacement > 0.0; }
   /// E alone at the last evaluated point, for the history.
@@ -67,6 +73,7 @@ private:
   Eigen::MatrixX3d positions;      ///< x as #V×3
   Eigen::MatrixX3d gradientMatrix; ///< the gradient as #V×3
   double energyAtLastPoint = 0.0;
+  std::function<bool()> shouldAbort;
 };
 
 } // namespace developability

@@ -37,11 +37,13 @@ void subdivideState(FlowState& state)
   state.connectivityChanged = true;
 }
 
-RemeshingResult remeshState(FlowState& state, double minimumAngle)
+RemeshingResult remeshState(
+  FlowState& state, double minimumAngle, const std::function<bool()>& shouldAbort)
 {
   RemeshingOptions remeshing;
   remeshing.minimumAngle = minimumAngle;
   remeshing.fixedVertices = state.fixed;
+  remeshing.shouldAbort = shouldAbort;
   RemeshingResult result = remeshSmallAngles(state.mesh, remeshing);
   if (!result.changed())
   {

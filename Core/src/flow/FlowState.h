@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <vector>
 
 namespace developability
@@ -35,7 +36,9 @@ void subdivideState(FlowState& state);
 
 /// Applies remeshSmallAngles() to the state: vertices follow their source; a collapsed-away
 /// vertex's anchor (and its inherited ones) pass to the vertex it merged into. Returns the
-/// remeshing result's counts.
-RemeshingResult remeshState(FlowState& state, double minimumAngle);
+/// remeshing result's counts. @p shouldAbort (optional) is polled during the remeshing; an abort
+/// throws OperationAborted and leaves the state unchanged.
+RemeshingResult remeshState(FlowState& state, double minimumAngle,
+  const std::function<bool()>& shouldAbort = {});
 
 } // namespace developability

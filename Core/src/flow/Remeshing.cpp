@@ -612,6 +612,14 @@ void verifyPass(const TriangleMesh& current, Index eulerCharacteristic, Index bo
   }
 }
 
+void throwIfAborted(const RemeshingOptions& options)
+{
+  if (options.shouldAbort && options.shouldAbort())
+  {
+    throw OperationAborted("aborted while remeshing");
+  }
+}
+
 } // namespace
 
 RemeshingResult remeshSmallAngles(const TriangleMesh& mesh, const RemeshingOptions& options)
@@ -647,6 +655,7 @@ RemeshingResult remeshSmallAngles(const TriangleMesh& mesh, const RemeshingOptio
     return result;
   }
 
+  throwIfAborted(options);
   // Full path: validate, then remember the invariants the edits must keep. A zero-area triangle
   // (an optimizer step can squash one flat) is what remeshing repairs, not an input error.
   MeshValidationReport inputReport = validateTriangleMesh(mesh);
@@ -664,10 +673,12 @@ RemeshingResult remeshSmallAngles(const TriangleMesh& mesh, const RemeshingOptio
   SmallAngleEditor editor(mesh, options);
   for (int pass = 0; pass < options.maximumPasses; ++pass)
   {
+    throwIfAborted(options);
     if (editor.runPass(result) == 0)
     {
       break;
     }
+    throwIfAborted(options);
     verifyPass(editor.currentMesh(), eulerCharacteristic, boundaryLoops, inputZeroAreaFaces, pass);
   }
 

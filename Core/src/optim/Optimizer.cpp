@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace developability
@@ -40,8 +41,19 @@ DescentRun::DescentRun(const Objective& objective, const Eigen::VectorXd& x0,
 
 OptimizerResult DescentRun::run(const Progress& progress)
 {
-  // f and ∇f at x₀.
-  result.value = objective(result.x, &gradient);
+  // f and ∇f at x₀. An objective that throws OperationAborted (an abort polled inside one
+  // evaluation) stops the run at the last accepted point, here x₀ with no value.
+  try
+  {
+    result.value = objective(result.x, &gradient);
+  }
+  catch (const OperationAborted&)
+  {
+    result.value = std::numeric_limits<double>::quiet_NaN();
+    result.stopReason = StopReason::Aborted;
+    progress.reportFraction(1.0);
+    return result;
+  }
   result.evaluations = 1;
   result.valueHistory.push_back(result.value);
   result.initialGradientNorm = gradient.norm();
@@ -76,7 +88,16 @@ OptimizerResult DescentRun::run(const Progress& progress)
       break;
     }
 
-    const StepOutcome outcome = step();
+    StepOutcome outcome = StepOutcome::Failed;
+    try
+    {
+      outcome = step(); // trial points live apart from result.x until one is accepted
+    }
+    catch (const OperationAborted&)
+    {
+      result.stopReason = StopReason::Aborted;
+      break;
+    }
     if (outcome == StepOutcome::Failed)
     {
       result.stopReason = StopReason::LineSearchFailed;

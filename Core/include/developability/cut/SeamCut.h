@@ -38,6 +38,7 @@
 /// cuts (splitting it further is Flatten's business). Every vertex with |Ω| above the threshold
 /// ends on the cut, so a piece's interior holds only curvature below it (pieceCurvature).
 
+#include "developability/Progress.h"
 #include "developability/mesh/TriangleMesh.h"
 
 #include <string>
@@ -140,7 +141,12 @@ struct SeamCutResult
 /// cut, in no piece). A mesh without faces gives an empty result. Should a piece ever fail the disk
 /// check, std::logic_error reports the internal error (never observed; the tests check every
 /// piece independently).
+///
+/// @p progress: its fraction advances stage by stage (from the calling thread); its abort is
+/// polled between the stages (each linear in the mesh size), and an abort throws
+/// OperationAborted (no partial result).
 SeamCutResult cutAlongSeams(const TriangleMesh& mesh, const Eigen::VectorXd& vertexEnergy,
-  const Eigen::MatrixX3d& rulingDirection, const SeamCutOptions& options = {});
+  const Eigen::MatrixX3d& rulingDirection, const SeamCutOptions& options = {},
+  const Progress& progress = {});
 
 } // namespace developability

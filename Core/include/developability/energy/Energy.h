@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -57,6 +58,14 @@ public:
   /// @param vertexTerms if non-null, receives the per-vertex terms E_i (#V; zero where omitted).
   virtual double evaluate(
     const Eigen::MatrixX3d& vertices, Eigen::MatrixX3d* gradient, Eigen::VectorXd* vertexTerms) = 0;
+
+  /// A callback evaluate() polls from the calling thread about every thousand vertices (a few
+  /// milliseconds of work even at high valence); when it returns true, evaluate() stops and throws
+  /// OperationAborted (the outputs are then unspecified). Empty (the default): never polled.
+  void setAbortCheck(std::function<bool()> shouldAbort) { shouldAbort_ = std::move(shouldAbort); }
+
+protected:
+  std::function<bool()> shouldAbort_;
 };
 
 /// Creates the energy @p type over the connectivity (faces, stars). The faces and stars must

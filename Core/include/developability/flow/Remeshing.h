@@ -7,6 +7,7 @@
 
 #include "developability/mesh/TriangleMesh.h"
 
+#include <functional>
 #include <vector>
 
 namespace developability
@@ -20,6 +21,9 @@ struct RemeshingOptions
   std::vector<char> fixedVertices;
   /// Repeat until a pass changes nothing or this many passes ran (≥ 0; 0 only counts).
   int maximumPasses = 5;
+  /// Optional: polled before the validation and before and after every pass; when it returns
+  /// true, remeshSmallAngles() throws OperationAborted (the input is never modified).
+  std::function<bool()> shouldAbort;
 };
 
 struct RemeshingResult
