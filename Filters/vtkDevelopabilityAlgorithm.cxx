@@ -12,7 +12,9 @@
 #include "vtkSmartPointer.h"
 
 #include <cctype>
+#include <chrono>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <set>
 #include <string>
@@ -297,10 +299,24 @@ bool vtkDevelopabilityAlgorithmInternals::ValidateSurface(vtkDevelopabilityAlgor
 developability::Progress vtkDevelopabilityAlgorithmInternals::MakeProgress(
   vtkDevelopabilityAlgorithm* self, double start, double end)
 {
+  using Clock = std::chrono::steady_clock;
+  const auto lastEvent = std::make_shared<Clock::time_point>(Clock::now());
   developability::Progress progress;
-  progress.report = [self, start, end](double fraction)
-  { self->UpdateProgress(start + (end - start) * fraction); };
-  progress.shouldAbort = [self]() { return self->GetAbortExecute() != 0; };
+  progress.report = [self, start, end, lastEvent](double fraction)
+  {
+    self->UpdateProgress(start + (end - start) * fraction);
+    *lastEvent = Clock::now();
+  };
+  progress.shouldAbort = [self, lastEvent]()
+  {
+    const Clock::time_point now = Clock::now();
+    if (now - *lastEvent > std::chrono::milliseconds(100))
+    {
+      self->UpdateProgress(self->GetProgress()); // VTK sends the event also for an equal value
+      *lastEvent = now;
+    }
+    return self->GetAbortExecute() != 0;
+  };
   progress.stage = [self](const std::string& stage)
   { self->SetProgressText((std::string(self->FilterLabel) + ": " + stage).c_str()); };
   return progress;

@@ -41,7 +41,9 @@ public:
   /**
    * A Core progress callback for @p self: fractions f ∈ [0, 1] are reported as
    * UpdateProgress(start + (end − start) f), the abort request is GetAbortExecute(), and a
-   * stage s sets the progress text "<FilterLabel>: s".
+   * stage s sets the progress text "<FilterLabel>: s". A poll of the abort more than 0.1 s after
+   * the last progress event repeats that event, so that a GUI that handles its clicks on progress
+   * events (ParaView's abort button) hears them also during one long evaluation.
    */
   static developability::Progress MakeProgress(
     vtkDevelopabilityAlgorithm* self, double start = 0.0, double end = 1.0);
