@@ -7,6 +7,7 @@ add_library(DevelopabilityCore STATIC
   src/mesh/HalfedgeMesh.cpp
   src/mesh/MeshGeometry.cpp
   src/mesh/PolygonTriangulation.cpp
+  src/mesh/SurfaceDistance.cpp
   src/mesh/ProceduralMeshes.cpp
   src/mesh/TriangleMesh.cpp
   src/energy/CombinatorialEnergy.cpp

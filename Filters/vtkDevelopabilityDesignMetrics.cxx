@@ -7,11 +7,11 @@
 #include "developability/energy/Energy.h"
 #include "developability/mesh/HalfedgeMesh.h"
 #include "developability/mesh/MeshGeometry.h"
+#include "developability/mesh/SurfaceDistance.h"
 #include "developability/mesh/TriangleMesh.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
-#include "vtkCellLocator.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
@@ -25,7 +25,6 @@
 #include <memory>
 #include <stdexcept>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace developability
 {
@@ -98,18 +97,27 @@ long long edgeKey(Index a, Index b, Index n)
   return static_cast<long long>(a) * n + b;
 }
 
-std::unordered_set<long long> directedEdges(const Eigen::MatrixX3i& faces, Index n)
+/// The directed edges of @p faces as sorted keys (a sorted array: a hash set of millions of
+/// edges spent most of the metrics' time in allocation).
+std::vector<long long> directedEdges(const Eigen::MatrixX3i& faces, Index n)
 {
-  std::unordered_set<long long> edges;
+  std::vector<long long> edges;
   edges.reserve(static_cast<size_t>(3 * faces.rows()));
   for (Eigen::Index f = 0; f < faces.rows(); ++f)
   {
     for (int c = 0; c < 3; ++c)
     {
-      edges.insert(edgeKey(faces(f, c), faces(f, (c + 1) % 3), n));
+      edges.push_back(edgeKey(faces(f, c), faces(f, (c + 1) % 3), n));
     }
   }
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   return edges;
+}
+
+bool containsEdge(const std::vector<long long>& edges, long long key)
+{
+  return std::binary_search(edges.begin(), edges.end(), key);
 }
 
 /// Number of display columns of the UTF-8 text @p text (one per code point).
@@ -196,9 +204,10 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
       throw std::runtime_error("the reference has no triangles");
     }
     // Validated like every input: NaN/Inf points or triangles beyond double precision would make
-    // every distance meaningless (or trip VTK's locator).
+    // every distance meaningless.
+    const TriangleMesh referenceMesh = toTriangleMesh(surface);
     const MeshValidationReport referenceReport =
-      validateTriangleMesh(mergeCoincidentVertices(toTriangleMesh(surface)).mesh);
+      validateTriangleMesh(mergeCoincidentVertices(referenceMesh).mesh);
     if (!referenceReport.isValid())
     {
       throw std::runtime_error("the reference, its coincident points merged, is not a valid "
@@ -218,43 +227,20 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
     {
       throw std::runtime_error("the reference has a zero bounding-box diagonal");
     }
-    // Design -> reference: every point as read for the max, the unique points for the mean.
-    vtkNew<vtkCellLocator> referenceLocator;
-    referenceLocator->SetDataSet(surface);
-    referenceLocator->BuildLocator();
-    const auto distanceTo = [](vtkCellLocator* locator, const Eigen::RowVector3d& point)
-    {
-      double x[3] = { point[0], point[1], point[2] };
-      double closest[3];
-      vtkIdType cell = -1;
-      int subId = 0;
-      double distance2 = 0.0;
-      locator->FindClosestPoint(x, closest, cell, subId, distance2);
-      return std::sqrt(distance2);
-    };
-    std::vector<double> pointDistance(static_cast<size_t>(asRead.numberOfVertices()));
-    double maxDistance = 0.0;
-    for (Index p = 0; p < asRead.numberOfVertices(); ++p)
-    {
-      pointDistance[p] = distanceTo(referenceLocator, asRead.vertices.row(p));
-      maxDistance = std::max(maxDistance, pointDistance[p]);
-    }
+    // Design -> reference: every point as read for the max, the unique points for the mean
+    // (exact point-to-triangle distances through a bounding-volume hierarchy, in parallel).
+    const SurfaceDistanceQuery toReference(referenceMesh.vertices, referenceMesh.faces);
+    const Eigen::VectorXd pointDistance = toReference.distances(asRead.vertices);
+    const double maxDistance = pointDistance.size() > 0 ? pointDistance.maxCoeff() : 0.0;
     double sumDistance = 0.0;
     for (Index u = 0; u < nV; ++u)
     {
       sumDistance += pointDistance[merged.outputToInput[u]];
     }
     // Reference -> design: the reference's points to the design's triangles.
-    vtkNew<vtkCellLocator> designLocator;
-    designLocator->SetDataSet(triangulated);
-    designLocator->BuildLocator();
-    double maxBack = 0.0;
-    for (vtkIdType p = 0; p < surface->GetNumberOfPoints(); ++p)
-    {
-      double x[3];
-      surface->GetPoint(p, x);
-      maxBack = std::max(maxBack, distanceTo(designLocator, Eigen::RowVector3d(x[0], x[1], x[2])));
-    }
+    const SurfaceDistanceQuery toDesign(asRead.vertices, asRead.faces);
+    const Eigen::VectorXd backDistance = toDesign.distances(referenceMesh.vertices);
+    const double maxBack = backDistance.size() > 0 ? backDistance.maxCoeff() : 0.0;
     metrics.referenceDiagonal = diagonal;
     metrics.maxDistancePct = 100.0 * maxDistance / diagonal;
     metrics.meanDistancePct = 100.0 * sumDistance / static_cast<double>(nV) / diagonal;
@@ -268,8 +254,8 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
     metrics.pieces = fieldCount(design, vtkDevelopabilityArrayNames::NumberOfPieces);
   }
   const Index nRead = asRead.numberOfVertices();
-  const std::unordered_set<long long> readEdges = directedEdges(asRead.faces, nRead);
-  const std::unordered_set<long long> mergedEdges = directedEdges(F, nV);
+  const std::vector<long long> readEdges = directedEdges(asRead.faces, nRead);
+  const std::vector<long long> mergedEdges = directedEdges(F, nV);
   long long seamSides = 0;
   double seamSideLength = 0.0;
   for (Eigen::Index f = 0; f < asRead.faces.rows(); ++f)
@@ -278,8 +264,8 @@ DesignMetrics computeDesignMetrics(vtkPolyData* design, vtkPolyData* reference)
     {
       const Index a = asRead.faces(f, c);
       const Index b = asRead.faces(f, (c + 1) % 3);
-      if (readEdges.count(edgeKey(b, a, nRead)) == 0 &&
-        mergedEdges.count(edgeKey(merged.inputToOutput[b], merged.inputToOutput[a], nV)) != 0)
+      if (!containsEdge(readEdges, edgeKey(b, a, nRead)) &&
+        containsEdge(mergedEdges, edgeKey(merged.inputToOutput[b], merged.inputToOutput[a], nV)))
       {
         ++seamSides;
         seamSideLength += (asRead.vertices.row(a) - asRead.vertices.row(b)).norm();

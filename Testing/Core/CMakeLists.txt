@@ -15,6 +15,7 @@ add_executable(DevelopabilityCoreTests
   TestOptimizer.cpp
   TestParameters.cpp
   TestPolygonTriangulation.cpp
+  TestSurfaceDistance.cpp
   TestProceduralMeshes.cpp
   TestRegressions.cpp
   TestRemeshing.cpp
