@@ -181,6 +181,30 @@ def report(records):
                             "%.0f B at %s v." % (r["peak_rss_bytes_per_vertex"], format(r["vertices"], ",")),
                             r["peak_rss_bytes_per_vertex"] <= 1024))
 
+    scaling = sorted(by(records, benchmark="pipeline_scaling"), key=lambda r: r["vertices"])
+    if scaling:
+        names = ["flow", "cut", "flatten", "pattern", "metrics"]
+        lines.append("Pipeline scaling (`developability pipeline --subdivision-levels 0 --maximum-iterations 20`, the boat subdivided; 2 threads): microseconds per vertex of each stage (flow: per iteration), peak memory per vertex:")
+        lines.append("")
+        lines.append("| mesh | vertices | " + " | ".join(names) + " | whole pipeline | peak memory per vertex |")
+        lines.append("|---|---|" + "---|" * len(names) + "---|---|")
+        for r in scaling:
+            per = r["stage_seconds_per_vertex"]
+            lines.append("| %s | %s | %s | %.0f s | %.0f B |" % (r["mesh"], format(r["vertices"], ","),
+                " | ".join("%.2f" % (1e6 * per[n]) if n in per else "—" for n in names), r["seconds"],
+                r["peak_rss_bytes_per_vertex"]))
+        lines.append("")
+        small, big = scaling[0], scaling[-1]
+        if big["vertices"] >= 900_000 and small["vertices"] <= 30_000:
+            for n in names:
+                if n in small["stage_seconds_per_vertex"] and n in big["stage_seconds_per_vertex"]:
+                    ratio = big["stage_seconds_per_vertex"][n] / small["stage_seconds_per_vertex"][n]
+                    targets.append(("%s: time per vertex at %s v. within 2× of %s v." % (
+                        n, format(big["vertices"], ","), format(small["vertices"], ",")),
+                        "%.2f×" % ratio, ratio <= 2.0))
+            targets.append(("whole pipeline peak memory ≤ 2 KB per vertex at %s v." % format(big["vertices"], ","),
+                            "%.0f B" % big["peak_rss_bytes_per_vertex"], big["peak_rss_bytes_per_vertex"] <= 2048))
+
     large = [r for r in by(records, benchmark="flatten") if "seconds_per_100k_triangles" in r]
     if large:
         lines.append("Flatten of one large piece (boundary first flattening alone, `--distortion-tolerance 0`; 2 threads, median of 3 runs):")
