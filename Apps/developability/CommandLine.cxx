@@ -8,6 +8,7 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPolyDataAlgorithm.h"
@@ -474,6 +475,10 @@ double updateFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char
   filter->SetInputData(input);
   MessageCollector messages;
   messages.observe(filter, true);
+  // The executive's own report of a failed request ("returned failure for request", with a dump
+  // of the request) repeats the filter's error: collected, and shown only if it is the only one.
+  MessageCollector pipelineMessages;
+  pipelineMessages.observe(filter->GetExecutive(), false);
   const auto start = std::chrono::steady_clock::now();
   {
     ProgressBar bar(filter, label, !quiet);
@@ -488,6 +493,10 @@ double updateFilter(vtkPolyDataAlgorithm* filter, vtkPolyData* input, const char
   if (!messages.errors().empty())
   {
     throw RunError{ messages.errors().front() };
+  }
+  if (!pipelineMessages.errors().empty())
+  {
+    throw RunError{ pipelineMessages.errors().front() };
   }
   return seconds;
 }

@@ -59,6 +59,9 @@ grep -q "cannot open input file" "$work/stderr" || fail "missing input not repor
 printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n' >"$work/fin.obj"
 expect_status 1 "non-manifold input" "$cli" flow "$work/fin.obj" -q
 grep -q "1 non-manifold edge" "$work/stderr" || fail "non-manifold edge not reported: $(cat "$work/stderr")"
+# One message, not preceded by VTK's dump of the failed pipeline request.
+[ "$(wc -l <"$work/stderr")" -eq 1 ] && ! grep -q "returned failure" "$work/stderr" ||
+  fail "a failed filter should print only its own message: $(cat "$work/stderr")"
 printf 'not a mesh\n' >"$work/garbage.ply"
 expect_status 1 "unreadable input" "$cli" flow "$work/garbage.ply" -q
 
