@@ -8,18 +8,8 @@ cli="$1"
 source_dir="$2"
 work="$3"
 mkdir -p "$work"
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-expect_status() { # expected-status description command...
-  local expected="$1" description="$2"
-  shift 2
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local status=$?
-  [ "$status" -eq "$expected" ] || fail "$description: exit status $status, expected $expected ($(head -c 300 "$work/stderr"))"
-}
+# shellcheck source=TestHelpers.sh
+source "$(dirname "$0")/TestHelpers.sh"
 energy_drop_percent() { # prints the relative change (percent) from the summary line of stdout
   sed -n 's/.*energy [A-Za-z]*: \([^ ]*\) -> \([^ ]*\) .*/\1 \2/p' "$work/stdout" |
     awk '{ if ($1 > 0) printf "%.3f", 100 * ($1 - $2) / $1; else print "nan" }'

@@ -10,11 +10,8 @@ source_dir="$2"
 work="$3"
 rm -rf "$work"
 mkdir -p "$work"
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+# shellcheck source=TestHelpers.sh
+source "$(dirname "$0")/TestHelpers.sh"
 input="$source_dir/Data/bumpy_icosphere.obj"
 # A needle-free but noisy sphere: 1 subdivision level, remeshing on, all default filters after.
 flow_options=(--maximum-iterations 40 --subdivision-levels 1)

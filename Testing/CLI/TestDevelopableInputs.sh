@@ -12,11 +12,8 @@ cli="$1"
 work="$3"
 rm -rf "$work"
 mkdir -p "$work"
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+# shellcheck source=TestHelpers.sh
+source "$(dirname "$0")/TestHelpers.sh"
 /usr/bin/python3 - "$work/assembly.obj" <<'PY'
 import math, sys
 segments, cylinder_rows, cone_rows = 32, 6, 5

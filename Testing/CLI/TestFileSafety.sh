@@ -11,18 +11,8 @@ source_dir="$2"
 work="$3"
 rm -rf "$work"
 mkdir -p "$work"
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-expect_status() { # expected-status description command...
-  local expected="$1" description="$2"
-  shift 2
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local status=$?
-  [ "$status" -eq "$expected" ] || fail "$description: exit status $status, expected $expected ($(head -c 300 "$work/stderr"))"
-}
+# shellcheck source=TestHelpers.sh
+source "$(dirname "$0")/TestHelpers.sh"
 expect_message() { # description pattern: stderr of the last command matches pattern
   grep -q -- "$2" "$work/stderr" || fail "$1: stderr lacks '$2': $(head -c 300 "$work/stderr")"
 }

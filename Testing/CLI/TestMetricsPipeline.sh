@@ -14,18 +14,8 @@ source_dir="$2"
 work="$3"
 mkdir -p "$work"
 py=/usr/bin/python3
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
-expect_status() { # expected-status description command...
-  local expected="$1" description="$2"
-  shift 2
-  "$@" >"$work/stdout" 2>"$work/stderr"
-  local status=$?
-  [ "$status" -eq "$expected" ] || fail "$description: exit status $status, expected $expected ($(head -c 300 "$work/stderr"))"
-}
+# shellcheck source=TestHelpers.sh
+source "$(dirname "$0")/TestHelpers.sh"
 # check DESCRIPTION PYTHON-ARGUMENTS... (the Python program on stdin): fails with its output.
 check() {
   local description="$1"

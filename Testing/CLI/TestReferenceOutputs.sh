@@ -26,11 +26,8 @@ reference="$5"
 update="${6:-}"
 rm -rf "$work"
 mkdir -p "$work"
-failures=0
-fail() {
-  echo "FAIL: $*"
-  failures=$((failures + 1))
-}
+# shellcheck source=TestHelpers.sh
+source "$(dirname "$0")/TestHelpers.sh"
 files="flow.vtp cut.vtp seams.vtp flat.vtp layout.vtp pattern.svg pattern.dxf rulings.vtp metrics-result.json"
 
 run_case() { # run_case NAME INPUT
