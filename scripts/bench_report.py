@@ -181,6 +181,26 @@ def report(records):
                             "%.0f B at %s v." % (r["peak_rss_bytes_per_vertex"], format(r["vertices"], ",")),
                             r["peak_rss_bytes_per_vertex"] <= 1024))
 
+    threads = {(r["load"], r["threads"]): r for r in by(records, benchmark="threads")}
+    if threads:
+        lines.append("Threads beside a busy process (bunny flow, `SubdivisionLevels` 1; medians of 5 runs; the threads wait passively):")
+        lines.append("")
+        lines.append("| other load | threads | wall seconds | CPU seconds |")
+        lines.append("|---|---|---|---|")
+        for (load, count), r in sorted(threads.items()):
+            lines.append("| %s | %d | %.2f | %.2f |" % ("one busy process" if load == "busy" else "none",
+                                                      count, r["seconds"], r["cpu_seconds"]))
+        lines.append("")
+        if ("busy", 1) in threads and ("busy", 2) in threads:
+            one, two = threads[("busy", 1)], threads[("busy", 2)]
+            targets.append(("beside a busy process, 2 threads no slower than 1 (within 2 % noise)", "%.2f s vs %.2f s" % (
+                two["seconds"], one["seconds"]), two["seconds"] <= one["seconds"] * 1.02))
+            targets.append(("beside a busy process, CPU time on 2 threads ≤ 1.2× that on 1", "%.2f×" % (
+                two["cpu_seconds"] / one["cpu_seconds"]), two["cpu_seconds"] <= 1.2 * one["cpu_seconds"]))
+        if ("none", 1) in threads and ("none", 2) in threads:
+            speedup = threads[("none", 1)]["seconds"] / threads[("none", 2)]["seconds"]
+            targets.append(("unloaded, flow speed-up 1 → 2 threads ≥ 1.7×", "%.2f×" % speedup, speedup >= 1.7))
+
     scaling = sorted(by(records, benchmark="pipeline_scaling"), key=lambda r: r["vertices"])
     if scaling:
         names = ["flow", "cut", "flatten", "pattern", "metrics"]

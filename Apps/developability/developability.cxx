@@ -20,15 +20,44 @@
 
 #include "CommandLine.h"
 
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 using namespace developability::cli;
+
+namespace
+{
+/// OpenMP's worker threads wait passively (sleep) between parallel regions unless the user chose
+/// a policy: GCC's OpenMP spins for a while after every region by default, and on a machine
+/// shared with other work the spinning threads take the core that the thread which has not
+/// finished its share needs — measured on 2 cores with one other busy process, the bunny's flow at
+/// SubdivisionLevels 1 took 4.5 s on 2 threads against 2.6 s on 1; waiting passively, 2.6 s on
+/// both, and unloaded the same speed with less CPU time. The runtime reads its environment when
+/// it is loaded, before main() (a variable set from main() comes too late, and one set earlier
+/// is lost when the C library takes over the environment): so the program starts itself once
+/// more with OMP_WAIT_POLICY=PASSIVE, which costs one more start of the process (a few
+/// milliseconds). Should that fail, it goes on with the runtime's default.
+void waitPassivelyUnlessChosen(char* argv[])
+{
+  if (std::getenv("OMP_WAIT_POLICY") || std::getenv("GOMP_SPINCOUNT"))
+  {
+    return;
+  }
+  if (setenv("OMP_WAIT_POLICY", "PASSIVE", 0) == 0)
+  {
+    execv("/proc/self/exe", argv); // returns only on failure
+  }
+}
+} // namespace
 
 int main(int argc, char* argv[])
 {
+  waitPassivelyUnlessChosen(argv);
   std::vector<std::string> arguments(argv + 1, argv + argc);
   try
   {

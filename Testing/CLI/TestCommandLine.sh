@@ -15,6 +15,14 @@ energy_drop_percent() { # prints the relative change (percent) from the summary 
     awk '{ if ($1 > 0) printf "%.3f", 100 * ($1 - $2) / $1; else print "nan" }'
 }
 
+# OpenMP's threads wait passively unless the user chose a policy (the program restarts itself once
+# with OMP_WAIT_POLICY=PASSIVE; GCC's runtime then spins 0 times, and shows it with
+# OMP_DISPLAY_ENV=verbose).
+env -u OMP_WAIT_POLICY -u GOMP_SPINCOUNT OMP_DISPLAY_ENV=verbose "$cli" --help >"$work/stdout" 2>"$work/stderr"
+grep -q "GOMP_SPINCOUNT = '0'" "$work/stderr" || fail "the threads do not wait passively by default"
+env -u GOMP_SPINCOUNT OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=verbose "$cli" --help >"$work/stdout" 2>"$work/stderr"
+! grep -q "GOMP_SPINCOUNT = '0'" "$work/stderr" || fail "OMP_WAIT_POLICY=active was not respected"
+
 # Usage.
 expect_status 0 "--help" "$cli" --help
 grep -q -- "--maximum-iterations" "$work/stdout" || fail "--help does not document --maximum-iterations"
