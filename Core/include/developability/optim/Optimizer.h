@@ -128,7 +128,10 @@ struct OptimizerResult
 ///
 /// Every method stops on the gradient threshold, stagnation, the iteration budget, abort (polled
 /// with the progress report, iterations / maximumIterations, once per iteration; the current
-/// iterate is kept) and the afterIteration callback. A non-finite f or ∇f at x₀ returns x₀ with
+/// iterate is kept) and the afterIteration callback. An objective that throws OperationAborted
+/// (an abort polled inside one evaluation) stops the run with Aborted at the last accepted
+/// iterate (x₀ with a NaN value and no history when it was the first evaluation). A non-finite
+/// f or ∇f at x₀ returns x₀ with
 /// NonFiniteStart. The memory (memory × x0.size() for each of s and y) and all trial vectors are
 /// allocated once, before the loop.
 ///
