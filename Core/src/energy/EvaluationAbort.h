@@ -31,8 +31,8 @@ public:
   }
 
   /// Called by every thread before item @p item of a parallel loop: true when the item is to be
-  /// skipped. Thread 0 polls the callback when @p item is a multiple of @p pollInterval (about
-  /// every millisecond of work: 1,024 vertices, or one chunk of faces).
+  /// skipped. Thread 0 polls the callback when @p item is a multiple of @p pollInterval (1,024
+  /// vertices: about 0.5–2.5 ms of work, by the energy).
   bool skip(Index item, Index pollInterval = 1024)
   {
     if (stopped_.load(std::memory_order_relaxed))
