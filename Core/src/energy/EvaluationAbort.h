@@ -31,15 +31,14 @@ public:
   }
 
   /// Called by every thread before item @p item of a parallel loop: true when the item is to be
-  /// skipped. Thread 0 polls the callback when @p item is a multiple of @p pollInterval (1,024
-  /// vertices: about 0.5–2.5 ms of work, by the energy).
-  bool skip(Index item, Index pollInterval = 1024)
+  /// skipped. Thread 0 polls the callback when @p item is a multiple of kPollInterval.
+  bool skip(Index item)
   {
     if (stopped_.load(std::memory_order_relaxed))
     {
       return true;
     }
-    if (shouldAbort_ && item % pollInterval == 0 && callingThread() && shouldAbort_())
+    if (shouldAbort_ && item % kPollInterval == 0 && callingThread() && shouldAbort_())
     {
       stopped_.store(true, std::memory_order_relaxed);
       return true;
@@ -68,6 +67,9 @@ public:
   }
 
 private:
+  /// 1,024 vertices: about 0.5–2.5 ms of work, by the energy.
+  static constexpr Index kPollInterval = 1024;
+
   static bool callingThread()
   {
 #ifdef _OPENMP
