@@ -36,6 +36,7 @@ add_library(DevelopabilityCore STATIC
   src/cut/VertexAdjacency.cpp
   src/flatten/Bff.cpp
   src/flatten/CrackGluing.cpp
+  src/flatten/CrackZipper.cpp
   src/flatten/Distortion.cpp
   src/flatten/DistortionSlits.cpp
   src/flatten/Flatten.cpp

@@ -549,6 +549,166 @@ TEST(Flatten, CrackEndingAtAConePointStaysOpen)
   EXPECT_EQ(flattenPieces(bump.cut, exact).gluedCrackEdges, 0);
 }
 
+namespace
+{
+
+/// A 30 × 30 sheet on [0, 1]² with a Gaussian bump of height @p height beside the middle column,
+/// slit from its bottom side up that column for @p slitEdges edges; the copies of each slit point
+/// from the slit's end downwards (first: the left copy).
+struct BumpSlitSheet
+{
+  TriangleMesh cut;
+  std::vector<Index> originalVertex;
+  std::vector<std::pair<Index, Index>> copies;
+};
+
+BumpSlitSheet makeBumpSlitSheet(double height, int slitEdges)
+{
+  const int n = 30, column = n / 2;
+  const TriangleMesh sheet = makeSheet(n, n,
+    [height](double u, double v)
+    {
+      const double r2 = (u - 0.62) * (u - 0.62) + (v - 0.45) * (v - 0.45);
+      return Eigen::Vector3d(u, v, height * std::exp(-r2 / 0.01));
+    });
+  const HalfedgeMesh connectivity(sheet.faces, sheet.numberOfVertices());
+  std::vector<char> slit(static_cast<size_t>(connectivity.numberOfEdges()), 0);
+  const Index tip = static_cast<Index>(slitEdges * (n + 1) + column);
+  for (Index e = 0; e < connectivity.numberOfEdges(); ++e)
+  {
+    const Index a = connectivity.tail(2 * e), b = connectivity.head(2 * e);
+    if (std::abs(a - b) == n + 1 && a % (n + 1) == column && std::max(a, b) <= tip)
+    {
+      slit[e] = 1;
+    }
+  }
+  const EdgeCutResult cut = cutAlongEdges(sheet, connectivity, slit);
+  BumpSlitSheet s{ cut.mesh, cut.originalVertex, {} };
+  for (int row = slitEdges - 1; row >= 0; --row)
+  {
+    const Index point = static_cast<Index>(row * (n + 1) + column);
+    std::vector<Index> both;
+    for (Index v = 0; v < s.cut.numberOfVertices(); ++v)
+    {
+      if (s.originalVertex[v] == point)
+      {
+        both.push_back(v);
+      }
+    }
+    EXPECT_EQ(both.size(), 2u);
+    // Left: the copy whose faces lie at smaller x.
+    double xFirst = 0.0;
+    for (Index f = 0; f < s.cut.numberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (s.cut.faces(f, c) == both[0])
+        {
+          xFirst += s.cut.vertices.row(s.cut.faces(f, 0)).x() +
+            s.cut.vertices.row(s.cut.faces(f, 1)).x() + s.cut.vertices.row(s.cut.faces(f, 2)).x() -
+            3.0 * s.cut.vertices(both[0], 0);
+        }
+      }
+    }
+    s.copies.emplace_back(xFirst < 0.0 ? both[0] : both[1], xFirst < 0.0 ? both[1] : both[0]);
+  }
+  return s;
+}
+
+/// Crack gluing's rule applied on the whole piece, round by round: flatten the sheet with the
+/// first k pairs of copies glued, glue the next pairs while their copies lie within
+/// @p tolerance × the seam edge of each other in that layout, again until none. Returns k.
+Index zipOnTheWholePiece(const BumpSlitSheet& s, double tolerance)
+{
+  FlattenOptions plain = withoutSlits();
+  plain.glueCracks = false;
+  plain.resolveOverlaps = false;
+  plain.mergePieces = false;
+  const Index tip = [&]
+  {
+    // The slit's end: the vertex of the first pair's seam edge that is not copied.
+    const HalfedgeMesh connectivity(s.cut.faces, s.cut.numberOfVertices());
+    for (Index h = 0; h < connectivity.numberOfHalfedges(); ++h)
+    {
+      if (connectivity.isBoundaryHalfedge(h) && connectivity.head(h) == s.copies[0].first)
+      {
+        return connectivity.tail(h);
+      }
+    }
+    return Index(-1);
+  }();
+  EXPECT_GE(tip, 0);
+  Index glued = 0;
+  for (;;)
+  {
+    TriangleMesh current = s.cut;
+    for (Index f = 0; f < current.numberOfFaces(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        for (Index k = 0; k < glued; ++k)
+        {
+          if (current.faces(f, c) == s.copies[k].second)
+          {
+            current.faces(f, c) = s.copies[k].first;
+          }
+        }
+      }
+    }
+    const FlattenResult r = flattenPieces(current, plain);
+    std::vector<Index> outputOf(static_cast<size_t>(current.numberOfVertices()), -1);
+    for (Index v = 0; v < r.mesh.numberOfVertices(); ++v)
+    {
+      outputOf[r.originalVertex[v]] = v;
+    }
+    Index next = glued;
+    while (next < static_cast<Index>(s.copies.size()))
+    {
+      const auto [left, right] = s.copies[next];
+      const Index before = next == 0 ? tip : s.copies[next - 1].first;
+      const double edge = (s.cut.vertices.row(left) - s.cut.vertices.row(before)).norm();
+      const double gap = (r.layout.row(outputOf[left]) - r.layout.row(outputOf[right])).norm();
+      if (gap > tolerance * edge)
+      {
+        break;
+      }
+      ++next;
+    }
+    if (next == glued)
+    {
+      return glued;
+    }
+    glued = next;
+  }
+}
+
+} // namespace
+
+TEST(Flatten, CracksAreZippedAsFarAsOnTheWholePiece)
+{
+  // Crack gluing decides each next pair on a patch around the crack's end, whose log scale it
+  // re-solves after each gluing; the answer must be the whole piece's. A bump beside the slit
+  // makes the answer depend on the log scale: the slit closes only part of the way.
+  for (const double height : { 0.0, 0.08, 0.15 })
+  {
+    const BumpSlitSheet s = makeBumpSlitSheet(height, 20);
+    FlattenOptions options = withoutSlits();
+    options.resolveOverlaps = false;
+    options.mergePieces = false;
+    const Index expected = zipOnTheWholePiece(s, options.crackTolerance);
+    const FlattenResult r = flattenPieces(s.cut, options, s.originalVertex);
+    std::printf("bump %.2f: %d of 20 pairs glued on the whole piece, %d by crack gluing\n", height,
+      static_cast<int>(expected), static_cast<int>(r.gluedCrackEdges));
+    EXPECT_EQ(r.gluedCrackEdges, expected) << height;
+    EXPECT_EQ(r.flippedTriangles, 0);
+    if (height > 0.0)
+    {
+      EXPECT_GT(expected, 0);
+      EXPECT_LT(expected, 20) << "the bump must stop the zipping part of the way";
+    }
+  }
+}
+
 TEST(Flatten, BoundaryModesKeepTheirBoundaryQuantity)
 {
   // A saddle (not developable, no symmetry that would make the two modes agree).

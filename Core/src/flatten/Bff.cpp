@@ -145,20 +145,23 @@ Eigen::VectorXd boundaryLengths(const TriangleMesh& mesh, const std::vector<Inde
 }
 
 /// The Dirichlet-to-Neumann map (BoundaryMode::BoundaryLengths): k̃_B = k_B + A_BI u_I with
-/// A_II u_I = −Ω_I, added to @p targetCurvature (= k_B on entry).
-void dirichletToNeumann(InteriorSolver& solver, const Eigen::SparseMatrix<double>& boundaryInterior,
-  const Eigen::VectorXd& angleDefect, Index nI, Eigen::VectorXd& targetCurvature)
+/// A_II u_I = −Ω_I, added to @p targetCurvature (= k_B on entry); returns u_I.
+Eigen::VectorXd dirichletToNeumann(InteriorSolver& solver,
+  const Eigen::SparseMatrix<double>& boundaryInterior, const Eigen::VectorXd& angleDefect, Index nI,
+  Eigen::VectorXd& targetCurvature)
 {
   // Dirichlet-to-Neumann: u_B = 0, A_II u_I = −Ω_I, k̃_B = k_B + A_BI u_I; lengths unchanged.
-  if (nI > 0)
+  if (nI == 0)
   {
-    const Eigen::VectorXd logScale = solver.solve(-angleDefect);
-    if (!logScale.allFinite())
-    {
-      throw SolverError("Flatten: the Poisson solve for the scale factors failed");
-    }
-    targetCurvature += boundaryInterior * logScale;
+    return Eigen::VectorXd();
   }
+  Eigen::VectorXd logScale = solver.solve(-angleDefect);
+  if (!logScale.allFinite())
+  {
+    throw SolverError("Flatten: the Poisson solve for the scale factors failed");
+  }
+  targetCurvature += boundaryInterior * logScale;
+  return logScale;
 }
 
 /// The Neumann-to-Dirichlet map (BoundaryMode::BoundaryAngles): k̃ = k + Gauss–Bonnet's share
@@ -262,7 +265,8 @@ Eigen::MatrixX2d harmonicExtension(InteriorSolver& solver,
 } // namespace
 
 double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, const Piece& piece,
-  BoundaryMode mode, std::vector<Index>& local, Eigen::MatrixX2d& layout)
+  BoundaryMode mode, std::vector<Index>& local, Eigen::MatrixX2d& layout,
+  Eigen::VectorXd* logScale)
 {
   const Index nB = static_cast<Index>(piece.boundary.size());
   const Index nI = static_cast<Index>(piece.interior.size());
@@ -288,7 +292,19 @@ double flattenPiece(const TriangleMesh& mesh, const FaceGeometry& geometry, cons
   Eigen::VectorXd targetCurvature = geodesicCurvature;
   if (mode == BoundaryMode::BoundaryLengths)
   {
-    dirichletToNeumann(solver, boundaryInterior, angleDefect, nI, targetCurvature);
+    const Eigen::VectorXd interiorScale =
+      dirichletToNeumann(solver, boundaryInterior, angleDefect, nI, targetCurvature);
+    if (logScale)
+    {
+      for (Index k = 0; k < nI; ++k)
+      {
+        (*logScale)[piece.interior[k]] = interiorScale[k];
+      }
+      for (const Index v : piece.boundary)
+      {
+        (*logScale)[v] = 0.0;
+      }
+    }
   }
   else
   {

@@ -1,4 +1,5 @@
 #include "flatten/CrackGluing.h"
+#include "flatten/CrackZipper.h"
 #include "flatten/Pieces.h"
 #include "flatten/TrialLayout.h"
 #include "mesh/DisjointSets.h"
@@ -20,14 +21,6 @@ namespace flatten
 {
 namespace
 {
-
-/// One crack to zip: the copy pairs (kept vertex, merged vertex) from its tip outwards.
-struct Crack
-{
-  Index tip = -1;
-  std::vector<std::pair<Index, Index>> pairs;
-  double length = 0.0; ///< 3D length of the seam edges it closes
-};
 
 /// What crack gluing did to one piece.
 struct PieceGluing
@@ -122,6 +115,33 @@ bool tryToGlue(ZippedPiece& state, const std::vector<Crack>& cracks, Index nV, B
     state.gluing.length += crack.length;
   }
   return true;
+}
+
+/// Glues @p cracks when the whole piece, zipped, flattens with no more flips and crossings than
+/// now; else each half in turn, down to single cracks. Marks every crack left open in
+/// @p failedTip; returns whether any was glued.
+bool glueVerified(ZippedPiece& state, const std::vector<Crack>& cracks, Index nV,
+  BoundaryMode mode, std::vector<char>& failedTip)
+{
+  if (cracks.empty())
+  {
+    return false;
+  }
+  if (tryToGlue(state, cracks, nV, mode))
+  {
+    return true;
+  }
+  if (cracks.size() == 1)
+  {
+    failedTip[cracks.front().tip] = 1;
+    return false;
+  }
+  const auto middle = cracks.begin() + static_cast<std::ptrdiff_t>(cracks.size() / 2);
+  const bool first =
+    glueVerified(state, std::vector<Crack>(cracks.begin(), middle), nV, mode, failedTip);
+  const bool second =
+    glueVerified(state, std::vector<Crack>(middle, cracks.end()), nV, mode, failedTip);
+  return first || second;
 }
 
 /// The unit normal of the face on the boundary edge between @p u and @p v of @p current (whose
@@ -272,6 +292,20 @@ PieceGluing glueCracksOfPiece(
     return std::move(state.gluing);
   }
   std::vector<char> failedTip(static_cast<size_t>(nV), 0);
+  if (options.boundaryMode == BoundaryMode::BoundaryLengths)
+  {
+    // Zipped on patches (CrackZipper.h), verified on the whole piece. One pass: a second one,
+    // from the verified layout, glued 5–20 % more edges and left as many or more pieces (the
+    // bunny: 16–18 pieces, 8–10 under 1 % of the largest, instead of 13 and 2; measured on five
+    // meshes after the default flow and cut).
+    glueVerified(state,
+      zipCracksOnPatches(state.current, identity, state.layout.boundary, state.layout.logScale,
+        failedTip, options.crackTolerance),
+      nV, options.boundaryMode, failedTip);
+    return finishGluing(state, nV);
+  }
+  // BoundaryMode::BoundaryAngles: the test of a pair needs the boundary's new lengths, which come
+  // from the whole piece's Neumann problem: zipped on the whole piece, round by round.
   std::vector<char> claimed(static_cast<size_t>(nV), 0);
   for (;;)
   {

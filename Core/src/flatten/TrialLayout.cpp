@@ -26,8 +26,10 @@ bool flattenAsOnePiece(
     const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
     trial.positions = Eigen::MatrixX2d::Zero(mesh.numberOfVertices(), 2);
     std::vector<Index> local(static_cast<size_t>(mesh.numberOfVertices()), -1);
-    trial.closingCorrection =
-      flattenPiece(mesh, geometry, set.pieces[0], mode, local, trial.positions);
+    const bool lengths = mode == BoundaryMode::BoundaryLengths;
+    trial.logScale = lengths ? Eigen::VectorXd::Zero(mesh.numberOfVertices()) : Eigen::VectorXd();
+    trial.closingCorrection = flattenPiece(mesh, geometry, set.pieces[0], mode, local,
+      trial.positions, lengths ? &trial.logScale : nullptr);
     if (!trial.positions.allFinite())
     {
       return false;

@@ -21,6 +21,9 @@ struct TrialLayout
   Index flippedTriangles = 0;
   Index boundaryCrossings = 0;
   double closingCorrection = 0.0;
+  /// BoundaryMode::BoundaryLengths: the log scale factor u per vertex (0 on the boundary);
+  /// otherwise empty.
+  Eigen::VectorXd logScale;
 };
 
 /// Flattens @p mesh, whose connectivity is @p connectivity, as one piece. False when it is not one

@@ -26,8 +26,8 @@
 ///    a flip is undone, smallest pieces first.
 /// Before step 5, with crack gluing (§4.4, Fig. 19: "cracks" are seam branches that end inside a
 /// piece, whose two sides often lie on each other in the layout), every crack is zipped closed
-/// from its end while its two sides stay within CrackTolerance of each other, and the piece is
-/// flattened again, until no crack closes further (below, "Crack gluing").
+/// from its end while its two sides stay within CrackTolerance of each other, deciding each next
+/// pair on a patch around the crack, then the piece is flattened again (below, "Crack gluing").
 /// 6. piece merging: neighbouring pieces whose layouts already fit together along their common
 ///    seam are joined there, smallest pieces first (the smaller moved rigidly onto the larger, the
 ///    arc welded; kept when no triangle beside it flips or distorts beyond the worse piece or
@@ -85,11 +85,15 @@ struct FlattenOptions
   /// loop as a tip vertex whose two neighbours are copies of one 3D point. Zip it closed from the
   /// tip, pair of copies after pair of copies, while the two copies lie within crackTolerance ×
   /// the length of the seam edge they end of each other in the layout and the two faces the
-  /// glued edge would join do not fold onto each other (unit normals N·N < −0.9); flatten the piece again
-  /// and repeat (a zipped crack can bring the next pair together), until nothing closes. A round
-  /// whose gluing would flip a triangle, add a boundary crossing or break the disk is retried one
-  /// crack at a time; a crack that fails so is not tried again. Fewer, larger pieces and fewer
-  /// seams to glue by hand.
+  /// glued edge would join do not fold onto each other (unit normals N·N < −0.9). A zipped pair
+  /// can bring the next together: with BoundaryMode::BoundaryLengths the next pair is tested on
+  /// the layout's boundary curve near the crack, whose log scale is solved again after each
+  /// gluing on the faces within 24 rings of the crack's end (the rest of the piece keeps the last
+  /// whole-piece value), at most 20 pairs per crack; with BoundaryMode::BoundaryAngles the whole
+  /// piece is flattened again after each round, until nothing closes. The piece zipped so is
+  /// flattened whole; if that flips a triangle, adds a boundary crossing or breaks the disk, each
+  /// half of the cracks is tried in turn, down to single cracks, and a crack that fails alone is
+  /// not glued. Fewer, larger pieces and fewer seams to glue by hand.
   bool glueCracks = true;
   /// See glueCracks; ≥ 0 (0 glues only copies that coincide exactly in the layout).
   double crackTolerance = 0.02;
