@@ -26,6 +26,8 @@
 #include <string>
 #include <vector>
 
+#include <climits>
+#include <malloc.h>
 #include <unistd.h>
 
 using namespace developability::cli;
@@ -53,11 +55,25 @@ void waitPassivelyUnlessChosen(char* argv[])
     execv("/proc/self/exe", argv); // returns only on failure
   }
 }
+
+/// Freed memory stays with the process for the next allocation. By default the C library maps
+/// every block of 128 KiB or more afresh (raising that bound only as blocks are freed) and returns
+/// free memory at the heap's top: the flow and Flatten allocate and free arrays and factorizations
+/// of that size at every step, and each new mapping is zeroed page by page by the kernel (a fifth
+/// of a 66k-vertex Flatten's time). Measured with blocks up to 32 MiB kept in the heap: Flatten of
+/// a 66k-vertex boat 5.1 → 4.55 s, the bunny's flow at SubdivisionLevels 1 2.06 → 1.69 s (medians
+/// of 3), peak memory within 5 %.
+void keepFreedMemoryForReuse()
+{
+  mallopt(M_MMAP_THRESHOLD, 32 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, INT_MAX);
+}
 } // namespace
 
 int main(int argc, char* argv[])
 {
   waitPassivelyUnlessChosen(argv);
+  keepFreedMemoryForReuse();
   std::vector<std::string> arguments(argv + 1, argv + argc);
   try
   {
