@@ -170,6 +170,23 @@ struct LevelState
   /// the previous run of the level took there, not with the default length: late in a level
   /// that saves the 3–5 halvings that would bring the default down to it (measured).
   double restartStepLength = OptimizerOptions().initialStepLength;
+  /// The energy after each accepted iteration of the level (over all its runs).
+  std::vector<double> energies;
+  /// A level after the first whose energy stalled (levelStallFraction): it ends.
+  bool stalled = false;
+
+  /// Whether this level's energy fell by less than levelStallFraction over its last
+  /// levelStallWindow iterations (never for the first level).
+  bool hasStalled() const
+  {
+    const size_t n = energies.size();
+    if (level == 0 || n <= static_cast<size_t>(levelStallWindow))
+    {
+      return false;
+    }
+    const double earlier = energies[n - 1 - levelStallWindow];
+    return earlier - energies[n - 1] < levelStallFraction * std::abs(earlier);
+  }
 };
 
 /// The flow proper (options.maximumIterations > 0) on normalized coordinates: the levels with
@@ -363,8 +380,12 @@ bool FlowRun::optimizeOnce(LevelState& level)
   {
     positions = Eigen::Map<const RowMajorPositions>(x.data(), nV, 3);
     // The optimizer evaluated the objective at x last (OptimizerOptions::afterIteration).
-    energyAfterSteps.push_back(flowObjective.penalized() ? flowObjective.lastEnergy() : value);
-    return afterStep(positions, iterationsBefore + iteration, level, topology);
+    const double energy = flowObjective.penalized() ? flowObjective.lastEnergy() : value;
+    energyAfterSteps.push_back(energy);
+    level.energies.push_back(energy);
+    const bool remeshNow = afterStep(positions, iterationsBefore + iteration, level, topology);
+    level.stalled = level.hasStalled();
+    return remeshNow || level.stalled;
   };
   const Progress runProgress = levelProgress(level);
 
@@ -458,6 +479,11 @@ bool FlowRun::finishRun(const OptimizerResult& run, LevelState& level)
   if (run.stopReason == StopReason::Aborted)
   {
     result.aborted = true;
+    return false;
+  }
+  if (level.stalled)
+  {
+    result.stopReason = StopReason::Stagnation;
     return false;
   }
   return run.stopReason == StopReason::Interrupted;

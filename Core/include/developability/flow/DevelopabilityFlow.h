@@ -45,11 +45,21 @@ struct DevelopabilityFlowSnapshot
 /// suffers from far smaller angles.
 constexpr double remeshTriggerFraction = 0.5;
 
+/// A level after the first (a subdivided one) ends once its energy fell by less than
+/// levelStallFraction over its last levelStallWindow accepted iterations: the coarse levels have
+/// done the shape's work, and the finer ones reach their flatness in a few tens of iterations
+/// (measured on the bunny at SubdivisionLevels 2: 91.9 % of the interior vertices flat after 10
+/// iterations of the finest level, 91.8 % after all 200, at 2.7 % of its energy drop in the last
+/// 150 of them).
+constexpr double levelStallFraction = 0.01;
+constexpr int levelStallWindow = 10;
+
 struct DevelopabilityFlowOptions
 {
   EnergyType energyType = EnergyType::Covariance;
   OptimizerType optimizer = OptimizerType::LBFGS;
-  /// Accepted steps per resolution level. 0 = evaluate only: no iteration, no remeshing, no
+  /// Accepted steps per resolution level, at most (a level after the first also ends when its
+  /// energy stalls: levelStallFraction). 0 = evaluate only: no iteration, no remeshing, no
   /// subdivision; the output is the input, vertex for vertex.
   int maximumIterations = 200;
   /// Stop a level when |∇E| ≤ gradientTolerance · |∇E| at the start of that level.
