@@ -116,8 +116,9 @@
       <IntVectorProperty name="MaximumIterations" command="SetMaximumIterations" number_of_elements="1" default_values="200">
         <IntRangeDomain name="range" min="0"/>
         <Documentation>
-          Number of accepted steps per resolution level (0: evaluate the energy only). Default 200;
-          range [0, 100000].
+          Number of accepted steps per resolution level, at most: a level after the first also ends
+          when its energy falls by less than 1 % over 10 steps (0: evaluate the energy only).
+          Default 200; range [0, 100000].
         </Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="GradientTolerance" command="SetGradientTolerance" number_of_elements="1" default_values="0.001" panel_visibility="advanced">

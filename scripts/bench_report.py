@@ -75,9 +75,9 @@ def report(records):
     bunny = {r["threads"]: r for r in flows
              if r.get("mesh") == "bunny" and r.get("subdivision_levels") == 0}
     if flows:
-        lines.append("Flow, default options (L-BFGS, remeshing, `MaximumDisplacement` 0.02, 200 "
-                     "iterations per level; CLI; `SubdivisionLevels` 0: median of 5 runs, 1 and 2: "
-                     "one run), with `Examples/flow_metrics.py` (flat: interior vertices with "
+        lines.append("Flow, default options (L-BFGS, remeshing, `MaximumDisplacement` 0.02, at most "
+                     "200 iterations per level, a level after the first ending when its energy "
+                     "stalls; CLI; median of 5 runs), with `Examples/flow_metrics.py` (flat: interior vertices with "
                      "|Ω| < 1e-3 rad; distance to the input surface, % of its diagonal):")
         lines.append("")
         lines.append("| mesh | `SubdivisionLevels` | vertices | threads | seconds | evaluations / iteration "
@@ -149,6 +149,14 @@ def report(records):
                             "%d" % r["folds_inside_pieces"], r["folds_inside_pieces"] == 0))
             targets.append(("%s: symmetric distance ≤ 2.5 %% of the diagonal" % r["mesh"],
                             "%.2f %%" % r["max_distance_sym_pct"], r["max_distance_sym_pct"] <= 2.5))
+    default_bunny = [r for r in by(records, benchmark="flow", mesh="bunny", subdivision_levels=2)
+                     if r.get("threads") == 2 and "flat_fraction" in r]
+    for r in default_bunny:
+        targets.append(("bunny default flow (`SubdivisionLevels` 2, 2 threads): ≥ 90 % flat and max "
+                        "distance ≤ 2 % of the diagonal in ≤ 3 s",
+                        "%.1f %% flat, %.2f %%, %.2f s" % (100 * r["flat_fraction"], r["max_distance_pct"],
+                                                        r["seconds"]),
+                        r["flat_fraction"] >= 0.9 and r["max_distance_pct"] <= 2.0 and r["seconds"] <= 3.0))
     if 1 in bunny:
         targets.append(("bunny flow, 200 iterations, one thread ≤ 0.7 s (aim 0.35 s)",
                         "%.3f s" % bunny[1]["seconds"], bunny[1]["seconds"] <= 0.7))

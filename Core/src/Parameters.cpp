@@ -111,7 +111,9 @@ std::vector<Parameter> buildParameterTable()
     "The descent method: L-BFGS with a weak-Wolfe line search, gradient descent with Armijo "
     "backtracking, or fixed steps."));
   table.push_back(number(F, "MaximumIterations", I, flow.maximumIterations, 0, 100000, "N", "",
-    "Accepted steps per resolution level; 0 evaluates only (no step, remeshing or subdivision)."));
+    "Accepted steps per resolution level at most (a level after the first also ends when its "
+    "energy falls by less than 1 % over 10 steps); 0 evaluates only (no step, remeshing or "
+    "subdivision)."));
   table.push_back(number(F, "GradientTolerance", R, flow.gradientTolerance, 0.0, 1.0, "T", "",
     "Stop a level when |gradient| falls to this fraction of its value at the level's start."));
   table.push_back(number(F, "StepSize", R, flow.stepSize, 1e-6, 0.1, "S",
