@@ -136,9 +136,9 @@ private:
         const double edgeB = (mesh_.vertices.row(b) - mesh_.vertices.row(previousB)).norm();
         pointA -= edgeA * Eigen::Vector2d(std::cos(directionA), std::sin(directionA));
         pointB += edgeB * Eigen::Vector2d(std::cos(directionB), std::sin(directionB));
-        if ((pointA - pointB).norm() > crackTolerance_ * edgeA)
+        if (!((pointA - pointB).norm() <= crackTolerance_ * edgeA))
         {
-          break;
+          break; // apart, or not finite (a degenerate corner on the way)
         }
         const Index faceA = faceWith(previousA, a), faceB = faceWith(previousB, b);
         if (faceA < 0 || faceB < 0 || faceA == faceB ||
