@@ -127,8 +127,8 @@ private:
       {
         const Index k = static_cast<Index>(crack.pairs.size() + found.size()) + 1;
         const Index a = loopAt(-k), b = loopAt(k);
-        if (k > maximumPairsPerCrack || remaining_ - 2 < 3 || a == b || identity_[a] != identity_[b] || claimed_[a] ||
-          claimed_[b])
+        if (k > maximumPairsPerCrack || remaining_ - 2 < 3 || a == b ||
+          identity_[a] != identity_[b] || claimed_[a] || claimed_[b])
         {
           break;
         }
