@@ -2,7 +2,6 @@
 
 #include "developability/mesh/MeshGeometry.h"
 
-#include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -30,15 +29,6 @@ constexpr Index maximumPairsPerCrack = 20;
 /// The patch covers the rings around the crack's last ends, at most this many (its cost bounded).
 constexpr size_t patchSeeds = 8;
 
-/// The unit normal of @p face of @p mesh (zero when it is degenerate).
-Eigen::Vector3d faceNormal(const TriangleMesh& mesh, Index face)
-{
-  const Eigen::Vector3d p0 = mesh.vertices.row(mesh.faces(face, 0));
-  const Eigen::Vector3d n = (Eigen::Vector3d(mesh.vertices.row(mesh.faces(face, 1))) - p0)
-                              .cross(Eigen::Vector3d(mesh.vertices.row(mesh.faces(face, 2))) - p0);
-  return n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
-}
-
 /// The piece with the cracks zipped so far: its faces (merged copies renamed), per vertex its
 /// faces, whether it is on the boundary, and its log scale u (CrackZipper.h).
 class CrackZipper
@@ -50,7 +40,7 @@ public:
     , identity_(identity)
     , loop_(loop)
     , crackTolerance_(crackTolerance)
-    , angles_(computeFaceGeometry(piece.vertices, piece.faces).angles)
+    , geometry_(computeFaceGeometry(piece.vertices, piece.faces))
     , logScale_(logScale)
     , facesOf_(static_cast<size_t>(piece.numberOfVertices()))
     , onBoundary_(static_cast<size_t>(piece.numberOfVertices()), 0)
@@ -142,7 +132,7 @@ private:
         }
         const Index faceA = faceWith(previousA, a), faceB = faceWith(previousB, b);
         if (faceA < 0 || faceB < 0 || faceA == faceB ||
-          faceNormal(mesh_, faceA).dot(faceNormal(mesh_, faceB)) < foldNormalCosine)
+          geometry_.normals.row(faceA).dot(geometry_.normals.row(faceB)) < foldNormalCosine)
         {
           break; // gluing would make a fold inside the piece
         }
@@ -246,11 +236,12 @@ private:
         for (int c = 0; c < 3; ++c)
         {
           const Index i = mesh_.faces(f, (c + 1) % 3), j = mesh_.faces(f, (c + 2) % 3);
-          const double w = 0.5 / std::tan(angles_(f, c)); // ½ cot of the corner opposite ij
+          // ½ cot of the corner opposite ij
+          const double w = 0.5 / std::tan(geometry_.angles(f, c));
           const Index ui = unknownOf_[i], uj = unknownOf_[j];
           if (ui >= 0)
           {
-            rhs[ui] += angles_(f, (c + 1) % 3); // each face adds i's corner once, here
+            rhs[ui] += geometry_.angles(f, (c + 1) % 3); // each face adds i's corner once, here
             triplets.emplace_back(ui, ui, w);
             if (uj >= 0)
             {
@@ -319,12 +310,12 @@ private:
         {
           continue;
         }
-        curvature -= angles_(f, c);
+        curvature -= geometry_.angles(f, c);
         // The edges v–j and v–k of this face, weighted by the cotangents of their opposite
         // corners.
         const Index j = mesh_.faces(f, (c + 1) % 3), k = mesh_.faces(f, (c + 2) % 3);
-        curvature -= 0.5 / std::tan(angles_(f, (c + 2) % 3)) * scaleAt(j);
-        curvature -= 0.5 / std::tan(angles_(f, (c + 1) % 3)) * scaleAt(k);
+        curvature -= 0.5 / std::tan(geometry_.angles(f, (c + 2) % 3)) * scaleAt(j);
+        curvature -= 0.5 / std::tan(geometry_.angles(f, (c + 1) % 3)) * scaleAt(k);
       }
     }
     return curvature;
@@ -369,7 +360,8 @@ private:
   const std::vector<Index>& identity_;
   const std::vector<Index>& loop_;
   const double crackTolerance_;
-  const Eigen::MatrixX3d angles_; ///< per face corner, unchanged by gluing (copies coincide)
+  /// Per face its normal and corner angles, unchanged by gluing (the copies coincide).
+  const FaceGeometry geometry_;
   Eigen::VectorXd logScale_;
   std::vector<std::vector<Index>> facesOf_;
   std::vector<char> onBoundary_, claimed_;
