@@ -142,9 +142,9 @@ public:
   /**
    * While a piece flattens with a mean |log scale| (over its points) above this, slit it from its
    * interior point of largest |log scale| to its boundary along the most curved path (the
-   * curvature below Seam Cut's threshold left inside it) and flatten it again, at most 20 slits
-   * per piece; a slit that does not lower the mean is undone. 0 turns slitting off. Default
-   * 0.001; range [0, 1].
+   * curvature below Seam Cut's threshold left inside it) and flatten it again, in rounds of 1,
+   * 2, 4, … slits per flattening, at most 20 slits per piece; a slit that does not lower the mean
+   * is undone. 0 turns slitting off. Default 0.001; range [0, 1].
    */
   virtual void SetDistortionTolerance(double value);
   vtkGetMacro(DistortionTolerance, double);

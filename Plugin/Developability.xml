@@ -482,8 +482,8 @@
         DistortionTolerance: while a piece flattens with a mean |log scale| (over its points) above
         this, it is slit from its interior point of largest |log scale| to its boundary along the
         most curved path (the curvature below Seam Cut's threshold left inside it) and flattened
-        again, at most 20 slits per piece; a slit that does not lower the mean is undone. 0 turns
-        slitting off.
+        again, in rounds of 1, 2, 4, ... slits per flattening, at most 20 slits per piece; a slit
+        that does not lower the mean is undone. 0 turns slitting off.
 
         MergePieces: two neighbouring pieces are joined along their common seam when their layouts
         already fit together there: smallest pieces first, the smaller piece is moved rigidly onto

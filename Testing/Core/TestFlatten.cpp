@@ -887,6 +887,52 @@ TEST(Flatten, DistortionSlitsRelieveACurvedPiece)
   EXPECT_THROW(flattenPieces(cap, bad), InvalidInputError);
 }
 
+TEST(Flatten, DistortionSlitsSpreadAlongACurvedBand)
+{
+  // A long band of the unit sphere (longitude −2 … 2, latitude −0.3 … 0.3): its curvature is the
+  // same everywhere, so its flattening is about as bad all along the middle. The slits (cut in
+  // rounds of 1, 2, 4, … per flattening, each next one of a round outside the region the ones
+  // before it relieve) must spread along the band and relieve both halves: copies of vertices
+  // beyond longitude ±0.8 on both sides.
+  const TriangleMesh band = makeSheet(80, 12,
+    [](double s, double t)
+    {
+      const double longitude = 4.0 * (s - 0.5), latitude = 0.6 * (t - 0.5);
+      return Eigen::Vector3d(std::cos(longitude) * std::cos(latitude),
+        std::sin(longitude) * std::cos(latitude), std::sin(latitude));
+    });
+  FlattenOptions off;
+  off.distortionTolerance = 0.0;
+  const FlattenResult plain = flattenPieces(band, off);
+  const FlattenResult slit = flattenPieces(band, FlattenOptions());
+  std::vector<int> copies(static_cast<size_t>(band.numberOfVertices()), 0);
+  for (const Index v : slit.originalVertex)
+  {
+    ++copies[v];
+  }
+  const auto slitBeyond = [&](double side)
+  {
+    for (Index v = 0; v < band.numberOfVertices(); ++v)
+    {
+      const double longitude = std::atan2(band.vertices(v, 1), band.vertices(v, 0));
+      if (copies[v] > 1 && side * longitude > 0.8)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::printf("curved band: %d slits, %d pieces, mean |log σ| %.5f -> %.5f\n",
+    static_cast<int>(slit.distortionSlits), static_cast<int>(slit.numberOfPieces),
+    plain.meanAbsLogConformalFactor, slit.meanAbsLogConformalFactor);
+  EXPECT_GE(slit.distortionSlits, 3);
+  EXPECT_TRUE(slitBeyond(-1.0));
+  EXPECT_TRUE(slitBeyond(1.0));
+  EXPECT_LT(slit.meanAbsLogConformalFactor, 0.5 * plain.meanAbsLogConformalFactor);
+  EXPECT_EQ(slit.flippedTriangles, 0);
+  EXPECT_EQ(slit.overlappingPieces, 0);
+}
+
 TEST(Flatten, DevelopablePiecesGetNoDistortionSlit)
 {
   // The cylinder with a cone, cut along its crease by Seam Cut: both pieces are flat inside and

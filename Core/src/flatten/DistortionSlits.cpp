@@ -2,6 +2,10 @@
 #include "flatten/InteriorPaths.h"
 
 #include <cmath>
+#include <functional>
+#include <queue>
+#include <limits>
+#include <utility>
 
 namespace developability
 {
@@ -44,22 +48,31 @@ PieceScale measurePieceScale(const TriangleMesh& mesh, const FaceGeometry& geome
   return scale;
 }
 
-bool findDistortionSlit(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
-  const Piece& piece, const PieceScale& scale, const Eigen::VectorXd& angleDefect,
-  std::vector<Index>& path)
+Index worstScaleVertex(const HalfedgeMesh& connectivity, const std::vector<Index>& originalVertex,
+  const std::vector<double>& absLogScale, const std::vector<char>& excluded)
 {
-  Index source = -1;
-  for (const Index v : piece.interior)
+  Index worst = -1;
+  double worstValue = 0.0;
+  for (Index v = 0; v < connectivity.numberOfVertices(); ++v)
   {
-    if (source < 0 || std::abs(scale.logScale[v]) > std::abs(scale.logScale[source]))
+    const Index original = originalVertex[v];
+    if (connectivity.isIsolatedVertex(v) || connectivity.isBoundaryVertex(v) ||
+      (!excluded.empty() && excluded[original] != 0))
     {
-      source = v;
+      continue;
+    }
+    if (worst < 0 || absLogScale[original] > worstValue)
+    {
+      worst = v;
+      worstValue = absLogScale[original];
     }
   }
-  if (source < 0)
-  {
-    return false;
-  }
+  return worst;
+}
+
+bool findDistortionSlit(const TriangleMesh& mesh, const HalfedgeMesh& connectivity, Index source,
+  const Eigen::VectorXd& angleDefect, std::vector<Index>& path)
+{
   // Cheapest for the cost length / curvature, ending at any boundary vertex.
   return cheapestPathToBoundary(
     connectivity, source,
@@ -70,6 +83,68 @@ bool findDistortionSlit(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
       return length / (curvature + 1e-5);
     },
     [](Index) { return true; }, path);
+}
+
+void markRelievedRegion(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
+  const std::vector<Index>& path, const std::vector<Index>& originalVertex,
+  std::vector<char>& marked)
+{
+  if (path.empty())
+  {
+    return;
+  }
+  const auto length = [&](Index v, Index u)
+  { return (mesh.vertices.row(u) - mesh.vertices.row(v)).norm(); };
+  const Index source = connectivity.tail(path.back());
+  std::vector<Index> toBoundary;
+  if (!cheapestPathToBoundary(connectivity, source, length, [](Index) { return true; }, toBoundary))
+  {
+    return;
+  }
+  double radius = 0.0;
+  for (const Index h : toBoundary)
+  {
+    radius += length(connectivity.tail(h), connectivity.head(h));
+  }
+  // Dijkstra from every vertex of the slit at once, over every edge, up to the radius.
+  using Entry = std::pair<double, Index>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  std::vector<double> distance(
+    static_cast<size_t>(connectivity.numberOfVertices()), std::numeric_limits<double>::infinity());
+  const auto reach = [&](Index v, double d)
+  {
+    if (d <= radius && d < distance[v])
+    {
+      distance[v] = d;
+      queue.emplace(d, v);
+    }
+  };
+  reach(source, 0.0);
+  for (const Index h : path)
+  {
+    reach(connectivity.head(h), 0.0);
+  }
+  while (!queue.empty())
+  {
+    const auto [d, v] = queue.top();
+    queue.pop();
+    if (d > distance[v])
+    {
+      continue;
+    }
+    marked[originalVertex[v]] = 1;
+    const Index start = connectivity.vertexHalfedge(v);
+    Index h = start;
+    do
+    {
+      reach(connectivity.head(h), d + length(v, connectivity.head(h)));
+      if (connectivity.isBoundaryHalfedge(h))
+      {
+        break;
+      }
+      h = connectivity.rotateCounterClockwise(h);
+    } while (h != start);
+  }
 }
 
 } // namespace flatten

@@ -116,9 +116,15 @@ struct PieceSplitter
   void flattenAll();
   /// While the piece (one part, before any split) flattens with a mean |log scale| above
   /// options.distortionTolerance, slit it from its interior vertex of largest |log scale| to the
-  /// boundary along the most curved path and flatten it again; a slit that does not lower the
-  /// mean, or flips a triangle, is undone and ends the slitting.
+  /// boundary along the most curved path and flatten it again, in rounds of 1, 2, 4, … slits
+  /// (one flattening per round); a round that does not lower the mean, or flips a triangle, is
+  /// undone, tried again as a single slit, and a single slit that fails ends the slitting.
   void relieveDistortion();
+  /// Cuts up to @p wanted slits for the layout's @p scale (3D areas from @p geometry), one after
+  /// the other into result.mesh: the first from the interior vertex of largest |log scale|, each
+  /// next from the worst vertex outside the regions the slits before it relieve
+  /// (markRelievedRegion) while it is at least half as bad as the first. Returns how many.
+  Index cutDistortionSlits(const FaceGeometry& geometry, const PieceScale& scale, Index wanted);
   /// While a piece overlaps itself, split it between two crossing boundary segments.
   void splitOverlaps();
   /// Re-glue: undo each split, smallest pieces first, whose merged piece flattens without a
@@ -244,6 +250,58 @@ void PieceSplitter::flattenAll()
   }
 }
 
+Index PieceSplitter::cutDistortionSlits(
+  const FaceGeometry& geometry, const PieceScale& scale, Index wanted)
+{
+  // The scale and the relieved regions by vertex of the unslit piece: every slit renumbers.
+  const Index nV = mesh.numberOfVertices();
+  std::vector<double> absLogScale(static_cast<size_t>(nV), 0.0);
+  for (Index v = 0; v < result.mesh.numberOfVertices(); ++v)
+  {
+    double& value = absLogScale[result.originalVertex[v]];
+    value = std::max(value, std::abs(scale.logScale[v]));
+  }
+  std::vector<char> relieved(static_cast<size_t>(nV), 0);
+  double firstWorst = 0.0;
+  Index cut = 0;
+  while (cut < wanted)
+  {
+    const HalfedgeMesh& connectivity = currentConnectivity();
+    const Index source = worstScaleVertex(connectivity, result.originalVertex, absLogScale, relieved);
+    if (source < 0)
+    {
+      break;
+    }
+    const double worst = absLogScale[result.originalVertex[source]];
+    if (cut == 0)
+    {
+      firstWorst = worst;
+    }
+    else if (worst < 0.5 * firstWorst)
+    {
+      break; // the rest is mild: let the next flattening decide
+    }
+    const Eigen::VectorXd angleDefect =
+      computeAngleDefects(geometry, buildVertexStars(connectivity));
+    std::vector<Index> path;
+    if (!findDistortionSlit(result.mesh, connectivity, source, angleDefect, path))
+    {
+      break;
+    }
+    if (cut + 1 < wanted)
+    {
+      markRelievedRegion(result.mesh, connectivity, path, result.originalVertex, relieved);
+    }
+    for (const Index h : path)
+    {
+      splitEdges[inputEdgeOf(connectivity, h)] = 1;
+    }
+    recut(); // the next slit may end on this one
+    ++cut;
+  }
+  return cut;
+}
+
 void PieceSplitter::relieveDistortion()
 {
   if (!(options.distortionTolerance > 0.0))
@@ -252,38 +310,33 @@ void PieceSplitter::relieveDistortion()
   }
   // Slits duplicate vertices but move none: face f keeps its 3D geometry throughout.
   const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
+  // Rounds of 1, 2, 4, … slits, each round one flattening; a round of several slits that does
+  // not help is tried again with one slit.
+  Index slitsPerRound = 1;
   while (result.distortionSlits < options.maximumDistortionSlits && result.set.pieces.size() == 1)
   {
     stopIfAborted();
-    const TriangleMesh& current = result.mesh;
-    const HalfedgeMesh& connectivity = currentConnectivity();
-    const Piece& piece = result.set.pieces.front();
-    const PieceScale before = measurePieceScale(current, geometry, piece, result.layout);
+    const PieceScale before =
+      measurePieceScale(result.mesh, geometry, result.set.pieces.front(), result.layout);
     if (before.meanAbs <= options.distortionTolerance)
     {
       return;
     }
-    const Eigen::VectorXd angleDefect =
-      computeAngleDefects(geometry, buildVertexStars(connectivity));
-    std::vector<Index> path;
-    if (!findDistortionSlit(current, connectivity, piece, before, angleDefect, path))
-    {
-      return;
-    }
-    // The state to return to when the slit does not help.
+    // The state to return to when the round does not help.
     const PieceOutcome savedResult = result;
     const std::optional<HalfedgeMesh> savedConnectivity = cutConnectivity;
     const std::vector<char> savedSplitEdges = splitEdges;
     const Eigen::MatrixX2d savedCornerLayout = cornerLayout;
     const std::vector<double> savedClosing = closingOfFace;
-    for (const Index h : path)
+    const Index slits = cutDistortionSlits(geometry, before,
+      std::min<Index>(slitsPerRound, options.maximumDistortionSlits - result.distortionSlits));
+    bool better = slits > 0;
+    if (better)
     {
-      splitEdges[inputEdgeOf(connectivity, h)] = 1;
+      std::fill(changedFace.begin(), changedFace.end(), 1);
+      flattenAll();
+      better = result.set.pieces.size() == 1;
     }
-    std::fill(changedFace.begin(), changedFace.end(), 1);
-    recut();
-    flattenAll();
-    bool better = result.set.pieces.size() == 1;
     if (better)
     {
       const PieceScale after =
@@ -298,9 +351,15 @@ void PieceSplitter::relieveDistortion()
       cornerLayout = savedCornerLayout;
       closingOfFace = savedClosing;
       std::fill(changedFace.begin(), changedFace.end(), 0);
+      if (slits > 1)
+      {
+        slitsPerRound = 1;
+        continue;
+      }
       return;
     }
-    ++result.distortionSlits;
+    result.distortionSlits += slits;
+    slitsPerRound *= 2;
   }
 }
 
@@ -411,7 +470,8 @@ void PieceSplitter::reglueSplits()
       mergedFaces.insert(mergedFaces.end(), groupFaces[g].begin(), groupFaces[g].end());
     }
     TrialLayout layout;
-    const bool accepted = flattenAsOnePiece(extractSubmesh(trial.mesh, mergedFaces).mesh,
+    const Submesh sub = extractSubmesh(trial.mesh, mergedFaces);
+    const bool accepted = flattenAsOnePiece(sub.mesh,
                             options.boundaryMode, layout) &&
       layout.boundaryCrossings == 0 && layout.flippedTriangles == 0;
     if (accepted)

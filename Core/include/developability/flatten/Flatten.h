@@ -17,8 +17,12 @@
 /// 4. the interior by harmonic extension of both coordinates (A_II x_I = −A_IB x_B).
 /// 5a. while a piece's mean |log σ| exceeds FlattenOptions::distortionTolerance, slit it from its
 ///    interior vertex of largest |log σ| to the boundary along the most curved path (edge cost
-///    length / |Ω|) and flatten it again, as long as each slit lowers the mean (a slit keeps the
+///    length / |Ω|) and flatten it again, as long as the slits lower the mean (a slit keeps the
 ///    piece one disk: its tip vertex joins the boundary, where BFF can open the angle it lacks);
+///    the slits come in rounds of 1, 2, 4, … per flattening, each next slit of a round starting
+///    at the worst vertex outside the regions the ones before it relieve (within their source's
+///    depth below the boundary) while it is at least half as bad as the round's first, and a
+///    round of several that does not lower the mean is tried again as one slit;
 /// 5. while a piece's layout overlaps itself (two boundary segments cross), split it along the
 ///    shortest interior path from the middle of the shorter boundary arc between the crossing
 ///    segments to the other arc, and flatten the parts again (the paper split such layouts by
@@ -100,7 +104,8 @@ struct FlattenOptions
   /// Distortion slits (step 5a): while a piece flattens with a mean |log σ| over its vertices
   /// above this, it is slit from its interior vertex of largest |log σ| to its boundary along the
   /// most curved path (the curvature below Seam Cut's threshold that the flattening has to
-  /// absorb) and flattened again; a slit that does not lower the mean is undone and ends it.
+  /// absorb) and flattened again, in rounds of 1, 2, 4, … slits per flattening (step 5a); a slit
+  /// that does not lower the mean is undone and ends it.
   /// 0 turns slitting off; ≥ 0.
   double distortionTolerance = 0.001;
   /// Upper bound on the distortion slits per piece (the piece budget); ≥ 0.
