@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <functional>
-#include <queue>
 #include <limits>
+#include <queue>
 #include <utility>
 
 namespace developability
@@ -97,7 +97,8 @@ void markRelievedRegion(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
   { return (mesh.vertices.row(u) - mesh.vertices.row(v)).norm(); };
   const Index source = connectivity.tail(path.back());
   std::vector<Index> toBoundary;
-  if (!cheapestPathToBoundary(connectivity, source, length, [](Index) { return true; }, toBoundary))
+  if (!cheapestPathToBoundary(
+        connectivity, source, length, [](Index) { return true; }, toBoundary))
   {
     return;
   }

@@ -267,7 +267,8 @@ Index PieceSplitter::cutDistortionSlits(
   while (cut < wanted)
   {
     const HalfedgeMesh& connectivity = currentConnectivity();
-    const Index source = worstScaleVertex(connectivity, result.originalVertex, absLogScale, relieved);
+    const Index source =
+      worstScaleVertex(connectivity, result.originalVertex, absLogScale, relieved);
     if (source < 0)
     {
       break;
@@ -341,7 +342,8 @@ void PieceSplitter::relieveDistortion()
     {
       const PieceScale after =
         measurePieceScale(result.mesh, geometry, result.set.pieces.front(), result.layout);
-      better = after.meanAbs < before.meanAbs && countFlippedTriangles(result.mesh, result.layout) == 0;
+      better = after.meanAbs < before.meanAbs &&
+        countFlippedTriangles(result.mesh, result.layout) == 0;
     }
     if (!better)
     {
@@ -470,8 +472,7 @@ void PieceSplitter::reglueSplits()
       mergedFaces.insert(mergedFaces.end(), groupFaces[g].begin(), groupFaces[g].end());
     }
     TrialLayout layout;
-    const Submesh sub = extractSubmesh(trial.mesh, mergedFaces);
-    const bool accepted = flattenAsOnePiece(sub.mesh,
+    const bool accepted = flattenAsOnePiece(extractSubmesh(trial.mesh, mergedFaces).mesh,
                             options.boundaryMode, layout) &&
       layout.boundaryCrossings == 0 && layout.flippedTriangles == 0;
     if (accepted)
