@@ -57,7 +57,7 @@ Index worstScaleVertex(const HalfedgeMesh& connectivity, const std::vector<Index
   {
     const Index original = originalVertex[v];
     if (connectivity.isIsolatedVertex(v) || connectivity.isBoundaryVertex(v) ||
-      (!excluded.empty() && excluded[original] != 0))
+      excluded[original] != 0)
     {
       continue;
     }

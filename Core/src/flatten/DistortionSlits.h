@@ -30,7 +30,7 @@ PieceScale measurePieceScale(const TriangleMesh& mesh, const FaceGeometry& geome
   const Piece& piece, const Eigen::MatrixX2d& layout);
 
 /// The interior vertex of @p connectivity of largest |log scale|, the scale and the vertices
-/// to pass over (@p excluded, may be empty) given per vertex of the unslit piece
+/// to pass over (@p excluded) given per vertex of the unslit piece
 /// (@p originalVertex maps each vertex to it); −1 when there is none.
 Index worstScaleVertex(const HalfedgeMesh& connectivity, const std::vector<Index>& originalVertex,
   const std::vector<double>& absLogScale, const std::vector<char>& excluded);
