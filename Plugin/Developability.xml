@@ -468,8 +468,9 @@
         arrays with the points at (u, v, 0); normals are dropped. The input is never modified.
 
         ResolveOverlaps: a piece whose layout overlaps itself (two boundary segments cross) is split
-        along a short interior path between the crossing segments and the parts are flattened again,
-        until none overlaps (the paper split such layouts by hand). Off: such pieces stay whole and
+        along a short interior path between the crossing segments (every crossing of a piece in one
+        pass) and the parts are flattened again, until none overlaps (the paper split such layouts
+        by hand). Off: such pieces stay whole and
         are counted in OverlappingPieces, with a warning.
 
         GlueCracks: seam branches that end inside a piece (paper section 4.4) are zipped closed from
@@ -482,7 +483,7 @@
         DistortionTolerance: while a piece flattens with a mean |log scale| (over its points) above
         this, it is slit from its interior point of largest |log scale| to its boundary along the
         most curved path (the curvature below Seam Cut's threshold left inside it) and flattened
-        again, in rounds of 1, 2, 4, ... slits per flattening, at most 20 slits per piece; a slit
+        again, in rounds of 1, 3, 9, ... slits per flattening, at most 20 slits per piece; a slit
         that does not lower the mean is undone. 0 turns slitting off.
 
         MergePieces: two neighbouring pieces are joined along their common seam when their layouts

@@ -413,6 +413,71 @@ TEST(Flatten, OverlappingSpiralIsSplitIntoPiecesThatDoNotOverlap)
   EXPECT_LT(r.meanAbsLogConformalFactor, 0.01);
 }
 
+TEST(Flatten, LongSpiralIsSplitAtEveryCrossingIntoDisksThatDoNotOverlap)
+{
+  // A ramp of 3.2 turns: its layout winds over itself three times, so a piece has several
+  // crossing boundary segments at once, all split in one pass (each next path ending on the
+  // boundary or on one before it, never crossing it).
+  const TriangleMesh ramp = makeSheet(192, 4,
+    [](double s, double t)
+    {
+      const double angle = 3.2 * 2.0 * pi * s, radius = 1.0 + 0.6 * t;
+      return Eigen::Vector3d(radius * std::cos(angle), radius * std::sin(angle), 0.04 * angle);
+    });
+  FlattenOptions options;
+  options.mergePieces = false;
+  options.distortionTolerance = 0.0;
+  const FlattenResult r = flattenPieces(ramp, options);
+  // A piece winding a full turn of the (nearly flat) ramp overlaps itself: at least 4 pieces.
+  EXPECT_GE(r.numberOfPieces, 4);
+  EXPECT_EQ(r.overlapSplits, r.numberOfPieces - 1);
+  EXPECT_EQ(r.overlappingPieces, 0);
+  EXPECT_EQ(r.flippedTriangles, 0);
+  // Every piece is a disk (valid, one boundary loop, Euler characteristic 1) and no two of its
+  // triangles overlap in the layout (brute force).
+  for (Index p = 0; p < r.numberOfPieces; ++p)
+  {
+    std::vector<Index> faces;
+    for (Index f = 0; f < r.mesh.numberOfFaces(); ++f)
+    {
+      if (r.patchId[f] == p)
+      {
+        faces.push_back(f);
+      }
+    }
+    ASSERT_FALSE(faces.empty());
+    std::vector<Index> localOf(static_cast<size_t>(r.mesh.numberOfVertices()), -1);
+    Eigen::MatrixX3i localFaces(static_cast<Index>(faces.size()), 3);
+    Index nLocal = 0;
+    for (size_t i = 0; i < faces.size(); ++i)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        Index& local = localOf[r.mesh.faces(faces[i], c)];
+        if (local < 0)
+        {
+          local = nLocal++;
+        }
+        localFaces(static_cast<Index>(i), c) = local;
+      }
+    }
+    const HalfedgeMesh piece(localFaces, nLocal);
+    EXPECT_NO_THROW(piece.validate());
+    EXPECT_EQ(piece.numberOfBoundaryLoops(), 1) << "piece " << p;
+    EXPECT_EQ(piece.eulerCharacteristic(), 1) << "piece " << p;
+    for (size_t i = 0; i < faces.size(); ++i)
+    {
+      for (size_t j = i + 1; j < faces.size(); ++j)
+      {
+        ASSERT_FALSE(trianglesOverlap(
+          r.layout, r.mesh.faces.row(faces[i]).transpose(), r.mesh.faces.row(faces[j]).transpose()))
+          << "piece " << p << ": triangles " << faces[i] << " and " << faces[j] << " overlap";
+      }
+    }
+  }
+  EXPECT_LT(r.meanAbsLogConformalFactor, 0.01);
+}
+
 TEST(Flatten, LargePieceTakesTheLargeFactorizationPathAndStaysExact)
 {
   // 240 × 240 quads: 57,121 vertices, over the size at which CHOLMOD (when built in) factorizes.
@@ -891,7 +956,7 @@ TEST(Flatten, DistortionSlitsSpreadAlongACurvedBand)
 {
   // A long band of the unit sphere (longitude −2 … 2, latitude −0.3 … 0.3): its curvature is the
   // same everywhere, so its flattening is about as bad all along the middle. The slits (cut in
-  // rounds of 1, 2, 4, … per flattening, each next one of a round outside the region the ones
+  // rounds of 1, 3, 9, … per flattening, each next one of a round outside the region the ones
   // before it relieve) must spread along the band and relieve both halves: copies of vertices
   // beyond longitude ±0.8 on both sides.
   const TriangleMesh band = makeSheet(80, 12,

@@ -71,10 +71,11 @@ Index worstScaleVertex(const HalfedgeMesh& connectivity, const std::vector<Index
 }
 
 bool findDistortionSlit(const TriangleMesh& mesh, const HalfedgeMesh& connectivity, Index source,
-  const Eigen::VectorXd& angleDefect, std::vector<Index>& path)
+  const Eigen::VectorXd& angleDefect, const std::vector<char>& onEarlierSlit,
+  std::vector<Index>& path)
 {
-  // Cheapest for the cost length / curvature, ending at any boundary vertex.
-  return cheapestPathToBoundary(
+  // Cheapest for the cost length / curvature, ending at any boundary vertex or earlier slit.
+  return cheapestPathToEnd(
     connectivity, source,
     [&](Index v, Index u)
     {
@@ -82,12 +83,12 @@ bool findDistortionSlit(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
       const double curvature = 0.5 * (std::abs(angleDefect[u]) + std::abs(angleDefect[v]));
       return length / (curvature + 1e-5);
     },
-    [](Index) { return true; }, path);
+    [](Index) { return true; }, [&](Index u) { return onEarlierSlit[u] != 0; }, path);
 }
 
 void markRelievedRegion(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
-  const std::vector<Index>& path, const std::vector<Index>& originalVertex,
-  std::vector<char>& marked)
+  const std::vector<Index>& path, const std::vector<char>& onEarlierSlit,
+  const std::vector<Index>& originalVertex, std::vector<char>& marked)
 {
   if (path.empty())
   {
@@ -97,8 +98,9 @@ void markRelievedRegion(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
   { return (mesh.vertices.row(u) - mesh.vertices.row(v)).norm(); };
   const Index source = connectivity.tail(path.back());
   std::vector<Index> toBoundary;
-  if (!cheapestPathToBoundary(
-        connectivity, source, length, [](Index) { return true; }, toBoundary))
+  if (!cheapestPathToEnd(
+        connectivity, source, length, [](Index) { return true; },
+        [&](Index u) { return onEarlierSlit[u] != 0; }, toBoundary))
   {
     return;
   }

@@ -36,21 +36,24 @@ Index worstScaleVertex(const HalfedgeMesh& connectivity, const std::vector<Index
   const std::vector<double>& absLogScale, const std::vector<char>& excluded);
 
 /// The slit from @p source (an interior vertex of @p mesh, whose connectivity is
-/// @p connectivity): the halfedges (into @p path, from the boundary back to the source) of the
-/// cheapest path from it through interior vertices to the boundary, an edge ab costing
+/// @p connectivity): the halfedges (into @p path, from its end back to the source) of the
+/// cheapest path from it through interior vertices to the boundary or to an interior vertex
+/// @p onEarlierSlit marks (a slit of the same round, not cut yet), an edge ab costing
 /// |ab| / (½ (|Ω_a| + |Ω_b|) + 1e-5) (Ω: @p angleDefect), so that the slit follows the curvature
 /// the piece's flattening has to absorb. Returns false when there is no such path.
 bool findDistortionSlit(const TriangleMesh& mesh, const HalfedgeMesh& connectivity, Index source,
-  const Eigen::VectorXd& angleDefect, std::vector<Index>& path);
+  const Eigen::VectorXd& angleDefect, const std::vector<char>& onEarlierSlit,
+  std::vector<Index>& path);
 
 /// The region a slit relieves, to keep the next slit of the same round out of it: marks in
 /// @p marked (per vertex of the unslit piece, through @p originalVertex) every vertex within
 /// 3D path length r of a vertex of @p path (halfedges of @p connectivity, as findDistortionSlit
 /// gives), r being the 3D path length from the slit's source (the tail of its last halfedge) to
-/// the nearest boundary vertex: how deep in the piece the slit starts.
+/// the nearest boundary vertex or vertex @p onEarlierSlit marks: how deep in the piece the slit
+/// starts.
 void markRelievedRegion(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
-  const std::vector<Index>& path, const std::vector<Index>& originalVertex,
-  std::vector<char>& marked);
+  const std::vector<Index>& path, const std::vector<char>& onEarlierSlit,
+  const std::vector<Index>& originalVertex, std::vector<char>& marked);
 
 } // namespace flatten
 } // namespace developability

@@ -21,15 +21,16 @@ namespace flatten
 {
 
 /// Dijkstra from @p source (interior or on the boundary) through interior vertices, over
-/// non-boundary edges of cost @p edgeCost(v, u) ≥ 0, to the first boundary vertex other than the
-/// source that @p acceptsEnd(u) accepts (the others are never entered); the path's halfedges
-/// (from that end back to the source) are appended to @p path. Returns false when there is none.
+/// non-boundary edges of cost @p edgeCost(v, u) ≥ 0, to the first vertex other than the source
+/// that is either a boundary vertex @p acceptsEnd(u) accepts (the others are never entered) or
+/// an interior vertex @p endsInside(u) marks; the path's halfedges (from that end back to the
+/// source) are appended to @p path. Returns false when there is none.
 /// Neighbours are visited counter-clockwise (for a boundary vertex from the one after the
 /// boundary up to the boundary halfedge), ties broken by vertex number, so the path does not
 /// depend on anything else.
-template <typename EdgeCost, typename AcceptsEnd>
-bool cheapestPathToBoundary(const HalfedgeMesh& connectivity, Index source, EdgeCost edgeCost,
-  AcceptsEnd acceptsEnd, std::vector<Index>& path)
+template <typename EdgeCost, typename AcceptsEnd, typename EndsInside>
+bool cheapestPathToEnd(const HalfedgeMesh& connectivity, Index source, EdgeCost edgeCost,
+  AcceptsEnd acceptsEnd, EndsInside endsInside, std::vector<Index>& path)
 {
   using Entry = std::pair<double, Index>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
@@ -54,7 +55,7 @@ bool cheapestPathToBoundary(const HalfedgeMesh& connectivity, Index source, Edge
     {
       continue;
     }
-    if (v != source && connectivity.isBoundaryVertex(v))
+    if (v != source && (connectivity.isBoundaryVertex(v) || endsInside(v)))
     {
       end = v; // only accepted boundary vertices are ever queued
       break;
@@ -97,6 +98,15 @@ bool cheapestPathToBoundary(const HalfedgeMesh& connectivity, Index source, Edge
     parentHalfedge[v] = -1;
   }
   return end >= 0;
+}
+
+/// cheapestPathToEnd ending on the boundary only.
+template <typename EdgeCost, typename AcceptsEnd>
+bool cheapestPathToBoundary(const HalfedgeMesh& connectivity, Index source, EdgeCost edgeCost,
+  AcceptsEnd acceptsEnd, std::vector<Index>& path)
+{
+  return cheapestPathToEnd(
+    connectivity, source, edgeCost, acceptsEnd, [](Index) { return false; }, path);
 }
 
 } // namespace flatten

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -26,72 +27,77 @@ namespace flatten
 namespace
 {
 
-/// The halfedges (into @p path) of a path that splits @p piece so that boundary segments @p
-/// crossing.first and @p crossing.second end up in different pieces: the shortest interior path
-/// from the middle vertex of the shorter boundary arc between the two segments (or, failing that,
-/// the nearest vertex of that arc with such a path) to the other arc. Returns false when there is
-/// none.
+/// The shorter of the two boundary arcs between crossing boundary segments s < t of a loop of
+/// n vertices: arc A holds the positions s+1 … t, arc B t+1 … s (cyclically).
+struct ShortArc
+{
+  ShortArc(std::pair<Index, Index> crossing, Index loopLength)
+    : s(crossing.first)
+    , t(crossing.second)
+    , n(loopLength)
+    , fromA(t - s <= n - (t - s))
+    , first(fromA ? s + 1 : t + 1)
+    , count(fromA ? t - s : n - (t - s))
+  {
+  }
+  bool contains(Index position) const
+  {
+    const bool inA = position > s && position <= t;
+    return fromA ? inA : !inA;
+  }
+  Index s, t, n;
+  bool fromA;
+  Index first, count;
+};
+
+/// The halfedges (into @p path) of a path that splits @p piece so that the two boundary segments
+/// around @p arc end up in different pieces: the shortest interior path from the middle vertex
+/// of the arc (or, failing that, the nearest vertex of it with such a path) to the rest of the
+/// boundary or to an interior vertex @p onEarlierPath marks (a split found before it in the same
+/// pass, which it must not cross). @p loopPosition: each boundary vertex's position in the
+/// piece's loop. Returns false when there is none.
 bool findSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivity,
-  const Piece& piece, std::pair<Index, Index> crossing, std::vector<Index>& loopPosition,
-  std::vector<Index>& path)
+  const Piece& piece, const ShortArc& arc, const std::vector<Index>& loopPosition,
+  const std::vector<char>& onEarlierPath, std::vector<Index>& path)
 {
   const std::vector<Index>& loop = piece.boundary;
   const Index n = static_cast<Index>(loop.size());
-  const Index s = crossing.first, t = crossing.second;
-  for (Index m = 0; m < n; ++m)
-  {
-    loopPosition[loop[m]] = m;
-  }
-  // Arc A: positions s+1 … t; arc B: t+1 … s (cyclically).
-  const Index lengthA = t - s, lengthB = n - lengthA;
-  const bool fromA = lengthA <= lengthB;
-  const Index first = fromA ? s + 1 : t + 1, count = fromA ? lengthA : lengthB;
-  const auto inOtherArc = [&](Index position)
-  {
-    const bool inA = position > s && position <= t;
-    return fromA ? !inA : inA;
-  };
   bool found = false;
-  const Index middle = (count - 1) / 2;
-  for (Index k = 0; k < count && !found; ++k)
+  const Index middle = (arc.count - 1) / 2;
+  for (Index k = 0; k < arc.count && !found; ++k)
   {
     // middle, middle+1, middle−1, middle+2, …
     const Index offset = middle + ((k % 2 == 1) ? (k + 1) / 2 : -(k / 2));
-    if (offset < 0 || offset >= count)
+    if (offset < 0 || offset >= arc.count)
     {
       continue;
     }
-    // Shortest in 3D length, ending on the other arc.
-    found = cheapestPathToBoundary(
-      connectivity, loop[(first + offset) % n],
+    // Shortest in 3D length.
+    found = cheapestPathToEnd(
+      connectivity, loop[(arc.first + offset) % n],
       [&](Index v, Index u) { return (mesh.vertices.row(u) - mesh.vertices.row(v)).norm(); },
-      [&](Index u) { return inOtherArc(loopPosition[u]); }, path);
-  }
-  for (Index m = 0; m < n; ++m)
-  {
-    loopPosition[loop[m]] = -1;
+      [&](Index u) { return !arc.contains(loopPosition[u]); },
+      [&](Index u) { return onEarlierPath[u] != 0; }, path);
   }
   return found;
 }
 
-/// The crossing to resolve first: the one whose shorter boundary arc is longest (it separates
-/// the largest overlapping regions).
-std::pair<Index, Index> widestCrossing(
-  const std::vector<std::pair<Index, Index>>& crossings, Index loopLength)
+/// A set of faces by its size and a 64-bit hash of its faces in ascending order (a collision
+/// could only keep a split that re-gluing would have undone).
+using FaceSetKey = std::pair<size_t, std::uint64_t>;
+
+FaceSetKey faceSetKey(const std::vector<Index>& ascendingFaces)
 {
-  std::pair<Index, Index> best = crossings.front();
-  Index bestArc = -1;
-  for (const auto& crossing : crossings)
+  std::uint64_t hash = 0x9e3779b97f4a7c15ULL;
+  for (const Index f : ascendingFaces)
   {
-    const Index gap = crossing.second - crossing.first;
-    const Index arc = std::min(gap, loopLength - gap);
-    if (arc > bestArc)
-    {
-      bestArc = arc;
-      best = crossing;
-    }
+    // splitmix64 of the face, folded in order.
+    std::uint64_t z = static_cast<std::uint64_t>(f) + 0x9e3779b97f4a7c15ULL + (hash << 6);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+    hash ^= z ^ (z >> 31);
   }
-  return best;
+  return { ascendingFaces.size(), hash };
 }
 
 /// Overlap splitting of one piece in progress: the piece (mesh), the splits so far as edges of
@@ -116,20 +122,23 @@ struct PieceSplitter
   void flattenAll();
   /// While the piece (one part, before any split) flattens with a mean |log scale| above
   /// options.distortionTolerance, slit it from its interior vertex of largest |log scale| to the
-  /// boundary along the most curved path and flatten it again, in rounds of 1, 2, 4, … slits
+  /// boundary along the most curved path and flatten it again, in rounds of 1, 3, 9, … slits
   /// (one flattening per round); a round that does not lower the mean, or flips a triangle, is
   /// undone, tried again as a single slit, and a single slit that fails ends the slitting.
   void relieveDistortion();
-  /// Cuts up to @p wanted slits for the layout's @p scale (3D areas from @p geometry), one after
-  /// the other into result.mesh: the first from the interior vertex of largest |log scale|, each
-  /// next from the worst vertex outside the regions the slits before it relieve
-  /// (markRelievedRegion) while it is at least half as bad as the first. Returns how many.
+  /// Cuts up to @p wanted slits for the layout's @p scale (3D areas from @p geometry) into
+  /// result.mesh: the first from the interior vertex of largest |log scale|, each next from the
+  /// worst vertex outside the regions the slits before it relieve (markRelievedRegion) while it
+  /// is at least half as bad as the first, and ending on the boundary or on a slit before it.
+  /// Returns how many.
   Index cutDistortionSlits(const FaceGeometry& geometry, const PieceScale& scale, Index wanted);
-  /// While a piece overlaps itself, split it between two crossing boundary segments.
+  /// While a piece overlaps itself, split it between its crossing boundary segments: every
+  /// crossing of every piece in one pass, then one flattening of the parts.
   void splitOverlaps();
   /// Re-glue: undo each split, smallest pieces first, whose merged piece flattens without a
   /// crossing or a flipped triangle (splits are found greedily and some turn out unnecessary once
-  /// the pieces around them are separate). Each trial flattens only the merged piece.
+  /// the pieces around them are separate). Each trial flattens only the merged piece; a merged
+  /// piece the split passes found overlapping is not tried.
   void reglueSplits();
 
   /// Asked before every slit and split; true throws OperationAborted.
@@ -151,6 +160,8 @@ struct PieceSplitter
   std::optional<HalfedgeMesh> cutConnectivity; // of result.mesh once it has been cut
   std::vector<char> splitEdges;
   std::vector<std::vector<Index>> paths; // the input edges of each split
+  // The pieces the split passes found overlapping themselves (sorted after the passes).
+  std::vector<FaceSetKey> overlappingFaceSets;
   const Index nF;
   std::vector<char> changedFace;
   Eigen::MatrixX2d cornerLayout;
@@ -253,7 +264,11 @@ void PieceSplitter::flattenAll()
 Index PieceSplitter::cutDistortionSlits(
   const FaceGeometry& geometry, const PieceScale& scale, Index wanted)
 {
-  // The scale and the relieved regions by vertex of the unslit piece: every slit renumbers.
+  // The round's slits are found on the mesh as it is and cut at the end: each next one may end
+  // on one before it (onEarlierSlit) but not cross it.
+  const HalfedgeMesh& connectivity = currentConnectivity();
+  const Eigen::VectorXd angleDefect = computeAngleDefects(geometry, buildVertexStars(connectivity));
+  // The scale and the relieved regions by vertex of the unslit piece.
   const Index nV = mesh.numberOfVertices();
   std::vector<double> absLogScale(static_cast<size_t>(nV), 0.0);
   for (Index v = 0; v < result.mesh.numberOfVertices(); ++v)
@@ -262,11 +277,11 @@ Index PieceSplitter::cutDistortionSlits(
     value = std::max(value, std::abs(scale.logScale[v]));
   }
   std::vector<char> relieved(static_cast<size_t>(nV), 0);
+  std::vector<char> onEarlierSlit(static_cast<size_t>(result.mesh.numberOfVertices()), 0);
   double firstWorst = 0.0;
   Index cut = 0;
   while (cut < wanted)
   {
-    const HalfedgeMesh& connectivity = currentConnectivity();
     const Index source =
       worstScaleVertex(connectivity, result.originalVertex, absLogScale, relieved);
     if (source < 0)
@@ -282,23 +297,29 @@ Index PieceSplitter::cutDistortionSlits(
     {
       break; // the rest is mild: let the next flattening decide
     }
-    const Eigen::VectorXd angleDefect =
-      computeAngleDefects(geometry, buildVertexStars(connectivity));
     std::vector<Index> path;
-    if (!findDistortionSlit(result.mesh, connectivity, source, angleDefect, path))
+    if (!findDistortionSlit(result.mesh, connectivity, source, angleDefect, onEarlierSlit, path))
     {
       break;
     }
     if (cut + 1 < wanted)
     {
-      markRelievedRegion(result.mesh, connectivity, path, result.originalVertex, relieved);
+      markRelievedRegion(
+        result.mesh, connectivity, path, onEarlierSlit, result.originalVertex, relieved);
     }
     for (const Index h : path)
     {
       splitEdges[inputEdgeOf(connectivity, h)] = 1;
+      for (const Index v : { connectivity.tail(h), connectivity.head(h) })
+      {
+        onEarlierSlit[v] = connectivity.isBoundaryVertex(v) ? 0 : 1;
+      }
     }
-    recut(); // the next slit may end on this one
     ++cut;
+  }
+  if (cut > 0)
+  {
+    recut();
   }
   return cut;
 }
@@ -311,7 +332,7 @@ void PieceSplitter::relieveDistortion()
   }
   // Slits duplicate vertices but move none: face f keeps its 3D geometry throughout.
   const FaceGeometry geometry = computeFaceGeometry(mesh.vertices, mesh.faces);
-  // Rounds of 1, 2, 4, … slits, each round one flattening; a round of several slits that does
+  // Rounds of 1, 3, 9, … slits, each round one flattening; a round of several slits that does
   // not help is tried again with one slit.
   Index slitsPerRound = 1;
   while (result.distortionSlits < options.maximumDistortionSlits && result.set.pieces.size() == 1)
@@ -361,7 +382,7 @@ void PieceSplitter::relieveDistortion()
       return;
     }
     result.distortionSlits += slits;
-    slitsPerRound *= 2;
+    slitsPerRound *= 3;
   }
 }
 
@@ -375,32 +396,96 @@ void PieceSplitter::splitOverlaps()
     const TriangleMesh& current = result.mesh;
     const HalfedgeMesh& connectivity = currentConnectivity();
     std::vector<Index> loopPosition(static_cast<size_t>(current.numberOfVertices()), -1);
+    std::vector<char> onEarlierPath(static_cast<size_t>(current.numberOfVertices()), 0);
     Index splits = 0;
+    for (Index p = 0; p < static_cast<Index>(set.pieces.size()); ++p)
+    {
+      if (!crossings[p].empty())
+      {
+        overlappingFaceSets.push_back(faceSetKey(set.pieces[p].faces));
+      }
+    }
     for (Index p = 0; p < static_cast<Index>(set.pieces.size()) &&
          result.overlapSplits + splits < options.maximumOverlapSplits;
          ++p)
     {
-      std::vector<Index> path;
-      if (crossings[p].empty() ||
-        !findSeparatingPath(current, connectivity, set.pieces[p],
-          widestCrossing(crossings[p], static_cast<Index>(set.pieces[p].boundary.size())),
-          loopPosition, path))
+      if (crossings[p].empty())
       {
         continue;
       }
-      for (const Index f : set.pieces[p].faces)
+      const std::vector<Index>& loop = set.pieces[p].boundary;
+      const Index n = static_cast<Index>(loop.size());
+      for (Index m = 0; m < n; ++m)
       {
-        changedFace[f] = 1;
+        loopPosition[loop[m]] = m;
       }
-      std::vector<Index> edges;
-      for (const Index h : path)
+      // Every crossing of the piece in one pass, the widest (longest shorter arc: it separates
+      // the largest overlapping regions) first. A split ends on the boundary or on a split before
+      // it and crosses none, so each one separates the two sides of its arc; a crossing whose
+      // arc holds an end of a split before it is separated already.
+      std::vector<ShortArc> arcs;
+      for (const auto& crossing : crossings[p])
       {
-        const Index e = inputEdgeOf(connectivity, h);
-        splitEdges[e] = 1;
-        edges.push_back(e);
+        arcs.emplace_back(crossing, n);
       }
-      paths.push_back(std::move(edges));
-      ++splits;
+      std::stable_sort(arcs.begin(), arcs.end(),
+        [](const ShortArc& a, const ShortArc& b) { return a.count > b.count; });
+      std::vector<Index> endPositions; // on the loop, of the splits so far
+      std::vector<Index> marked;       // interior vertices of the splits so far
+      for (const ShortArc& arc : arcs)
+      {
+        if (result.overlapSplits + splits >= options.maximumOverlapSplits)
+        {
+          break;
+        }
+        if (std::any_of(endPositions.begin(), endPositions.end(),
+              [&](Index position) { return arc.contains(position); }))
+        {
+          continue;
+        }
+        std::vector<Index> path;
+        if (!findSeparatingPath(
+              current, connectivity, set.pieces[p], arc, loopPosition, onEarlierPath, path))
+        {
+          continue;
+        }
+        std::vector<Index> edges;
+        for (const Index h : path)
+        {
+          const Index e = inputEdgeOf(connectivity, h);
+          splitEdges[e] = 1;
+          edges.push_back(e);
+          for (const Index v : { connectivity.tail(h), connectivity.head(h) })
+          {
+            if (connectivity.isBoundaryVertex(v))
+            {
+              endPositions.push_back(loopPosition[v]);
+            }
+            else if (onEarlierPath[v] == 0)
+            {
+              onEarlierPath[v] = 1;
+              marked.push_back(v);
+            }
+          }
+        }
+        paths.push_back(std::move(edges));
+        ++splits;
+      }
+      if (!endPositions.empty())
+      {
+        for (const Index f : set.pieces[p].faces)
+        {
+          changedFace[f] = 1;
+        }
+      }
+      for (const Index v : marked)
+      {
+        onEarlierPath[v] = 0;
+      }
+      for (Index m = 0; m < n; ++m)
+      {
+        loopPosition[loop[m]] = -1;
+      }
     }
     if (splits == 0)
     {
@@ -410,6 +495,7 @@ void PieceSplitter::splitOverlaps()
     recut();
     flattenAll();
   }
+  std::sort(overlappingFaceSets.begin(), overlappingFaceSets.end());
 }
 
 void PieceSplitter::reglueSplits()
@@ -460,21 +546,29 @@ void PieceSplitter::reglueSplits()
     {
       continue; // already one piece: gluing would not give a disk
     }
-    for (const Index e : paths[k])
-    {
-      splitEdges[e] = 0;
-    }
-    const EdgeCutResult trial = cutAlongEdges(mesh, inputConnectivity, splitEdges);
-    // The merged piece on its own.
+    // The merged piece on its own; not tried when it is a piece the split passes found
+    // overlapping itself.
     std::vector<Index> mergedFaces;
     for (const Index g : glued)
     {
       mergedFaces.insert(mergedFaces.end(), groupFaces[g].begin(), groupFaces[g].end());
     }
-    TrialLayout layout;
-    const bool accepted = flattenAsOnePiece(extractSubmesh(trial.mesh, mergedFaces).mesh,
-                            options.boundaryMode, layout) &&
-      layout.boundaryCrossings == 0 && layout.flippedTriangles == 0;
+    std::vector<Index> sortedFaces = mergedFaces;
+    std::sort(sortedFaces.begin(), sortedFaces.end());
+    const FaceSetKey key = faceSetKey(sortedFaces);
+    bool accepted = false;
+    if (!std::binary_search(overlappingFaceSets.begin(), overlappingFaceSets.end(), key))
+    {
+      for (const Index e : paths[k])
+      {
+        splitEdges[e] = 0;
+      }
+      const EdgeCutResult trial = cutAlongEdges(mesh, inputConnectivity, splitEdges);
+      TrialLayout layout;
+      accepted = flattenAsOnePiece(
+                   extractSubmesh(trial.mesh, mergedFaces).mesh, options.boundaryMode, layout) &&
+        layout.boundaryCrossings == 0 && layout.flippedTriangles == 0;
+    }
     if (accepted)
     {
       ++result.regluedSplits;

@@ -19,15 +19,18 @@
 ///    interior vertex of largest |log σ| to the boundary along the most curved path (edge cost
 ///    length / |Ω|) and flatten it again, as long as the slits lower the mean (a slit keeps the
 ///    piece one disk: its tip vertex joins the boundary, where BFF can open the angle it lacks);
-///    the slits come in rounds of 1, 2, 4, … per flattening, each next slit of a round starting
+///    the slits come in rounds of 1, 3, 9, … per flattening, each next slit of a round starting
 ///    at the worst vertex outside the regions the ones before it relieve (within their source's
 ///    depth below the boundary) while it is at least half as bad as the round's first, and a
 ///    round of several that does not lower the mean is tried again as one slit;
 /// 5. while a piece's layout overlaps itself (two boundary segments cross), split it along the
 ///    shortest interior path from the middle of the shorter boundary arc between the crossing
-///    segments to the other arc, and flatten the parts again (the paper split such layouts by
-///    hand); afterwards every split whose two pieces, glued back, flatten without a crossing or
-///    a flip is undone, smallest pieces first.
+///    segments to the rest of the boundary, every crossing of the piece in one pass (widest arc
+///    first; each next path may end on one before it, and a crossing already separated by one
+///    is passed over), and flatten the parts again (the paper split such layouts by hand);
+///    afterwards every split whose two pieces, glued back, flatten without a crossing or a flip
+///    is undone, smallest pieces first (not tried when the glued piece is one the passes found
+///    overlapping).
 /// Before step 5, with crack gluing (§4.4, Fig. 19: "cracks" are seam branches that end inside a
 /// piece, whose two sides often lie on each other in the layout), every crack is zipped closed
 /// from its end while its two sides stay within CrackTolerance of each other, deciding each next
@@ -104,7 +107,7 @@ struct FlattenOptions
   /// Distortion slits (step 5a): while a piece flattens with a mean |log σ| over its vertices
   /// above this, it is slit from its interior vertex of largest |log σ| to its boundary along the
   /// most curved path (the curvature below Seam Cut's threshold that the flattening has to
-  /// absorb) and flattened again, in rounds of 1, 2, 4, … slits per flattening (step 5a); a slit
+  /// absorb) and flattened again, in rounds of 1, 3, 9, … slits per flattening (step 5a); a slit
   /// that does not lower the mean is undone and ends it.
   /// 0 turns slitting off; ≥ 0.
   double distortionTolerance = 0.001;
