@@ -1,9 +1,10 @@
-#include "developability/Errors.h"
 #include "flatten/OverlapSplitting.h"
+#include "developability/Errors.h"
 #include "flatten/Bff.h"
 #include "flatten/DistortionSlits.h"
 #include "flatten/InteriorPaths.h"
 #include "flatten/LayoutChecks.h"
+#include "flatten/OrderedHash.h"
 #include "flatten/TrialLayout.h"
 #include "mesh/DisjointSets.h"
 
@@ -17,6 +18,7 @@
 #include <limits>
 #include <numeric>
 #include <optional>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -82,24 +84,6 @@ bool findSeparatingPath(const TriangleMesh& mesh, const HalfedgeMesh& connectivi
   return found;
 }
 
-/// A set of faces by its size and a 64-bit hash of its faces in ascending order (a collision
-/// could only keep a split that re-gluing would have undone).
-using FaceSetKey = std::pair<size_t, std::uint64_t>;
-
-FaceSetKey faceSetKey(const std::vector<Index>& ascendingFaces)
-{
-  std::uint64_t hash = 0x9e3779b97f4a7c15ULL;
-  for (const Index f : ascendingFaces)
-  {
-    // splitmix64 of the face, folded in order.
-    std::uint64_t z = static_cast<std::uint64_t>(f) + 0x9e3779b97f4a7c15ULL + (hash << 6);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    hash ^= z ^ (z >> 31);
-  }
-  return { ascendingFaces.size(), hash };
-}
-
 /// Overlap splitting of one piece in progress: the piece (mesh), the splits so far as edges of
 /// it, and the current mesh, cut along all of them, with the layout of its parts (result).
 struct PieceSplitter
@@ -138,7 +122,8 @@ struct PieceSplitter
   /// Re-glue: undo each split, smallest pieces first, whose merged piece flattens without a
   /// crossing or a flipped triangle (splits are found greedily and some turn out unnecessary once
   /// the pieces around them are separate). Each trial flattens only the merged piece; a merged
-  /// piece the split passes found overlapping is not tried.
+  /// piece (with the cuts inside it) already found overlapping, by a split pass or a trial, is
+  /// not tried.
   void reglueSplits();
 
   /// Asked before every slit and split; true throws OperationAborted.
@@ -159,9 +144,16 @@ struct PieceSplitter
   const HalfedgeMesh inputConnectivity;
   std::optional<HalfedgeMesh> cutConnectivity; // of result.mesh once it has been cut
   std::vector<char> splitEdges;
+  /// A piece of the input cut along splitEdges, by its faces (@p ascendingFaces), the cut edges
+  /// inside it and a hash of both (a collision could only keep a split that re-gluing would have
+  /// undone).
+  using PieceKey = std::tuple<size_t, size_t, std::uint64_t>;
+  PieceKey pieceKey(const std::vector<Index>& ascendingFaces);
+
   std::vector<std::vector<Index>> paths; // the input edges of each split
   // The pieces the split passes found overlapping themselves (sorted after the passes).
-  std::vector<FaceSetKey> overlappingFaceSets;
+  std::vector<PieceKey> overlappingPieces;
+  std::vector<char> inPiece; // per face, scratch of pieceKey
   const Index nF;
   std::vector<char> changedFace;
   Eigen::MatrixX2d cornerLayout;
@@ -200,6 +192,41 @@ Index PieceSplitter::inputEdgeOf(const HalfedgeMesh& cut, Index h) const
     g = inputConnectivity.next(g);
   }
   return inputConnectivity.edge(g);
+}
+
+PieceSplitter::PieceKey PieceSplitter::pieceKey(const std::vector<Index>& ascendingFaces)
+{
+  inPiece.resize(static_cast<size_t>(nF), 0);
+  OrderedHash hash;
+  for (const Index f : ascendingFaces)
+  {
+    inPiece[f] = 1;
+    hash.add(static_cast<std::uint64_t>(f));
+  }
+  std::vector<Index> cutInside;
+  for (const Index f : ascendingFaces)
+  {
+    Index h = inputConnectivity.faceHalfedge(f);
+    for (int c = 0; c < 3; ++c, h = inputConnectivity.next(h))
+    {
+      const Index e = inputConnectivity.edge(h);
+      const Index other = inputConnectivity.face(inputConnectivity.twin(h));
+      if (splitEdges[e] != 0 && other > f && inPiece[other] != 0)
+      {
+        cutInside.push_back(e);
+      }
+    }
+  }
+  for (const Index f : ascendingFaces)
+  {
+    inPiece[f] = 0;
+  }
+  std::sort(cutInside.begin(), cutInside.end());
+  for (const Index e : cutInside)
+  {
+    hash.add(static_cast<std::uint64_t>(e));
+  }
+  return { ascendingFaces.size(), cutInside.size(), hash.value() };
 }
 
 void PieceSplitter::recut()
@@ -402,7 +429,7 @@ void PieceSplitter::splitOverlaps()
     {
       if (!crossings[p].empty())
       {
-        overlappingFaceSets.push_back(faceSetKey(set.pieces[p].faces));
+        overlappingPieces.push_back(pieceKey(set.pieces[p].faces));
       }
     }
     for (Index p = 0; p < static_cast<Index>(set.pieces.size()) &&
@@ -495,7 +522,7 @@ void PieceSplitter::splitOverlaps()
     recut();
     flattenAll();
   }
-  std::sort(overlappingFaceSets.begin(), overlappingFaceSets.end());
+  std::sort(overlappingPieces.begin(), overlappingPieces.end());
 }
 
 void PieceSplitter::reglueSplits()
@@ -547,27 +574,32 @@ void PieceSplitter::reglueSplits()
       continue; // already one piece: gluing would not give a disk
     }
     // The merged piece on its own; not tried when it is a piece the split passes found
-    // overlapping itself.
+    // overlapping itself, or one a trial before found overlapping or flipped.
     std::vector<Index> mergedFaces;
     for (const Index g : glued)
     {
       mergedFaces.insert(mergedFaces.end(), groupFaces[g].begin(), groupFaces[g].end());
     }
+    for (const Index e : paths[k])
+    {
+      splitEdges[e] = 0;
+    }
     std::vector<Index> sortedFaces = mergedFaces;
     std::sort(sortedFaces.begin(), sortedFaces.end());
-    const FaceSetKey key = faceSetKey(sortedFaces);
+    const PieceKey key = pieceKey(sortedFaces);
+    const auto known = std::lower_bound(overlappingPieces.begin(), overlappingPieces.end(), key);
     bool accepted = false;
-    if (!std::binary_search(overlappingFaceSets.begin(), overlappingFaceSets.end(), key))
+    if (known == overlappingPieces.end() || *known != key)
     {
-      for (const Index e : paths[k])
-      {
-        splitEdges[e] = 0;
-      }
       const EdgeCutResult trial = cutAlongEdges(mesh, inputConnectivity, splitEdges);
       TrialLayout layout;
       accepted = flattenAsOnePiece(
                    extractSubmesh(trial.mesh, mergedFaces).mesh, options.boundaryMode, layout) &&
         layout.boundaryCrossings == 0 && layout.flippedTriangles == 0;
+      if (!accepted)
+      {
+        overlappingPieces.insert(known, key);
+      }
     }
     if (accepted)
     {

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <functional>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -124,7 +125,8 @@ private:
   /// Moves piece @p s onto arc.partner, welds the arc and keeps it when acceptable.
   bool tryMerge(Index s, const Arc& arc);
   /// Welds piece @p s to arc.partner along the whole arc, flattens the union again and keeps it
-  /// when it stays within @p budget (mean |log σ|; max 10 × budget) without crossing or flip.
+  /// when it stays within @p budget (mean |log σ|; max 10 × budget) without crossing or flip;
+  /// a union rejected before (rejectedUnions_) is not flattened again.
   bool tryReflatten(Index s, const Arc& arc, double budget, BoundaryMode mode);
   /// The loop edges of the live pieces that do not overlap, by the identities of their ends;
   /// returns those pieces, smallest first.
@@ -140,6 +142,9 @@ private:
   Eigen::MatrixX3d normals_;                ///< per face, its unit normal in 3D
   std::unordered_map<std::pair<Index, Index>, std::vector<std::pair<Index, Index>>, EdgeKeyHash>
     loopEdges_; ///< (identity of tail, of head) → (group, loop position)
+  /// The unions tryReflatten rejected, by a hash of their welded faces (the vertices of each, in
+  /// order): the same union comes back in a later pass when neither piece changed.
+  std::unordered_set<std::uint64_t> rejectedUnions_;
 };
 
 } // namespace merging

@@ -1,5 +1,6 @@
 #include "flatten/Distortion.h"
 #include "flatten/DistortionSlits.h"
+#include "flatten/OrderedHash.h"
 #include "flatten/PieceMerger.h"
 #include "flatten/Pieces.h"
 #include "flatten/TrialLayout.h"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <unordered_map>
 #include <vector>
@@ -77,11 +79,13 @@ bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryM
   std::vector<Index> globalOf;
   TriangleMesh together;
   together.faces.resize(static_cast<Index>(faces.size()), 3);
+  OrderedHash hash;
   for (Index q = 0; q < static_cast<Index>(faces.size()); ++q)
   {
     for (int c = 0; c < 3; ++c)
     {
       const Index v = welded(mesh.faces(faces[q], c));
+      hash.add(static_cast<std::uint64_t>(v));
       const auto [entry, added] = localOf.emplace(v, static_cast<Index>(globalOf.size()));
       if (added)
       {
@@ -90,6 +94,15 @@ bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryM
       together.faces(q, c) = entry->second;
     }
   }
+  if (rejectedUnions_.count(hash.value()) != 0)
+  {
+    return false; // a collision (probability about 2⁻⁶⁴) could only miss a merge
+  }
+  const auto reject = [&]()
+  {
+    rejectedUnions_.insert(hash.value());
+    return false;
+  };
   together.vertices.resize(static_cast<Index>(globalOf.size()), 3);
   for (Index v = 0; v < static_cast<Index>(globalOf.size()); ++v)
   {
@@ -99,7 +112,7 @@ bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryM
   if (!flattenAsOnePiece(together, mode, trial) || trial.boundaryCrossings > 0 ||
     trial.flippedTriangles > 0)
   {
-    return false;
+    return reject();
   }
   Piece piece;
   piece.faces.resize(faces.size());
@@ -108,7 +121,7 @@ bool PieceMerger::tryReflatten(Index s, const Arc& arc, double budget, BoundaryM
     computeFaceGeometry(together.vertices, together.faces), piece, trial.positions);
   if (!(scale.meanAbs <= budget) || !(scale.logScale.cwiseAbs().maxCoeff() <= 10.0 * budget))
   {
-    return false;
+    return reject();
   }
 
   // Kept: the small piece's faces point to the welded vertices, the union takes its new layout.

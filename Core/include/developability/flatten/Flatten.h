@@ -29,8 +29,8 @@
 ///    first; each next path may end on one before it, and a crossing already separated by one
 ///    is passed over), and flatten the parts again (the paper split such layouts by hand);
 ///    afterwards every split whose two pieces, glued back, flatten without a crossing or a flip
-///    is undone, smallest pieces first (not tried when the glued piece is one the passes found
-///    overlapping).
+///    is undone, smallest pieces first (not tried when the glued piece, with the cuts inside it,
+///    is one already found overlapping).
 /// Before step 5, with crack gluing (§4.4, Fig. 19: "cracks" are seam branches that end inside a
 /// piece, whose two sides often lie on each other in the layout), every crack is zipped closed
 /// from its end while its two sides stay within CrackTolerance of each other, deciding each next
