@@ -36,10 +36,9 @@ struct ShortArc
   ShortArc(std::pair<Index, Index> crossing, Index loopLength)
     : s(crossing.first)
     , t(crossing.second)
-    , n(loopLength)
-    , fromA(t - s <= n - (t - s))
+    , fromA(t - s <= loopLength - (t - s))
     , first(fromA ? s + 1 : t + 1)
-    , count(fromA ? t - s : n - (t - s))
+    , count(fromA ? t - s : loopLength - (t - s))
   {
   }
   bool contains(Index position) const
@@ -47,7 +46,7 @@ struct ShortArc
     const bool inA = position > s && position <= t;
     return fromA ? inA : !inA;
   }
-  Index s, t, n;
+  Index s, t;
   bool fromA;
   Index first, count;
 };
@@ -151,7 +150,8 @@ struct PieceSplitter
   PieceKey pieceKey(const std::vector<Index>& ascendingFaces);
 
   std::vector<std::vector<Index>> paths; // the input edges of each split
-  // The pieces the split passes found overlapping themselves (sorted after the passes).
+  // The pieces the split passes found overlapping themselves and the merged pieces re-gluing
+  // rejected (sorted from the end of the passes on).
   std::vector<PieceKey> overlappingPieces;
   std::vector<char> inPiece; // per face, scratch of pieceKey
   const Index nF;
