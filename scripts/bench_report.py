@@ -165,6 +165,35 @@ def report(records):
                             "%.2f" % bunny[1]["evaluations_per_iteration"],
                             bunny[1]["evaluations_per_iteration"] <= 1.5))
 
+    # The peers were measured side by side with this project's build of that time (the bunny, one
+    # thread, 5 alternating rounds, medians): the authors' 2018 code (Covariance, their L-BFGS,
+    # 200 iterations) 5.49 s for 527 evaluations, 10.4 ms each, against this project's 5.3 ms (a
+    # lead of 2.0×); a VCG-based re-implementation of CombinatorialMax 2.7 ms per evaluation
+    # against this project's gradient descent 2.5 ms (1.1×). That build (commit 923c5aa), timed
+    # beside the current one on the bench machine (medians of 7): 2.12 ms per evaluation for
+    # Covariance (0.472 s for its 200 iterations) and 0.721 ms for CombinatorialMax. A lead is that
+    # run's lead times the speed-up since, and the authors' 200 iterations are 5.49 s × 0.472 /
+    # 1.18 = 2.20 s on the bench machine.
+    peers = {"Covariance": ("the authors' code", 2.0, 2.12, 5.0),
+             "CombinatorialMax": ("the VCG re-implementation", 1.1, 0.721, 3.0)}
+    for r in by(records, benchmark="flow_per_evaluation", mesh="bunny"):
+        if r["energy"] not in peers:
+            continue
+        peer, lead_then, ms_then, wanted = peers[r["energy"]]
+        lead = lead_then * ms_then / r["ms_per_evaluation"]
+        targets.append(("%s per evaluation (bunny, %s, one thread) ≥ %.0f× cheaper than %s"
+                        % (r["energy"], r["optimizer"], wanted, peer),
+                        "%.2f× (%.2f ms; %.2f ms in the build of the side-by-side run)"
+                        % (lead, r["ms_per_evaluation"], ms_then), lead >= wanted))
+    authors_seconds = 5.49 * 0.472 / 1.18
+    for r in by(records, benchmark="time_to_energy", mesh="bunny"):
+        seconds = r.get("seconds")
+        targets.append(("bunny: time to Σλ ≤ %.2f (the authors' 200-iteration energy) ≤ 1/20 of their "
+                        "200 iterations (%.2f s here)" % (r["target_energy"], authors_seconds),
+                        "%.3f s, %d iterations (1/%.1f)" % (seconds, r["iterations"], authors_seconds / seconds)
+                        if seconds else "not reached in 400 iterations",
+                        seconds is not None and seconds <= authors_seconds / 20))
+
     memory = [r for r in by(records, benchmark="flow") if "peak_rss_bytes_per_vertex" in r]
     pipelines = by(records, benchmark="pipeline")
     if pipelines or memory:

@@ -162,6 +162,31 @@ TEST(SmallestEigenpair, MatchesTheIterativeSolverOnHardMatrices)
       ASSERT_NEAR(std::abs(x.dot(reference.eigenvectors().col(0))), 1.0, 1e-12 * size / gap) << A;
     }
   }
+  // A power-of-two scale is exact: the same eigenvector and the eigenvalue times the scale, bit
+  // for bit, also where the scale's exponent leaves the fast path (|exponent| ≥ 1000).
+  for (size_t k = 0; k < unscaled; k += 5)
+  {
+    double lambda = 0.0;
+    Eigen::Vector3d x;
+    smallestEigenpair(matrices[k], lambda, x);
+    for (const int e : { -1000, -990, -20, 20, 990, 1000 })
+    {
+      double scaledLambda = 0.0;
+      Eigen::Vector3d scaledX;
+      smallestEigenpair(std::ldexp(1.0, e) * matrices[k], scaledLambda, scaledX);
+      ASSERT_EQ(scaledLambda, std::ldexp(lambda, e)) << e << "\n" << matrices[k];
+      ASSERT_EQ(scaledX, x) << e;
+    }
+  }
+  // Subnormal entries only: still an eigenpair, to the precision left.
+  {
+    const Eigen::Matrix3d tiny = 1e-310 * matrices[0];
+    double lambda = 0.0;
+    Eigen::Vector3d x;
+    smallestEigenpair(tiny, lambda, x);
+    ASSERT_NEAR(x.norm(), 1.0, 1e-14);
+    ASSERT_LT((tiny * x - lambda * x).norm(), 1e-3 * tiny.norm());
+  }
   // Non-finite input gives a non-finite eigenvalue (detected by the flow), never a hang.
   double lambda = 0.0;
   Eigen::Vector3d x;

@@ -166,3 +166,35 @@ TEST(MeshGeometry, AngleDefectGradientMatchesFiniteDifferences)
     EXPECT_LT(relativeError(analytic, fd), 1e-6) << "vertex " << v;
   }
 }
+
+TEST(MeshGeometry, NormalsAndAreasAloneEqualTheFullGeometryBitForBit)
+{
+  // The energies without tip angles use updateFaceNormalsAndAreas(): the same normals and areas as
+  // updateFaceGeometry() (so their results cannot change), zero normal for a zero-area face.
+  TriangleMesh mesh = perturbVertices(makeIcosphere(3), 0.02, 5);
+  mesh.vertices.row(mesh.faces(7, 1)) = mesh.vertices.row(mesh.faces(7, 0)); // two degenerate faces
+  FaceGeometry full;
+  updateFaceGeometry(mesh.vertices, mesh.faces, full);
+  FaceGeometry partial;
+  updateFaceNormalsAndAreas(mesh.vertices, mesh.faces, partial);
+  ASSERT_EQ(partial.areas.size(), mesh.faces.rows());
+  EXPECT_EQ(partial.angles.rows(), 0);
+  int zeroAreaFaces = 0;
+  for (Index f = 0; f < static_cast<Index>(mesh.faces.rows()); ++f)
+  {
+    EXPECT_EQ(partial.areas[f], full.areas[f]);
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(partial.normals(f, c), full.normals(f, c));
+    }
+    if (full.areas[f] == 0.0)
+    {
+      ++zeroAreaFaces;
+      EXPECT_EQ(partial.normals.row(f).squaredNorm(), 0.0);
+    }
+  }
+  EXPECT_EQ(zeroAreaFaces, 2);
+  // Reused buffers: a second call after the full geometry leaves no stale angles behind.
+  updateFaceNormalsAndAreas(mesh.vertices, mesh.faces, full);
+  EXPECT_EQ(full.angles.rows(), 0);
+}

@@ -47,7 +47,7 @@ void arcMeanAndDeviation(const VertexStars& stars, const FaceGeometry& geometry,
 // --- CombinatorialEnergy ----------------------------------------------------------------------
 
 CombinatorialEnergy::CombinatorialEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : VertexStarEnergy("CombinatorialEnergy", faces, stars)
+  : VertexStarEnergy("CombinatorialEnergy", faces, stars, true, TipAngles::NotNeeded)
 {
   const Index numberOfSlots = static_cast<Index>(stars.faces.size());
   prefixNormalSum_.resize(numberOfSlots, 3);
@@ -165,7 +165,7 @@ double CombinatorialEnergy::evaluate(
 
 CombinatorialMaxEnergy::CombinatorialMaxEnergy(
   const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : VertexStarEnergy("CombinatorialMaxEnergy", faces, stars)
+  : VertexStarEnergy("CombinatorialMaxEnergy", faces, stars, true, TipAngles::NotNeeded)
 {
   for (Index v = 0; v < stars.numberOfVertices(); ++v)
   {
@@ -187,7 +187,7 @@ void CombinatorialMaxEnergy::reserveThreadScratch(int numberOfThreads)
   {
     return;
   }
-  const size_t perThread = static_cast<size_t>(2) * maximalStarSize_ * maximalStarSize_;
+  const size_t perThread = scratchPerThread();
   threadScratch_.resize(perThread * static_cast<size_t>(numberOfThreads));
   scratchThreads_ = numberOfThreads;
 }
@@ -200,7 +200,7 @@ double CombinatorialMaxEnergy::evaluate(
   reserveThreadScratch(omp_get_max_threads());
 #endif
   beginEvaluation(vertices); // N_σ, A_σ
-  const size_t perThread = static_cast<size_t>(2) * maximalStarSize_ * maximalStarSize_;
+  const size_t perThread = scratchPerThread();
 
   EvaluationAbort abort(shouldAbort_); // polled every 1,024 vertices
 #pragma omp parallel for schedule(static)
@@ -223,18 +223,28 @@ double CombinatorialMaxEnergy::evaluate(
     const Index base = stars_.offsets[v];
     const Index k = stars_.faceDegree(v);
     // distance[a k + b] = d(a, b) = |N_a − N_b|²; width[(L−1) k + a] = D of the arc of L faces
-    // starting at position a.
+    // starting at position a; normals[3 a ..]: N_a.
     double* const distance = threadScratch_.data() + thread * perThread;
     double* const width = distance + k * k;
 
-    // d(a, b) for all pairs of the star, once.
+    // The star's normals side by side, then d(a, b) for all pairs, once.
+    double* const normals = width + k * k;
     for (Index a = 0; a < k; ++a)
     {
-      const Eigen::Vector3d Na = slotNormal(stars_, geometry_, base + a);
+      const Index f = stars_.faces[base + a];
+      normals[3 * a + 0] = geometry_.normals(f, 0);
+      normals[3 * a + 1] = geometry_.normals(f, 1);
+      normals[3 * a + 2] = geometry_.normals(f, 2);
+    }
+    for (Index a = 0; a < k; ++a)
+    {
       distance[a * k + a] = 0.0;
       for (Index b = a + 1; b < k; ++b)
       {
-        const double d = (Na - slotNormal(stars_, geometry_, base + b)).squaredNorm();
+        const double d0 = normals[3 * a + 0] - normals[3 * b + 0];
+        const double d1 = normals[3 * a + 1] - normals[3 * b + 1];
+        const double d2 = normals[3 * a + 2] - normals[3 * b + 2];
+        const double d = d0 * d0 + d1 * d1 + d2 * d2;
         distance[a * k + b] = d;
         distance[b * k + a] = d;
       }
@@ -248,11 +258,18 @@ double CombinatorialMaxEnergy::evaluate(
     {
       const double* shorter = width + (length - 2) * k;
       double* current = width + (length - 1) * k;
-      for (Index a = 0; a < k; ++a)
+      // The arc [a, a + length − 1]: its last position wraps once a + length − 1 reaches k.
+      const Index unwrapped = k - length + 1;
+      for (Index a = 0; a < unwrapped; ++a)
+      {
+        current[a] =
+          std::max(std::max(shorter[a], shorter[a + 1]), distance[a * k + a + length - 1]);
+      }
+      for (Index a = unwrapped; a < k; ++a)
       {
         const Index next = a + 1 == k ? 0 : a + 1;
-        const Index last = (a + length - 1) % k;
-        current[a] = std::max(std::max(shorter[a], shorter[next]), distance[a * k + last]);
+        current[a] =
+          std::max(std::max(shorter[a], shorter[next]), distance[a * k + a + length - 1 - k]);
       }
     }
 
@@ -292,10 +309,10 @@ double CombinatorialMaxEnergy::evaluate(
     Index second = -1;
     for (Index i = 0; i < arcLength; ++i)
     {
-      const Index a = (arcStart + i) % k;
+      const Index a = arcStart + i < k ? arcStart + i : arcStart + i - k;
       for (Index j = i + 1; j < arcLength; ++j)
       {
-        const Index b = (arcStart + j) % k;
+        const Index b = arcStart + j < k ? arcStart + j : arcStart + j - k;
         if (distance[a * k + b] > bestDistance)
         {
           bestDistance = distance[a * k + b];

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -49,6 +51,15 @@ bool approximateEigenvector(const Eigen::Matrix3d& A, double l, Eigen::Vector3d&
   return true;
 }
 
+/// 2^e for |e| < 1000 (a normal number), from its bits.
+double powerOfTwo(int e)
+{
+  const std::uint64_t bits = static_cast<std::uint64_t>(1023 + e) << 52;
+  double value = 0.0;
+  std::memcpy(&value, &bits, sizeof value);
+  return value;
+}
+
 } // namespace
 
 void smallestEigenpair(
@@ -65,12 +76,20 @@ void smallestEigenpair(
                        : Eigen::Vector3d(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
     return;
   }
-  int exponent = 0;
-  std::frexp(largestEntry, &exponent);
+  // The exponent of frexp(), read from the bits of a normal number (a libm call otherwise).
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &largestEntry, sizeof bits);
+  const int biasedExponent = static_cast<int>((bits >> 52) & 0x7ff);
+  int exponent = biasedExponent - 1022;
+  if (biasedExponent == 0)
+  {
+    std::frexp(largestEntry, &exponent); // subnormal
+  }
   // × 2^−exponent: one multiplication rounds exactly like ldexp (a libm call per entry, 5 % of a
-  // flow), as long as the factor itself is a normal number.
-  const Eigen::Matrix3d A = std::abs(exponent) < 1000
-    ? Eigen::Matrix3d(matrix * std::ldexp(1.0, -exponent))
+  // flow), as long as the factor itself is a normal number (then it is built from its bits).
+  const bool normalScale = std::abs(exponent) < 1000;
+  const Eigen::Matrix3d A = normalScale
+    ? Eigen::Matrix3d(matrix * powerOfTwo(-exponent))
     : Eigen::Matrix3d(matrix.unaryExpr([exponent](double a) { return std::ldexp(a, -exponent); }));
   const double offDiagonal2 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
   const double scale2 =
@@ -172,7 +191,8 @@ void smallestEigenpair(
   {
     m = 2;
   }
-  eigenvalue = std::ldexp(diagonal[m], exponent);
+  // × 2^exponent rounds like ldexp (both are correctly rounded) when 2^exponent is normal.
+  eigenvalue = normalScale ? diagonal[m] * powerOfTwo(exponent) : std::ldexp(diagonal[m], exponent);
   eigenvector = V.col(m);
 }
 

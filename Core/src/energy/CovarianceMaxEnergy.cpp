@@ -512,7 +512,7 @@ void addMaximalCovarianceNormalGradient(const Eigen::Vector3d* normals,
 }
 
 CovarianceMaxEnergy::CovarianceMaxEnergy(const Eigen::MatrixX3i& faces, const VertexStars& stars)
-  : VertexStarEnergy("CovarianceMaxEnergy", faces, stars)
+  : VertexStarEnergy("CovarianceMaxEnergy", faces, stars, true, TipAngles::NotNeeded)
 {
   slotNormals_.assign(stars.faces.size(), Eigen::Vector3d::Zero());
   slotNormalGradients_.assign(stars.faces.size(), Eigen::Vector3d::Zero());

@@ -175,10 +175,11 @@ FaceColoring colorFacesBySharedVertices(
 }
 
 VertexStarEnergy::VertexStarEnergy(const char* energyName, const Eigen::MatrixX3i& faces,
-  const VertexStars& stars, bool gradientBlocks)
+  const VertexStars& stars, bool gradientBlocks, TipAngles tipAngles)
   : energyName_(energyName)
   , faces_(faces)
   , stars_(stars)
+  , tipAngles_(tipAngles)
 {
   const Index nV = stars.numberOfVertices();
   hasTerm_.resize(static_cast<size_t>(nV));
@@ -201,7 +202,14 @@ void VertexStarEnergy::beginEvaluation(const Eigen::MatrixX3d& vertices)
     throw InvalidInputError(std::string(energyName_) + ": expected " + std::to_string(nV) +
       " vertices, got " + std::to_string(vertices.rows()));
   }
-  updateFaceGeometry(vertices, faces_, geometry_); // N_f, A_f, θ (zero normal for zero area)
+  if (tipAngles_ == TipAngles::Needed)
+  {
+    updateFaceGeometry(vertices, faces_, geometry_); // N_f, A_f, θ (zero normal for zero area)
+  }
+  else
+  {
+    updateFaceNormalsAndAreas(vertices, faces_, geometry_);
+  }
 }
 
 double VertexStarEnergy::finishEvaluation(

@@ -74,12 +74,14 @@ Eigen::VectorXd flatten(const Eigen::MatrixX3d& positions)
 
 /// Number of corners whose tip angle is below @p minimumAngle (< π/2), without trigonometry:
 /// θ < θ_min ⇔ u·v > cos θ_min |u| |v| for the corner's edges u, v (a zero-length edge counts as
-/// small). Called after every accepted step, so it must stay cheap.
+/// small). Called after every accepted step, so it must stay cheap: in parallel (an integer sum,
+/// the same for any thread count).
 Index countSmallAngles(
   const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, double minimumAngle)
 {
   const double cosine = std::cos(minimumAngle);
   Index count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
   for (Index f = 0; f < static_cast<Index>(faces.rows()); ++f)
   {
     const Eigen::Vector3d p[3] = { vertices.row(faces(f, 0)).transpose(),

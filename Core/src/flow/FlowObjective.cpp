@@ -3,6 +3,8 @@
 #include "developability/flow/DevelopabilityFlow.h"
 #include "developability/mesh/MeshGeometry.h"
 
+#include <vector>
+
 namespace developability
 {
 namespace
@@ -134,10 +136,19 @@ double displacementLimitPenalty(const Eigen::MatrixX3d& positions, const Eigen::
   {
     return 0.0;
   }
-  double penalty = 0.0;
-  for (Index v = 0; v < static_cast<Index>(positions.rows()); ++v)
+  // Each vertex's own term in parallel (it writes only its own gradient row), summed in vertex
+  // order: the same bits for any thread count.
+  const Index nV = static_cast<Index>(positions.rows());
+  std::vector<double> terms(static_cast<size_t>(nV));
+#pragma omp parallel for schedule(static)
+  for (Index v = 0; v < nV; ++v)
   {
-    penalty += limitTerm(positions, v, anchor.row(v), limit, gradient);
+    terms[static_cast<size_t>(v)] = limitTerm(positions, v, anchor.row(v), limit, gradient);
+  }
+  double penalty = 0.0;
+  for (const double term : terms)
+  {
+    penalty += term;
   }
   for (Index k = 0; k < static_cast<Index>(inheritedOwner.size()); ++k)
   {

@@ -99,6 +99,37 @@ void updateFaceGeometry(
   }
 }
 
+void updateFaceNormalsAndAreas(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, FaceGeometry& geometry)
+{
+  const Index nF = static_cast<Index>(faces.rows());
+  if (geometry.areas.size() != nF)
+  {
+    geometry.normals.resize(nF, 3);
+    geometry.areas.resize(nF);
+  }
+  geometry.angles.resize(0, 3);
+#pragma omp parallel for schedule(static)
+  for (Index f = 0; f < nF; ++f)
+  {
+    // As computeTriangleGeometry(): the same cross product, so the same normal and area bits.
+    const Eigen::Vector3d fi = vertices.row(faces(f, 0)).transpose();
+    const Eigen::Vector3d eij = Eigen::Vector3d(vertices.row(faces(f, 1)).transpose()) - fi;
+    const Eigen::Vector3d eki = fi - Eigen::Vector3d(vertices.row(faces(f, 2)).transpose());
+    const Eigen::Vector3d cross = eij.cross(-eki);
+    const double doubleArea = cross.norm();
+    geometry.areas[f] = 0.5 * doubleArea;
+    if (doubleArea > 0.0)
+    {
+      geometry.normals.row(f) = (cross / doubleArea).transpose();
+    }
+    else
+    {
+      geometry.normals.row(f).setZero();
+    }
+  }
+}
+
 Eigen::VectorXd computeAngleDefects(const FaceGeometry& geometry, const VertexStars& stars)
 {
   const Index nV = stars.numberOfVertices();

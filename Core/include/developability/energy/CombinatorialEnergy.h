@@ -61,9 +61,9 @@ private:
 ///
 /// Cost O(k²) per vertex: the k×k squared distances d(a, b) once, then the width D of every cyclic
 /// arc [a, b] by dynamic programming in the arc length, D[a, b] = max(D[a, b−1], D[a+1, b],
-/// d(a, b)), then O(1) per partition. Scratch: two k_max×k_max tables per thread (k_max the largest
-/// star with a term), allocated in the constructor and regrown before the parallel loop when the
-/// thread count grew.
+/// d(a, b)), then O(1) per partition. Scratch: two k_max×k_max tables and the star's k_max normals
+/// per thread (k_max the largest star with a term), allocated in the constructor and regrown before
+/// the parallel loop when the thread count grew.
 class CombinatorialMaxEnergy final : public VertexStarEnergy
 {
 public:
@@ -75,9 +75,14 @@ public:
 private:
   /// Grows the per-thread scratch to @p numberOfThreads threads (never inside the parallel loop).
   void reserveThreadScratch(int numberOfThreads);
+  /// Doubles of one thread's scratch: distances, arc widths, normals (2 k_max² + 3 k_max).
+  size_t scratchPerThread() const
+  {
+    return static_cast<size_t>(maximalStarSize_) * static_cast<size_t>(2 * maximalStarSize_ + 3);
+  }
 
   Index maximalStarSize_ = 0;
-  // Scratch, sized once (per thread: distances then arc widths, 2 k_max² doubles).
+  // Scratch, sized once (per thread: distances, arc widths, the star's normals).
   std::vector<double> threadScratch_;
   int scratchThreads_ = 0;
 };

@@ -89,10 +89,18 @@ FaceColoring colorFacesBySharedVertices(
 class VertexStarEnergy : public DevelopabilityEnergy
 {
 protected:
+  /// Whether the terms read the tip angles θ (geometry_.angles); without them beginEvaluation()
+  /// computes normals and areas only.
+  enum class TipAngles
+  {
+    Needed,
+    NotNeeded
+  };
+
   /// @p energyName names the energy in error messages. Without @p gradientBlocks the derived
   /// energy writes the gradient itself (finishEvaluation() then does not gather).
   VertexStarEnergy(const char* energyName, const Eigen::MatrixX3i& faces, const VertexStars& stars,
-    bool gradientBlocks = true);
+    bool gradientBlocks = true, TipAngles tipAngles = TipAngles::Needed);
 
   /// Throws InvalidInputError unless @p vertices has one row per vertex; fills geometry_.
   void beginEvaluation(const Eigen::MatrixX3d& vertices);
@@ -106,8 +114,9 @@ protected:
   const Eigen::MatrixX3i& faces_;
   const VertexStars& stars_;
   std::vector<char> hasTerm_; ///< hasEnergyTerm() of each vertex
+  TipAngles tipAngles_;
   // Scratch, sized once.
-  FaceGeometry geometry_;             ///< N_f, A_f, θ of the current positions
+  FaceGeometry geometry_;             ///< N_f, A_f (and θ if needed) of the current positions
   Eigen::VectorXd terms_;             ///< E_i (0 where the vertex has no term)
   VertexTermGradient gradientBlocks_; ///< slots of never-written vertices stay zero
 };

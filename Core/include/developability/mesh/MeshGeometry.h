@@ -67,6 +67,11 @@ FaceGeometry computeFaceGeometry(const Eigen::MatrixX3d& vertices, const Eigen::
 void updateFaceGeometry(
   const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, FaceGeometry& geometry);
 
+/// Normals and areas only, into existing buffers (for energies without tip angles: no atan2);
+/// geometry.angles is left empty.
+void updateFaceNormalsAndAreas(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, FaceGeometry& geometry);
+
 /// Angle defect Ω_i = 2π − Σ θ_i^jk at interior vertices; 0 at boundary and isolated vertices.
 Eigen::VectorXd computeAngleDefects(const FaceGeometry& geometry, const VertexStars& stars);
 
