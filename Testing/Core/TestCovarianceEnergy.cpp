@@ -171,21 +171,68 @@ TEST(SmallestEigenpair, MatchesTheIterativeSolverOnHardMatrices)
     smallestEigenpair(matrices[k], lambda, x);
     for (const int e : { -1000, -990, -20, 20, 990, 1000 })
     {
+      const Eigen::Matrix3d scaled = std::ldexp(1.0, e) * matrices[k];
+      const double smallestEntry =
+        (matrices[k].array() == 0.0).select(1.0, scaled.cwiseAbs()).minCoeff();
+      if (smallestEntry < std::numeric_limits<double>::min())
+      {
+        continue; // a subnormal entry: not an exact copy of the matrix
+      }
       double scaledLambda = 0.0;
       Eigen::Vector3d scaledX;
-      smallestEigenpair(std::ldexp(1.0, e) * matrices[k], scaledLambda, scaledX);
+      smallestEigenpair(scaled, scaledLambda, scaledX);
       ASSERT_EQ(scaledLambda, std::ldexp(lambda, e)) << e << "\n" << matrices[k];
       ASSERT_EQ(scaledX, x) << e;
     }
   }
   // Subnormal entries only: still an eigenpair, to the precision left.
   {
-    const Eigen::Matrix3d tiny = 1e-310 * matrices[0];
+    const Eigen::Matrix3d tiny = 1e-310 * matrices[87]; // spectrum (0, 1, 2), rotated
     double lambda = 0.0;
     Eigen::Vector3d x;
     smallestEigenpair(tiny, lambda, x);
+    ASSERT_GT(tiny.cwiseAbs().maxCoeff(), 0.0);
     ASSERT_NEAR(x.norm(), 1.0, 1e-14);
-    ASSERT_LT((tiny * x - lambda * x).norm(), 1e-3 * tiny.norm());
+    double unscaledLambda = 0.0; // ≈ 0, a simple eigenvalue
+    Eigen::Vector3d unscaledX;
+    smallestEigenpair(matrices[87], unscaledLambda, unscaledX);
+    ASSERT_NEAR(std::abs(x.dot(unscaledX)), 1.0, 1e-9);
+    ASSERT_LE(std::abs(lambda), 1e-310 * 1e-9);
+  }
+  // Side by side (smallestEigenpairs) the results are those of one matrix at a time, bit for bit,
+  // whatever the neighbours: special lanes mixed in, a count that is not a multiple of the lanes.
+  {
+    std::vector<Eigen::Matrix3d> mixed(matrices.begin(), matrices.end());
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double infinity = std::numeric_limits<double>::infinity();
+    for (const Eigen::Matrix3d& special :
+      { Eigen::Matrix3d(Eigen::Matrix3d::Zero()), Eigen::Matrix3d(Eigen::Matrix3d::Constant(nan)),
+        Eigen::Matrix3d(Eigen::Matrix3d::Identity() * infinity),
+        Eigen::Matrix3d(1e-310 * matrices[87]),
+        Eigen::Matrix3d(std::ldexp(1.0, 1010) * matrices[90]),
+        Eigen::Matrix3d(Eigen::Matrix3d::Identity()) })
+    {
+      mixed.insert(mixed.begin() + static_cast<long>(mixed.size() / 3), special);
+      mixed.insert(mixed.begin() + 5, special);
+    }
+    mixed.push_back(matrices[1]); // an odd count
+    std::vector<double> lambdas(mixed.size());
+    std::vector<Eigen::Vector3d> vectors(mixed.size());
+    smallestEigenpairs(
+      mixed.data(), static_cast<Index>(mixed.size()), lambdas.data(), vectors.data());
+    for (size_t k = 0; k < mixed.size(); ++k)
+    {
+      double lambda = 0.0;
+      Eigen::Vector3d x;
+      smallestEigenpair(mixed[k], lambda, x);
+      if (std::isnan(lambda))
+      {
+        ASSERT_TRUE(std::isnan(lambdas[k])) << k;
+        continue;
+      }
+      ASSERT_EQ(lambdas[k], lambda) << k << "\n" << mixed[k];
+      ASSERT_EQ(vectors[k], x) << k;
+    }
   }
   // Non-finite input gives a non-finite eigenvalue (detected by the flow), never a hang.
   double lambda = 0.0;

@@ -62,67 +62,125 @@ double powerOfTwo(int e)
 
 } // namespace
 
-void smallestEigenpair(
-  const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector)
+namespace
 {
+
+/// Eigenproblems solved side by side: every step below is a loop over the lanes, so that the
+/// independent chains of divisions, square roots and libm calls of up to kEigenLanes matrices
+/// overlap in the processor instead of one waiting for the next (each lane's arithmetic is that of
+/// one matrix alone, bit for bit, whatever the others are).
+constexpr int kEigenLanes = 8;
+
+void smallestEigenpairLanes(
+  const Eigen::Matrix3d* matrices, int lanes, double* eigenvalues, Eigen::Vector3d* eigenvectors)
+{
+  Eigen::Matrix3d A[kEigenLanes];
+  Eigen::Matrix3d V[kEigenLanes];
+  int exponent[kEigenLanes] = {};
+  bool normalScale[kEigenLanes] = {};
+  bool solved[kEigenLanes] = {};
+  double scale2[kEigenLanes] = {};
+  double mean[kEigenLanes] = {};
+  double p[kEigenLanes] = {};
+  double r[kEigenLanes] = {};
+  double largest[kEigenLanes] = {};
+  double smallest[kEigenLanes] = {};
+  bool closedForm[kEigenLanes] = {};
+
   // Scaled by a power of two (exact) to a largest entry in [0.5, 1): the squares below neither
   // underflow nor overflow at any scale.
-  const double largestEntry = matrix.cwiseAbs().maxCoeff();
-  if (!(largestEntry > 0.0) || !std::isfinite(largestEntry))
+  for (int l = 0; l < lanes; ++l)
   {
-    const bool zero = largestEntry == 0.0;
-    eigenvalue = zero ? 0.0 : std::numeric_limits<double>::quiet_NaN();
-    eigenvector = zero ? Eigen::Vector3d(Eigen::Vector3d::UnitX())
-                       : Eigen::Vector3d(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
-    return;
+    const Eigen::Matrix3d& matrix = matrices[l];
+    const double largestEntry = matrix.cwiseAbs().maxCoeff();
+    if (!(largestEntry > 0.0) || !std::isfinite(largestEntry))
+    {
+      const bool zero = largestEntry == 0.0;
+      eigenvalues[l] = zero ? 0.0 : std::numeric_limits<double>::quiet_NaN();
+      eigenvectors[l] = zero
+        ? Eigen::Vector3d(Eigen::Vector3d::UnitX())
+        : Eigen::Vector3d(Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+      solved[l] = true;
+      continue;
+    }
+    // The exponent of frexp(), read from the bits of a normal number (a libm call otherwise).
+    std::uint64_t bits = 0;
+    std::memcpy(&bits, &largestEntry, sizeof bits);
+    const int biasedExponent = static_cast<int>((bits >> 52) & 0x7ff);
+    exponent[l] = biasedExponent - 1022;
+    if (biasedExponent == 0)
+    {
+      std::frexp(largestEntry, &exponent[l]); // subnormal
+    }
+    // × 2^−exponent: one multiplication rounds exactly like ldexp (a libm call per entry, 5 % of
+    // a flow), as long as the factor itself is a normal number (then it is built from its bits).
+    normalScale[l] = std::abs(exponent[l]) < 1000;
+    const int e = exponent[l];
+    A[l] = normalScale[l]
+      ? Eigen::Matrix3d(matrix * powerOfTwo(-e))
+      : Eigen::Matrix3d(matrix.unaryExpr([e](double a) { return std::ldexp(a, -e); }));
   }
-  // The exponent of frexp(), read from the bits of a normal number (a libm call otherwise).
-  std::uint64_t bits = 0;
-  std::memcpy(&bits, &largestEntry, sizeof bits);
-  const int biasedExponent = static_cast<int>((bits >> 52) & 0x7ff);
-  int exponent = biasedExponent - 1022;
-  if (biasedExponent == 0)
-  {
-    std::frexp(largestEntry, &exponent); // subnormal
-  }
-  // × 2^−exponent: one multiplication rounds exactly like ldexp (a libm call per entry, 5 % of a
-  // flow), as long as the factor itself is a normal number (then it is built from its bits).
-  const bool normalScale = std::abs(exponent) < 1000;
-  const Eigen::Matrix3d A = normalScale
-    ? Eigen::Matrix3d(matrix * powerOfTwo(-exponent))
-    : Eigen::Matrix3d(matrix.unaryExpr([exponent](double a) { return std::ldexp(a, -exponent); }));
-  const double offDiagonal2 = A(0, 1) * A(0, 1) + A(0, 2) * A(0, 2) + A(1, 2) * A(1, 2);
-  const double scale2 =
-    A(0, 0) * A(0, 0) + A(1, 1) * A(1, 1) + A(2, 2) * A(2, 2) + 2.0 * offDiagonal2; // |A|_F²
 
   // 1. A nearly diagonalizing orthonormal basis V from the closed form: eigenvalues by the
   //    trigonometric formula, eigenvectors of the extreme ones by cross products. Its accuracy
   //    degrades near repeated eigenvalues (acos is ill-conditioned there) — step 2 repairs that.
-  Eigen::Matrix3d V = Eigen::Matrix3d::Identity();
-  const double mean = A.trace() / 3.0;
-  const double d0 = A(0, 0) - mean;
-  const double d1 = A(1, 1) - mean;
-  const double d2 = A(2, 2) - mean;
-  const double spread2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * offDiagonal2;
-  if (spread2 > 1e-30 * scale2)
+  for (int l = 0; l < lanes; ++l)
   {
-    const double p = std::sqrt(spread2 / 6.0);
-    const Eigen::Matrix3d B = (A - mean * Eigen::Matrix3d::Identity()) / p;
-    const double r = std::clamp(0.5 * B.determinant(), -1.0, 1.0);
-    const double phi = std::acos(r) / 3.0;
-    const double largest = mean + 2.0 * p * std::cos(phi);
-    const double smallest = mean + 2.0 * p * std::cos(phi + 2.0 * M_PI / 3.0);
+    if (solved[l])
+    {
+      continue;
+    }
+    const Eigen::Matrix3d& a = A[l];
+    const double offDiagonal2 = a(0, 1) * a(0, 1) + a(0, 2) * a(0, 2) + a(1, 2) * a(1, 2);
+    scale2[l] =
+      a(0, 0) * a(0, 0) + a(1, 1) * a(1, 1) + a(2, 2) * a(2, 2) + 2.0 * offDiagonal2; // |A|_F²
+    V[l] = Eigen::Matrix3d::Identity();
+    mean[l] = a.trace() / 3.0;
+    const double d0 = a(0, 0) - mean[l];
+    const double d1 = a(1, 1) - mean[l];
+    const double d2 = a(2, 2) - mean[l];
+    const double spread2 = d0 * d0 + d1 * d1 + d2 * d2 + 2.0 * offDiagonal2;
+    closedForm[l] = spread2 > 1e-30 * scale2[l];
+    if (closedForm[l])
+    {
+      p[l] = std::sqrt(spread2 / 6.0);
+    }
+  }
+  for (int l = 0; l < lanes; ++l)
+  {
+    if (!solved[l] && closedForm[l])
+    {
+      const Eigen::Matrix3d B = (A[l] - mean[l] * Eigen::Matrix3d::Identity()) / p[l];
+      r[l] = std::clamp(0.5 * B.determinant(), -1.0, 1.0);
+    }
+  }
+  for (int l = 0; l < lanes; ++l)
+  {
+    if (!solved[l] && closedForm[l])
+    {
+      const double phi = std::acos(r[l]) / 3.0;
+      largest[l] = mean[l] + 2.0 * p[l] * std::cos(phi);
+      smallest[l] = mean[l] + 2.0 * p[l] * std::cos(phi + 2.0 * M_PI / 3.0);
+    }
+  }
+  for (int l = 0; l < lanes; ++l)
+  {
+    if (solved[l] || !closedForm[l])
+    {
+      continue;
+    }
     Eigen::Vector3d e0;
     Eigen::Vector3d e2;
-    if (approximateEigenvector(A, smallest, e0) && approximateEigenvector(A, largest, e2))
+    if (approximateEigenvector(A[l], smallest[l], e0) &&
+      approximateEigenvector(A[l], largest[l], e2))
     {
       e2 -= e2.dot(e0) * e0;
       const double length = e2.norm();
       if (length > 0.5)
       {
-        V.col(0) = e0;
-        V.col(2) = e2 / length;
-        V.col(1) = V.col(2).cross(e0);
+        V[l].col(0) = e0;
+        V[l].col(2) = e2 / length;
+        V[l].col(1) = V[l].col(2).cross(e0);
       }
     }
   }
@@ -131,69 +189,96 @@ void smallestEigenpair(
   //    the QR solver (eigenvalues to a few ε|A|, orthonormal eigenvectors), whatever the start.
   //    From the closed-form basis one sweep usually suffices; its rotations are tiny, so
   //    t = a_pq / (a_qq − a_pp) (the first-order term; the next is ~t³, below rounding).
-  const Eigen::Matrix3d D = V.transpose() * (A * V);
-  double diagonal[3] = { D(0, 0), D(1, 1), D(2, 2) };
-  double a01 = 0.5 * (D(0, 1) + D(1, 0));
-  double a02 = 0.5 * (D(0, 2) + D(2, 0));
-  double a12 = 0.5 * (D(1, 2) + D(2, 1));
-  for (int sweep = 0; sweep < 32; ++sweep)
+  for (int l = 0; l < lanes; ++l)
   {
-    if (!(a01 * a01 + a02 * a02 + a12 * a12 > 1e-36 * scale2))
+    if (solved[l])
     {
-      break; // converged (or not finite: NaN stops here)
+      continue;
     }
-    for (int k = 0; k < 3; ++k)
+    Eigen::Matrix3d& W = V[l];
+    const Eigen::Matrix3d D = W.transpose() * (A[l] * W);
+    double diagonal[3] = { D(0, 0), D(1, 1), D(2, 2) };
+    double a01 = 0.5 * (D(0, 1) + D(1, 0));
+    double a02 = 0.5 * (D(0, 2) + D(2, 0));
+    double a12 = 0.5 * (D(1, 2) + D(2, 1));
+    for (int sweep = 0; sweep < 32; ++sweep)
     {
-      // Rotation in the (p, q) plane; rp, rq: the entries (r, p), (r, q) of the third index.
-      const int p = k == 2 ? 1 : 0;
-      const int q = k == 0 ? 1 : 2;
-      double& apq = k == 0 ? a01 : (k == 1 ? a02 : a12);
-      double& rp = k == 0 ? a02 : a01;
-      double& rq = k == 2 ? a02 : a12;
-      if (apq == 0.0)
+      if (!(a01 * a01 + a02 * a02 + a12 * a12 > 1e-36 * scale2[l]))
       {
-        continue;
+        break; // converged (or not finite: NaN stops here)
       }
-      const double difference = diagonal[q] - diagonal[p];
-      double t;
-      double c;
-      if (std::abs(apq) < 1e-9 * std::abs(difference))
+      for (int k = 0; k < 3; ++k)
       {
-        t = apq / difference;
-        c = 1.0 - 0.5 * t * t;
-      }
-      else
-      {
-        const double theta = difference / (2.0 * apq);
-        t = (theta >= 0.0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
-        c = 1.0 / std::sqrt(t * t + 1.0);
-      }
-      const double s = t * c;
-      const double tau = s / (1.0 + c);
-      diagonal[p] -= t * apq;
-      diagonal[q] += t * apq;
-      apq = 0.0;
-      const double g = rp;
-      const double h = rq;
-      rp = g - s * (h + g * tau);
-      rq = h + s * (g - h * tau);
-      for (int i = 0; i < 3; ++i)
-      {
-        const double vp = V(i, p);
-        const double vq = V(i, q);
-        V(i, p) = vp - s * (vq + vp * tau);
-        V(i, q) = vq + s * (vp - vq * tau);
+        // Rotation in the (p, q) plane; rp, rq: the entries (r, p), (r, q) of the third index.
+        const int pIndex = k == 2 ? 1 : 0;
+        const int qIndex = k == 0 ? 1 : 2;
+        double& apq = k == 0 ? a01 : (k == 1 ? a02 : a12);
+        double& rp = k == 0 ? a02 : a01;
+        double& rq = k == 2 ? a02 : a12;
+        if (apq == 0.0)
+        {
+          continue;
+        }
+        const double difference = diagonal[qIndex] - diagonal[pIndex];
+        double t;
+        double c;
+        if (std::abs(apq) < 1e-9 * std::abs(difference))
+        {
+          t = apq / difference;
+          c = 1.0 - 0.5 * t * t;
+        }
+        else
+        {
+          const double theta = difference / (2.0 * apq);
+          t = (theta >= 0.0 ? 1.0 : -1.0) / (std::abs(theta) + std::sqrt(theta * theta + 1.0));
+          c = 1.0 / std::sqrt(t * t + 1.0);
+        }
+        const double sine = t * c;
+        const double tau = sine / (1.0 + c);
+        diagonal[pIndex] -= t * apq;
+        diagonal[qIndex] += t * apq;
+        apq = 0.0;
+        const double g = rp;
+        const double h = rq;
+        rp = g - sine * (h + g * tau);
+        rq = h + sine * (g - h * tau);
+        for (int i = 0; i < 3; ++i)
+        {
+          const double vp = W(i, pIndex);
+          const double vq = W(i, qIndex);
+          W(i, pIndex) = vp - sine * (vq + vp * tau);
+          W(i, qIndex) = vq + sine * (vp - vq * tau);
+        }
       }
     }
+    int m = diagonal[1] < diagonal[0] ? 1 : 0;
+    if (diagonal[2] < diagonal[m])
+    {
+      m = 2;
+    }
+    // × 2^exponent rounds like ldexp (both are correctly rounded) when 2^exponent is normal.
+    eigenvalues[l] =
+      normalScale[l] ? diagonal[m] * powerOfTwo(exponent[l]) : std::ldexp(diagonal[m], exponent[l]);
+    eigenvectors[l] = W.col(m);
   }
-  int m = diagonal[1] < diagonal[0] ? 1 : 0;
-  if (diagonal[2] < diagonal[m])
+}
+
+} // namespace
+
+void smallestEigenpair(
+  const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector)
+{
+  smallestEigenpairLanes(&matrix, 1, &eigenvalue, &eigenvector);
+}
+
+void smallestEigenpairs(
+  const Eigen::Matrix3d* matrices, Index count, double* eigenvalues, Eigen::Vector3d* eigenvectors)
+{
+  for (Index begin = 0; begin < count; begin += kEigenLanes)
   {
-    m = 2;
+    const int lanes = static_cast<int>(std::min<Index>(kEigenLanes, count - begin));
+    smallestEigenpairLanes(matrices + begin, lanes, eigenvalues + begin, eigenvectors + begin);
   }
-  // × 2^exponent rounds like ldexp (both are correctly rounded) when 2^exponent is normal.
-  eigenvalue = normalScale ? diagonal[m] * powerOfTwo(exponent) : std::ldexp(diagonal[m], exponent);
-  eigenvector = V.col(m);
 }
 
 namespace
@@ -213,6 +298,36 @@ Eigen::Matrix3d normalCovarianceMatrix(const VertexStars& stars, Index v,
   return A;
 }
 
+/// λ_min(A_i) and its unit eigenvector (side by side) for those of the vertices [first, first +
+/// count), count ≤ kEigenLanes, for which hasTerm(v) holds, passed to store(v, λ, x).
+template <class HasTerm, class Store>
+void solveVertexBlock(const VertexStars& stars, Index first, Index count,
+  const Eigen::MatrixX3d& normals, const Eigen::MatrixX3d& angles, HasTerm hasTerm, Store store)
+{
+  Eigen::Matrix3d matrices[kEigenLanes];
+  for (Eigen::Matrix3d& matrix : matrices)
+  {
+    matrix.setZero();
+  }
+  Index vertex[kEigenLanes] = {};
+  int lanes = 0;
+  for (Index v = first; v < first + count; ++v)
+  {
+    if (hasTerm(v))
+    {
+      matrices[lanes] = normalCovarianceMatrix(stars, v, normals, angles);
+      vertex[lanes++] = v;
+    }
+  }
+  double lambda[kEigenLanes];
+  Eigen::Vector3d x[kEigenLanes];
+  smallestEigenpairLanes(matrices, lanes, lambda, x);
+  for (int l = 0; l < lanes; ++l)
+  {
+    store(vertex[l], lambda[l], x[l]);
+  }
+}
+
 } // namespace
 
 NormalCovariance computeNormalCovariance(
@@ -223,19 +338,19 @@ NormalCovariance computeNormalCovariance(
   NormalCovariance result;
   result.smallestEigenvalue = Eigen::VectorXd::Zero(nV);
   result.rulingDirection = Eigen::MatrixX3d::Zero(nV, 3);
+  const Index blocks = (nV + kEigenLanes - 1) / kEigenLanes;
 #pragma omp parallel for schedule(static)
-  for (Index v = 0; v < nV; ++v)
+  for (Index block = 0; block < blocks; ++block)
   {
-    if (!hasEnergyTerm(stars, v))
-    {
-      continue;
-    }
-    double lambda = 0.0;
-    Eigen::Vector3d x;
-    smallestEigenpair(
-      normalCovarianceMatrix(stars, v, geometry.normals, geometry.angles), lambda, x);
-    result.smallestEigenvalue[v] = lambda;
-    result.rulingDirection.row(v) = x.transpose();
+    const Index first = block * kEigenLanes;
+    solveVertexBlock(
+      stars, first, std::min<Index>(kEigenLanes, nV - first), geometry.normals, geometry.angles,
+      [&](Index v) { return hasEnergyTerm(stars, v); },
+      [&](Index v, double lambda, const Eigen::Vector3d& x)
+      {
+        result.smallestEigenvalue[v] = lambda;
+        result.rulingDirection.row(v) = x.transpose();
+      });
   }
   return result;
 }
@@ -325,21 +440,33 @@ double CovarianceEnergy::evaluate(
   beginEvaluation(vertices); // N_ijk, A_ijk, θ
 
   EvaluationAbort abort(shouldAbort_); // polled every 1,024 vertices
+  // λ_i = λ_min(A_i), A_i = Σ θ N Nᵀ (eq. 3–4), and its unit eigenvector x, kEigenLanes vertices
+  // side by side.
+  const Index blocks = (nV + kEigenLanes - 1) / kEigenLanes;
 #pragma omp parallel for schedule(static)
-  for (Index v = 0; v < nV; ++v)
+  for (Index block = 0; block < blocks; ++block)
   {
-    if (abort.skip(v))
+    const Index first = block * kEigenLanes;
+    if (abort.skip(first))
     {
       continue;
     }
-    if (!hasTerm_[v])
+    const Index count = std::min<Index>(kEigenLanes, nV - first);
+    for (Index v = first; v < first + count; ++v)
     {
-      terms_[v] = 0.0;
-      continue;
+      if (!hasTerm_[v])
+      {
+        terms_[v] = 0.0;
+      }
     }
-    // λ_i = λ_min(A_i), A_i = Σ θ N Nᵀ (eq. 3–4), and its unit eigenvector x.
-    smallestEigenpair(normalCovarianceMatrix(stars_, v, geometry_.normals, geometry_.angles),
-      terms_[v], eigenvectors_[static_cast<size_t>(v)]);
+    solveVertexBlock(
+      stars_, first, count, geometry_.normals, geometry_.angles,
+      [&](Index v) { return hasTerm_[v] != 0; },
+      [&](Index v, double lambda, const Eigen::Vector3d& x)
+      {
+        terms_[v] = lambda;
+        eigenvectors_[static_cast<size_t>(v)] = x;
+      });
   }
   abort.throwIfStopped(energyName_);
   if (gradient)

@@ -21,6 +21,11 @@ namespace developability
 void smallestEigenpair(
   const Eigen::Matrix3d& matrix, double& eigenvalue, Eigen::Vector3d& eigenvector);
 
+/// smallestEigenpair() of @p count matrices, a few side by side (their chains of divisions, square
+/// roots and libm calls overlap): the same results bit for bit, in less time per matrix.
+void smallestEigenpairs(
+  const Eigen::Matrix3d* matrices, Index count, double* eigenvalues, Eigen::Vector3d* eigenvectors);
+
 /// Per-vertex normal covariance analysis.
 struct NormalCovariance
 {
