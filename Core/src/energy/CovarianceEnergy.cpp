@@ -189,37 +189,59 @@ void smallestEigenpairLanes(
   //    the QR solver (eigenvalues to a few ε|A|, orthonormal eigenvectors), whatever the start.
   //    From the closed-form basis one sweep usually suffices; its rotations are tiny, so
   //    t = a_pq / (a_qq − a_pp) (the first-order term; the next is ~t³, below rounding).
+  //    diagonal[l]: the diagonal of lane l; offDiagonal[l]: its entries (0, 1), (0, 2), (1, 2).
+  double diagonal[kEigenLanes][3] = {};
+  double offDiagonal[kEigenLanes][3] = {};
+  bool rotating[kEigenLanes] = {};
   for (int l = 0; l < lanes; ++l)
   {
     if (solved[l])
     {
       continue;
     }
-    Eigen::Matrix3d& W = V[l];
-    const Eigen::Matrix3d D = W.transpose() * (A[l] * W);
-    double diagonal[3] = { D(0, 0), D(1, 1), D(2, 2) };
-    double a01 = 0.5 * (D(0, 1) + D(1, 0));
-    double a02 = 0.5 * (D(0, 2) + D(2, 0));
-    double a12 = 0.5 * (D(1, 2) + D(2, 1));
-    for (int sweep = 0; sweep < 32; ++sweep)
+    const Eigen::Matrix3d D = V[l].transpose() * (A[l] * V[l]);
+    diagonal[l][0] = D(0, 0);
+    diagonal[l][1] = D(1, 1);
+    diagonal[l][2] = D(2, 2);
+    offDiagonal[l][0] = 0.5 * (D(0, 1) + D(1, 0));
+    offDiagonal[l][1] = 0.5 * (D(0, 2) + D(2, 0));
+    offDiagonal[l][2] = 0.5 * (D(1, 2) + D(2, 1));
+    rotating[l] = true;
+  }
+  for (int sweep = 0; sweep < 32; ++sweep)
+  {
+    bool anyRotating = false;
+    for (int l = 0; l < lanes; ++l)
     {
-      if (!(a01 * a01 + a02 * a02 + a12 * a12 > 1e-36 * scale2[l]))
+      const double* o = offDiagonal[l];
+      if (rotating[l] && !(o[0] * o[0] + o[1] * o[1] + o[2] * o[2] > 1e-36 * scale2[l]))
       {
-        break; // converged (or not finite: NaN stops here)
+        rotating[l] = false; // converged (or not finite: NaN stops here)
       }
-      for (int k = 0; k < 3; ++k)
+      anyRotating = anyRotating || rotating[l];
+    }
+    if (!anyRotating)
+    {
+      break;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      // Rotation in the (p, q) plane; rp, rq: the entries (r, p), (r, q) of the third index.
+      const int pIndex = k == 2 ? 1 : 0;
+      const int qIndex = k == 0 ? 1 : 2;
+      const int pqEntry = k;              // (0, 1), (0, 2), (1, 2)
+      const int rpEntry = k == 0 ? 1 : 0; // (0, 2), (0, 1), (0, 1)
+      const int rqEntry = k == 2 ? 1 : 2; // (1, 2), (1, 2), (0, 2)
+      for (int l = 0; l < lanes; ++l)
       {
-        // Rotation in the (p, q) plane; rp, rq: the entries (r, p), (r, q) of the third index.
-        const int pIndex = k == 2 ? 1 : 0;
-        const int qIndex = k == 0 ? 1 : 2;
-        double& apq = k == 0 ? a01 : (k == 1 ? a02 : a12);
-        double& rp = k == 0 ? a02 : a01;
-        double& rq = k == 2 ? a02 : a12;
-        if (apq == 0.0)
+        double& apq = offDiagonal[l][pqEntry];
+        if (!rotating[l] || apq == 0.0)
         {
           continue;
         }
-        const double difference = diagonal[qIndex] - diagonal[pIndex];
+        double& rp = offDiagonal[l][rpEntry];
+        double& rq = offDiagonal[l][rqEntry];
+        const double difference = diagonal[l][qIndex] - diagonal[l][pIndex];
         double t;
         double c;
         if (std::abs(apq) < 1e-9 * std::abs(difference))
@@ -235,13 +257,14 @@ void smallestEigenpairLanes(
         }
         const double sine = t * c;
         const double tau = sine / (1.0 + c);
-        diagonal[pIndex] -= t * apq;
-        diagonal[qIndex] += t * apq;
+        diagonal[l][pIndex] -= t * apq;
+        diagonal[l][qIndex] += t * apq;
         apq = 0.0;
         const double g = rp;
         const double h = rq;
         rp = g - sine * (h + g * tau);
         rq = h + sine * (g - h * tau);
+        Eigen::Matrix3d& W = V[l];
         for (int i = 0; i < 3; ++i)
         {
           const double vp = W(i, pIndex);
@@ -251,15 +274,22 @@ void smallestEigenpairLanes(
         }
       }
     }
-    int m = diagonal[1] < diagonal[0] ? 1 : 0;
-    if (diagonal[2] < diagonal[m])
+  }
+  for (int l = 0; l < lanes; ++l)
+  {
+    if (solved[l])
+    {
+      continue;
+    }
+    int m = diagonal[l][1] < diagonal[l][0] ? 1 : 0;
+    if (diagonal[l][2] < diagonal[l][m])
     {
       m = 2;
     }
     // × 2^exponent rounds like ldexp (both are correctly rounded) when 2^exponent is normal.
-    eigenvalues[l] =
-      normalScale[l] ? diagonal[m] * powerOfTwo(exponent[l]) : std::ldexp(diagonal[m], exponent[l]);
-    eigenvectors[l] = W.col(m);
+    eigenvalues[l] = normalScale[l] ? diagonal[l][m] * powerOfTwo(exponent[l])
+                                    : std::ldexp(diagonal[l][m], exponent[l]);
+    eigenvectors[l] = V[l].col(m);
   }
 }
 
