@@ -9,6 +9,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -94,6 +98,43 @@ TEST(DevelopabilityFlow, ResultIsScaleEquivariant)
   EXPECT_LT((c.mesh.vertices * 1000.0 - d.mesh.vertices).cwiseAbs().maxCoeff(), 1e-6);
   EXPECT_NEAR(c.totalEnergy, d.totalEnergy, 1e-8);
 }
+
+#ifdef _OPENMP
+// The flow picks one thread or all for its evaluations, by timing both every 64 evaluations: the
+// result is the same bit for bit for any thread count (the timing can only change the time), and
+// the caller's thread count is what it was afterwards — after an abort too.
+TEST(DevelopabilityFlow, TheSameOnOneAndTwoThreadsAndTheCallersThreadCountKept)
+{
+  const int saved = omp_get_max_threads();
+  const TriangleMesh mesh = perturbVertices(makeIcosphere(3), 0.02, 7);
+  DevelopabilityFlowOptions options;
+  options.maximumIterations = 150; // a few probes; remeshing and a subdivided level
+  options.subdivisionLevels = 1;
+  options.gradientTolerance = 0.0;
+  DevelopabilityFlowResult results[2];
+  for (const int threads : { 1, 2 })
+  {
+    omp_set_num_threads(threads);
+    results[threads - 1] = runDevelopabilityFlow(mesh, options);
+    EXPECT_EQ(omp_get_max_threads(), threads);
+  }
+  ASSERT_GE(results[1].evaluations, 130);
+  EXPECT_EQ(results[0].evaluations, results[1].evaluations);
+  EXPECT_EQ(results[0].mesh.faces, results[1].mesh.faces);
+  EXPECT_EQ(results[0].mesh.vertices, results[1].mesh.vertices);
+  EXPECT_EQ(results[0].vertexEnergy, results[1].vertexEnergy);
+  EXPECT_EQ(results[0].energyHistory, results[1].energyHistory);
+  // Aborted inside an evaluation (the polls count up to it).
+  int polls = 0;
+  Progress progress;
+  progress.shouldAbort = [&polls]() { return ++polls > 40; };
+  omp_set_num_threads(2);
+  const DevelopabilityFlowResult aborted = runDevelopabilityFlow(mesh, options, progress);
+  EXPECT_TRUE(aborted.aborted);
+  EXPECT_EQ(omp_get_max_threads(), 2);
+  omp_set_num_threads(saved);
+}
+#endif
 
 TEST(DevelopabilityFlow, AbortReturnsAValidBestMesh)
 {

@@ -4,6 +4,7 @@
 #include "developability/Errors.h"
 #include "developability/flow/Remeshing.h"
 #include "developability/mesh/HalfedgeMesh.h"
+#include "flow/EvaluationThreads.h"
 #include "flow/FlowObjective.h"
 #include "flow/FlowState.h"
 
@@ -244,6 +245,9 @@ private:
   const bool recording;
   const double triggerAngle;
   bool historyStarted = false;
+  /// One thread or all for the evaluations, whichever is faster on the machine as it is (restores
+  /// the caller's count at the end).
+  EvaluationThreads evaluationThreads;
 };
 
 FlowRun::FlowRun(const TriangleMesh& input, const DevelopabilityFlowOptions& options,
@@ -371,7 +375,12 @@ bool FlowRun::optimizeOnce(LevelState& level)
   FlowObjective flowObjective(topology, state.anchor, state.inheritedAnchor, state.inheritedOwner,
     state.fixed, options.fidelityWeight, options.maximumDisplacement);
   flowObjective.setAbortCheck(progress.shouldAbort);
-  const Objective objective = std::ref(flowObjective);
+  evaluationThreads.startMesh(static_cast<long>(nV));
+  const Objective objective = [&](const Eigen::VectorXd& x, Eigen::VectorXd* gradient)
+  {
+    const EvaluationThreads::Scope timed(evaluationThreads);
+    return flowObjective(x, gradient);
+  };
 
   OptimizerOptions optimizer = optimizerOptions(level);
   // After each step: record the energy alone, and stop for remeshing when corners fell
