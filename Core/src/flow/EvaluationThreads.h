@@ -86,12 +86,6 @@ public:
     const std::chrono::steady_clock::time_point start_;
   };
 
-  /// The count of the last evaluation's choice (for tests and traces).
-  int chosen() const
-  {
-    return chosen_;
-  }
-
 private:
   int countForThisEvaluation() const
   {
