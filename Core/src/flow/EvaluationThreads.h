@@ -3,8 +3,9 @@
 /// How many OpenMP threads the flow's evaluations use (private to Core): all of them, unless the
 /// machine is busy. Beside another busy process two threads wait for each other at every parallel
 /// region and end slower than one; so every kPeriod evaluations two are timed on one thread and
-/// two on all, and the faster count is used until the next probe. The results do not depend on
-/// the count (every parallel sum of the flow has a fixed order), only the time does.
+/// two on all, and all threads are used until the next probe only when they were clearly faster
+/// (kRequiredGain). The results do not depend on the count (every parallel sum of the flow has a
+/// fixed order), only the time does.
 
 #include <algorithm>
 #include <chrono>
@@ -23,6 +24,10 @@ public:
   /// and all threads).
   static constexpr int kPeriod = 64;
   static constexpr int kProbe = 4;
+  /// All threads only when their faster probe took less than this share of one thread's: beside
+  /// a busy process they are about as fast as one (and cost twice the processor time), unloaded
+  /// they take 0.6–0.75 of its time on meshes of 3,000 vertices and more.
+  static constexpr double kRequiredGain = 0.85;
 
   /// Takes the thread count the caller allows (omp_get_max_threads()) and restores it when
   /// destroyed.
@@ -99,11 +104,11 @@ private:
   void record(double seconds)
   {
     const int phase = evaluation_ % kPeriod;
-    double& best = phase % 2 == 0 ? bestOne_ : bestAll_;
-    best = phase < 2 ? seconds : std::min(best, seconds);
+    double& fastest = phase % 2 == 0 ? fastestOne_ : fastestAll_;
+    fastest = phase < 2 ? seconds : std::min(fastest, seconds);
     if (phase == kProbe - 1)
     {
-      chosen_ = bestOne_ < bestAll_ ? 1 : allowed_;
+      chosen_ = fastestAll_ < kRequiredGain * fastestOne_ ? allowed_ : 1;
     }
   }
 
@@ -111,8 +116,8 @@ private:
   int chosen_ = 1;
   long evaluation_ = 0;
   long probedVertices_ = 0;
-  double bestOne_ = 0.0;
-  double bestAll_ = 0.0;
+  double fastestOne_ = 0.0;
+  double fastestAll_ = 0.0;
 };
 
 } // namespace developability
