@@ -60,11 +60,6 @@ double powerOfTwo(int e)
   return value;
 }
 
-} // namespace
-
-namespace
-{
-
 /// Eigenproblems solved side by side: every step below is a loop over the lanes, so that the
 /// independent chains of divisions, square roots and libm calls of up to kEigenLanes matrices
 /// overlap in the processor instead of one waiting for the next (each lane's arithmetic is that of
