@@ -245,8 +245,8 @@ private:
   const bool recording;
   const double triggerAngle;
   bool historyStarted = false;
-  /// One thread or all for the evaluations, whichever is faster on the machine as it is (restores
-  /// the caller's count at the end).
+  /// One thread or all for the evaluations, as measured on the machine as it is (restores the
+  /// caller's count at the end).
   EvaluationThreads evaluationThreads;
 };
 
